@@ -1,0 +1,10 @@
+# The `ilosa` command-line program. Each subcommand is one file that registers itself with
+# ILOSA_REGISTER_COMMAND; add the file and its library here.
+add_executable(ilosa
+  ilosa/main.cpp
+  ilosa/command_registry.cpp
+)
+target_link_libraries(ilosa PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json ilosa::common
+  ilosa_compile_options)
+target_include_directories(ilosa PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+install(TARGETS ilosa RUNTIME DESTINATION bin)

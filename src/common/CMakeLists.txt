@@ -1,0 +1,3 @@
+ilosa_add_library(common
+  SOURCES csv_table.cpp atomic_file.cpp
+  PUBLIC_DEPS Eigen3::Eigen)

@@ -1,0 +1,12 @@
+# Test support shared by every test folder: matrix comparisons, finite differences, fixtures.
+add_library(ilosa_test_support INTERFACE)
+target_include_directories(ilosa_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ilosa_test_support INTERFACE Eigen3::Eigen GTest::gtest)
+target_compile_definitions(ilosa_test_support INTERFACE
+  ILOSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+foreach(folder common kernels hyperopt gp learners control tasks viz apps install)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt")
+    add_subdirectory(${folder})
+  endif()
+endforeach()

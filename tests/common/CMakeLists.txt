@@ -1,0 +1,1 @@
+ilosa_add_test(common_test SOURCES csv_table_test.cpp DEPS ilosa::common)
