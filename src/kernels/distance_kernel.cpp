@@ -1,0 +1,192 @@
+#include "kernels/distance_kernel.hpp"
+
+#include <cmath>
+
+#include "common/errors.hpp"
+
+namespace ilosa::kernels {
+
+DistanceKernel::DistanceKernel(std::string name, bool ard, const ParameterSetting& length_scale)
+    : name_(std::move(name)),
+      ard_(ard),
+      length_scale_lower_(length_scale.lower),
+      length_scale_upper_(length_scale.upper) {
+  require(!length_scale.values.empty(), "kernel '", name_, "': length_scale needs a value");
+  require(ard_ || length_scale.values.size() == 1, "kernel '", name_,
+          "': an isotropic kernel takes one length_scale, got ", length_scale.values.size(),
+          " (use '", name_, "(ard, ...)' for one per dimension)");
+  require(length_scale.lower > 0 && length_scale.upper > length_scale.lower, "kernel '", name_,
+          "': length_scale bounds must satisfy 0 < lower < upper, got [", length_scale.lower, ", ",
+          length_scale.upper, "]");
+  length_scale_.resize(static_cast<Eigen::Index>(length_scale.values.size()));
+  for (std::size_t i = 0; i < length_scale.values.size(); ++i) {
+    const double l = length_scale.values[i];
+    require(std::isfinite(l) && l > 0, "kernel '", name_, "': length_scale must be > 0, got ", l);
+    require(l >= length_scale.lower && l <= length_scale.upper, "kernel '", name_,
+            "': length_scale ", l, " is outside its bounds [", length_scale.lower, ", ",
+            length_scale.upper, "]");
+    length_scale_(static_cast<Eigen::Index>(i)) = l;
+  }
+  if (ard_ && length_scale_.size() > 1) dimension_ = static_cast<int>(length_scale_.size());
+}
+
+void DistanceKernel::copy_state_to(DistanceKernel& other) const {
+  other.dimension_ = dimension_;
+  other.length_scale_ = length_scale_;
+}
+
+void DistanceKernel::bind_input_dimension(int dimension) {
+  require(dimension > 0, "kernel '", name_, "': input dimension must be > 0, got ", dimension);
+  if (ard_) {
+    if (length_scale_.size() == 1 && dimension_ == 0) {
+      length_scale_ = Eigen::VectorXd::Constant(dimension, length_scale_(0));
+    }
+    require(length_scale_.size() == dimension, "kernel '", name_, "(ard)' has ",
+            length_scale_.size(), " length scales but the inputs have ", dimension, " dimensions");
+  } else {
+    require(dimension_ == 0 || dimension_ == dimension, "kernel '", name_, "' is bound to ",
+            dimension_, " input dimensions, got ", dimension);
+  }
+  dimension_ = dimension;
+}
+
+int DistanceKernel::num_hyperparameters() const {
+  return num_length_scales() + static_cast<int>(shape_parameters().size());
+}
+
+std::vector<Hyperparameter> DistanceKernel::hyperparameters() const {
+  std::vector<Hyperparameter> out;
+  for (int i = 0; i < num_length_scales(); ++i) {
+    std::string param_name = name_ + ".length_scale";
+    if (ard_) param_name += "[" + std::to_string(i) + "]";
+    out.push_back({param_name, length_scale_(i), length_scale_lower_, length_scale_upper_});
+  }
+  for (auto& shape : shape_parameters()) out.push_back(shape);
+  return out;
+}
+
+void DistanceKernel::assign_log_hyperparameters(const double* log_theta) {
+  for (int i = 0; i < num_length_scales(); ++i) length_scale_(i) = std::exp(log_theta[i]);
+  assign_log_shape_parameters(log_theta + num_length_scales());
+}
+
+std::string DistanceKernel::to_string() const {
+  std::string out = name_ + "(" + (ard_ ? "ard" : "iso") + ",length_scale=";
+  if (ard_) {
+    out += "[";
+    for (int i = 0; i < num_length_scales(); ++i) {
+      out += (i ? "," : "") + format_number(length_scale_(i));
+    }
+    out += "]";
+  } else {
+    out += format_number(length_scale_(0));
+  }
+  out += ",bounds=[" + format_number(length_scale_lower_) + "," +
+         format_number(length_scale_upper_) + "]" + shape_spec() + ")";
+  return out;
+}
+
+void DistanceKernel::check_dimension(Eigen::Index columns, const char* what) const {
+  require(dimension_ == 0 || columns == dimension_, "kernel '", name_, "': ", what, " has ",
+          columns, " columns, the kernel is bound to ", dimension_, " input dimensions");
+  require(ard_ || dimension_ != 0 || columns > 0, "kernel '", name_, "': ", what,
+          " has no columns");
+  require(!ard_ || length_scale_.size() == columns, "kernel '", name_, "(ard)': ", what, " has ",
+          columns, " columns but the kernel has ", length_scale_.size(), " length scales");
+}
+
+void DistanceKernel::squared_distances(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                       const Eigen::Ref<const Eigen::MatrixXd>& B,
+                                       Eigen::MatrixXd& r2) const {
+  r2.setZero(A.rows(), B.rows());
+  // Differences, not |a|² + |b|² − 2ab: no cancellation for nearby points.
+  for (Eigen::Index d = 0; d < A.cols(); ++d) {
+    const double inv_l = 1.0 / length_scale_(ard_ ? d : 0);
+    const Eigen::ArrayXd a = A.col(d).array() * inv_l;
+    const Eigen::ArrayXd b = B.col(d).array() * inv_l;
+    for (Eigen::Index j = 0; j < B.rows(); ++j) {
+      r2.col(j).array() += (a - b(j)).square();
+    }
+  }
+}
+
+void DistanceKernel::gram(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::MatrixXd& K) const {
+  cross(X, X, K);
+}
+
+void DistanceKernel::cross(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                           const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::MatrixXd& K) const {
+  check_dimension(A.cols(), "the first input matrix");
+  check_dimension(B.cols(), "the second input matrix");
+  squared_distances(A, B, K);
+  Eigen::Map<Eigen::ArrayXd> flat(K.data(), K.size());
+  profile(flat, flat, nullptr);
+}
+
+void DistanceKernel::gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& X,
+                                    std::vector<Eigen::MatrixXd>& dK) const {
+  check_dimension(X.cols(), "the input matrix");
+  const Eigen::Index n = X.rows();
+  Eigen::MatrixXd r2, k(n, n), dk_dr2(n, n);
+  squared_distances(X, X, r2);
+  {
+    Eigen::Map<const Eigen::ArrayXd> r2_flat(r2.data(), r2.size());
+    Eigen::Map<Eigen::ArrayXd> k_flat(k.data(), k.size());
+    Eigen::Map<Eigen::ArrayXd> dk_flat(dk_dr2.data(), dk_dr2.size());
+    Eigen::Ref<Eigen::ArrayXd> dk_ref(dk_flat);
+    profile(r2_flat, k_flat, &dk_ref);
+  }
+  dK.resize(static_cast<std::size_t>(num_hyperparameters()));
+  if (ard_) {
+    for (Eigen::Index d = 0; d < X.cols(); ++d) {
+      const double inv_l = 1.0 / length_scale_(d);
+      const Eigen::ArrayXd x = X.col(d).array() * inv_l;
+      auto& out = dK[static_cast<std::size_t>(d)];
+      out.resize(n, n);
+      for (Eigen::Index j = 0; j < n; ++j) {
+        out.col(j).array() = -2.0 * dk_dr2.col(j).array() * (x - x(j)).square();
+      }
+    }
+  } else {
+    dK[0] = (-2.0 * dk_dr2.array() * r2.array()).matrix();
+  }
+  Eigen::Map<const Eigen::ArrayXd> r2_flat(r2.data(), r2.size());
+  Eigen::Map<const Eigen::ArrayXd> k_flat(k.data(), k.size());
+  const int shapes = static_cast<int>(shape_parameters().size());
+  for (int s = 0; s < shapes; ++s) {
+    auto& out = dK[static_cast<std::size_t>(num_length_scales() + s)];
+    out.resize(n, n);
+    Eigen::Map<Eigen::ArrayXd> out_flat(out.data(), out.size());
+    shape_gradient(s, r2_flat, k_flat, out_flat);
+  }
+}
+
+void DistanceKernel::cross_point(const Eigen::Ref<const Eigen::VectorXd>& x,
+                                 const Eigen::Ref<const Eigen::MatrixXd>& X,
+                                 Eigen::Ref<Eigen::VectorXd> k,
+                                 Eigen::Ref<Eigen::MatrixXd>* dk_dx) const {
+  const Eigen::Index n = X.rows();
+  ILOSA_DEMAND(x.size() == X.cols() && k.size() == n);
+  if (scratch_r2_.size() != n) {
+    scratch_r2_.resize(n);
+    scratch_dk_.resize(n);
+  }
+  scratch_r2_.setZero();
+  for (Eigen::Index d = 0; d < X.cols(); ++d) {
+    const double inv_l = 1.0 / length_scale_(ard_ ? d : 0);
+    scratch_r2_ += ((X.col(d).array() - x(d)) * inv_l).square();
+  }
+  if (dk_dx == nullptr) {
+    profile(scratch_r2_, k.array(), nullptr);
+    return;
+  }
+  ILOSA_DEMAND(dk_dx->rows() == n && dk_dx->cols() == X.cols());
+  Eigen::Ref<Eigen::ArrayXd> dk_ref(scratch_dk_);
+  profile(scratch_r2_, k.array(), &dk_ref);
+  for (Eigen::Index d = 0; d < X.cols(); ++d) {
+    const double l = length_scale_(ard_ ? d : 0);
+    dk_dx->col(d).array() = scratch_dk_ * (x(d) - X.col(d).array()) * (2.0 / (l * l));
+  }
+}
+
+}  // namespace ilosa::kernels

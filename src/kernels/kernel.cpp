@@ -1,0 +1,54 @@
+#include "kernels/kernel.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "common/errors.hpp"
+
+namespace ilosa::kernels {
+
+Eigen::VectorXd Kernel::log_hyperparameters() const {
+  const auto params = hyperparameters();
+  Eigen::VectorXd out(static_cast<Eigen::Index>(params.size()));
+  for (std::size_t i = 0; i < params.size(); ++i) out(i) = std::log(params[i].value);
+  return out;
+}
+
+Eigen::VectorXd Kernel::log_lower_bounds() const {
+  const auto params = hyperparameters();
+  Eigen::VectorXd out(static_cast<Eigen::Index>(params.size()));
+  for (std::size_t i = 0; i < params.size(); ++i) out(i) = std::log(params[i].lower);
+  return out;
+}
+
+Eigen::VectorXd Kernel::log_upper_bounds() const {
+  const auto params = hyperparameters();
+  Eigen::VectorXd out(static_cast<Eigen::Index>(params.size()));
+  for (std::size_t i = 0; i < params.size(); ++i) out(i) = std::log(params[i].upper);
+  return out;
+}
+
+void Kernel::set_log_hyperparameters(const Eigen::Ref<const Eigen::VectorXd>& log_theta) {
+  require(log_theta.size() == num_hyperparameters(), "kernel '", to_string(), "' has ",
+          num_hyperparameters(), " hyper-parameters, got ", log_theta.size(), " values");
+  for (Eigen::Index i = 0; i < log_theta.size(); ++i) {
+    require(std::isfinite(log_theta(i)), "log hyper-parameter ", i, " of kernel '", to_string(),
+            "' must be finite, got ", log_theta(i));
+  }
+  const Eigen::VectorXd copy = log_theta;  // a contiguous copy for the leaf kernels
+  assign_log_hyperparameters(copy.data());
+}
+
+std::string format_number(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", value);
+  // Prefer the shortest representation that parses back exactly.
+  for (int precision = 6; precision < 17; ++precision) {
+    char shorter[32];
+    std::snprintf(shorter, sizeof shorter, "%.*g", precision, value);
+    if (std::strtod(shorter, nullptr) == value) return shorter;
+  }
+  return buffer;
+}
+
+}  // namespace ilosa::kernels

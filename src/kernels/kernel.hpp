@@ -1,0 +1,95 @@
+#pragma once
+// Covariance functions k(a, b) with hyper-parameters in log space.
+//
+// Conventions (docs/kernels.md):
+//  * Inputs are N × D matrices, one sample per row.
+//  * Length scales follow GPML / scikit-learn: rbf(a, b) = exp(−|a − b|² / (2ℓ²)).
+//  * Every hyper-parameter θ is optimised as log θ inside finite bounds [log lo, log hi]; all
+//    gradients are with respect to log θ.
+//  * White noise belongs to a *sample*, not to an input value: gram(X) adds it on the diagonal by
+//    index, cross(A, B) never does, even when a row of A equals a row of B (two samples at the
+//    same place are still two samples). Sums and products of kernels follow from this rule
+//    (the gram of a product is the element-wise product of the grams).
+//  * All kernels here are stationary, so ∂k(x, x)/∂x = 0 and the latent prior variance k(x, x)
+//    does not depend on x.
+//
+// Extension point: derive from Kernel (or from DistanceKernel for a function of the scaled
+// distance), implement the pure virtual methods, add one line to kernel_registry.cpp. The
+// checker in tests/kernels/kernel_checker.hpp then tests the new kernel's gradients for free.
+//
+// Thread safety: const methods may use per-instance scratch buffers (the single-point path is
+// allocation-free), so one instance must not be used by two threads at once; clone() instead.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace ilosa::kernels {
+
+/// One scalar hyper-parameter, in natural units, with its box.
+struct Hyperparameter {
+  std::string name;   ///< unique within a kernel, e.g. "rbf.length_scale[1]"
+  double value = 1;   ///< natural value θ (> 0)
+  double lower = 0;   ///< θ lower bound (> 0)
+  double upper = 0;   ///< θ upper bound (> lower)
+};
+
+class Kernel {
+ public:
+  Kernel() = default;
+  virtual ~Kernel() = default;
+  Kernel& operator=(const Kernel&) = delete;
+
+  /// A deep copy with the same hyper-parameters (use one per thread).
+  virtual std::unique_ptr<Kernel> clone() const = 0;
+
+  /// A spec string that parses to an identical kernel, values and bounds included.
+  virtual std::string to_string() const = 0;
+
+  /// Fixes the input dimension D. ARD length scales given as one value are broadcast to D;
+  /// a length-scale list of another size is an InvalidInput error. Idempotent for the same D.
+  virtual void bind_input_dimension(int dimension) = 0;
+  /// The bound input dimension, or 0 if the kernel accepts any (e.g. const, white, isotropic).
+  virtual int input_dimension() const = 0;
+
+  virtual int num_hyperparameters() const = 0;
+  /// Natural values, names and bounds, in the order of log_hyperparameters().
+  virtual std::vector<Hyperparameter> hyperparameters() const = 0;
+  Eigen::VectorXd log_hyperparameters() const;
+  Eigen::VectorXd log_lower_bounds() const;
+  Eigen::VectorXd log_upper_bounds() const;
+  /// Sets log θ. Values need not be inside the bounds (optimisers keep them there) but must be
+  /// finite; a wrong size or a non-finite value is an InvalidInput error.
+  void set_log_hyperparameters(const Eigen::Ref<const Eigen::VectorXd>& log_theta);
+
+  /// K(X, X) for the N training samples in X (white noise on the diagonal, by index).
+  virtual void gram(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::MatrixXd& K) const = 0;
+  /// ∂K(X, X)/∂ log θ_i for every hyper-parameter i, as whole N × N matrices.
+  virtual void gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& X,
+                              std::vector<Eigen::MatrixXd>& dK) const = 0;
+  /// K(A, B), rows of A against rows of B, as distinct samples (no white noise).
+  virtual void cross(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                     const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::MatrixXd& K) const = 0;
+  /// The single-point path: k(x, X_j) for all rows j of X into `k` (size N), and, if `dk_dx` is
+  /// not null, ∂k(x, X_j)/∂x_d into row j of `dk_dx` (N × D). Allocates nothing once the
+  /// kernel has seen this N. `x` has D entries.
+  virtual void cross_point(const Eigen::Ref<const Eigen::VectorXd>& x,
+                           const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::VectorXd> k,
+                           Eigen::Ref<Eigen::MatrixXd>* dk_dx) const = 0;
+  /// Latent prior variance k(x, x) of a new sample (no white noise); stationary kernels only.
+  virtual double prior_variance() const = 0;
+  /// Variance a new *observation* adds on top of prior_variance() (the white-noise part).
+  virtual double noise_variance() const = 0;
+
+ protected:
+  /// Copying is for clone() only (polymorphic: copy through clone, never by value).
+  Kernel(const Kernel&) = default;
+  /// Sets natural values from log θ; called by set_log_hyperparameters after checks.
+  virtual void assign_log_hyperparameters(const double* log_theta) = 0;
+};
+
+/// Formats a number so that it parses back to the same double.
+std::string format_number(double value);
+
+}  // namespace ilosa::kernels

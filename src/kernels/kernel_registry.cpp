@@ -1,0 +1,206 @@
+#include "kernels/kernel_registry.hpp"
+
+#include <algorithm>
+#include <map>
+#include <mutex>
+
+#include "common/errors.hpp"
+#include "kernels/composite_kernels.hpp"
+#include "kernels/constant_kernels.hpp"
+#include "kernels/distance_kernels.hpp"
+#include "kernels/kernel_spec_lexer.hpp"
+
+namespace ilosa::kernels {
+namespace {
+
+struct Registry {
+  std::mutex mutex;
+  std::map<std::string, KernelFactory> factories{
+      {"rbf", make_rbf},     {"matern32", make_matern32}, {"matern52", make_matern52},
+      {"rq", make_rq},       {"wendland", make_wendland}, {"const", make_const},
+      {"white", make_white},
+  };
+  std::map<std::string, std::string> presets{
+      {"ilosa", kIlosaPresetSpec},
+      // The null-space GP of the reference code: the same form, ℓ ∈ [0.025, 0.1] m.
+      {"ilosa-nullspace",
+       "const(value=0.01,bounds=[0.0005,0.04])*rbf(ard,length_scale=0.05,bounds=[0.025,0.1])"
+       "+white(noise=0.00025,bounds=[0.0001,0.0005])"},
+  };
+};
+
+Registry& registry() {
+  static Registry instance;
+  return instance;
+}
+
+std::string known_names() {
+  std::string out;
+  for (const auto& name : kernel_names()) out += (out.empty() ? "" : ", ") + name;
+  out += "; presets: ";
+  bool first = true;
+  for (const auto& name : kernel_preset_names()) {
+    out += (first ? "" : ", ") + name;
+    first = false;
+  }
+  return out;
+}
+
+/// Recursive-descent parser over the tokens of one spec.
+class Parser {
+ public:
+  explicit Parser(const std::string& spec) : lexer_(spec), spec_(spec) {}
+
+  std::unique_ptr<Kernel> parse_all() {
+    auto kernel = parse_sum();
+    const Token& end = lexer_.peek();
+    if (end.kind != TokenKind::kEnd) fail(end, "expected '+', '*' or the end of the spec");
+    return kernel;
+  }
+
+ private:
+  [[noreturn]] void fail(const Token& at, const std::string& what) const {
+    throw InvalidInput(detail::concat("kernel spec '", spec_, "': ", what, " at position ",
+                                      at.position + 1, " (found ", describe(at), ")"));
+  }
+
+  std::unique_ptr<Kernel> parse_sum() {
+    auto left = parse_product();
+    while (lexer_.peek().kind == TokenKind::kPlus) {
+      lexer_.next();
+      left = std::make_unique<SumKernel>(std::move(left), parse_product());
+    }
+    return left;
+  }
+
+  std::unique_ptr<Kernel> parse_product() {
+    auto left = parse_factor();
+    while (lexer_.peek().kind == TokenKind::kStar) {
+      lexer_.next();
+      left = std::make_unique<ProductKernel>(std::move(left), parse_factor());
+    }
+    return left;
+  }
+
+  std::unique_ptr<Kernel> parse_factor() {
+    const Token token = lexer_.next();
+    if (token.kind == TokenKind::kOpenParen) {
+      auto inner = parse_sum();
+      expect(TokenKind::kCloseParen, "expected ')'");
+      return inner;
+    }
+    if (token.kind != TokenKind::kName) fail(token, "expected a kernel name or '('");
+    KernelFactory factory;
+    std::string preset;
+    {
+      auto& reg = registry();
+      std::lock_guard<std::mutex> lock(reg.mutex);
+      if (auto it = reg.factories.find(token.text); it != reg.factories.end()) {
+        factory = it->second;
+      } else if (auto p = reg.presets.find(token.text); p != reg.presets.end()) {
+        preset = p->second;
+      }
+    }
+    if (!factory && preset.empty()) {
+      fail(token, "unknown kernel '" + token.text + "'; known kernels: " + known_names());
+    }
+    if (!preset.empty()) {
+      if (lexer_.peek().kind == TokenKind::kOpenParen) {
+        fail(lexer_.peek(), "the preset '" + token.text + "' takes no arguments");
+      }
+      return Parser(preset).parse_all();
+    }
+    KernelArguments args(token.text, token.position + 1);
+    if (lexer_.peek().kind == TokenKind::kOpenParen) {
+      lexer_.next();
+      parse_arguments(args);
+    }
+    try {
+      return factory(args);
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(detail::concat("kernel spec '", spec_, "': ", e.what(),
+                                        " (kernel at position ", token.position + 1, ")"));
+    }
+  }
+
+  void parse_arguments(KernelArguments& args) {
+    if (lexer_.peek().kind == TokenKind::kCloseParen) {
+      lexer_.next();
+      return;
+    }
+    while (true) {
+      const Token name = lexer_.next();
+      if (name.kind != TokenKind::kName) fail(name, "expected an argument name");
+      if (lexer_.peek().kind == TokenKind::kEquals) {
+        lexer_.next();
+        args.add_value(name.text, parse_value(), name.position + 1);
+      } else {
+        args.add_flag(name.text, name.position + 1);
+      }
+      const Token separator = lexer_.next();
+      if (separator.kind == TokenKind::kCloseParen) return;
+      if (separator.kind != TokenKind::kComma) fail(separator, "expected ',' or ')'");
+    }
+  }
+
+  std::vector<double> parse_value() {
+    const Token token = lexer_.next();
+    if (token.kind == TokenKind::kNumber) return {token.number};
+    if (token.kind != TokenKind::kOpenBracket) fail(token, "expected a number or '['");
+    std::vector<double> values;
+    while (true) {
+      const Token number = lexer_.next();
+      if (number.kind != TokenKind::kNumber) fail(number, "expected a number");
+      values.push_back(number.number);
+      const Token separator = lexer_.next();
+      if (separator.kind == TokenKind::kCloseBracket) return values;
+      if (separator.kind != TokenKind::kComma) fail(separator, "expected ',' or ']'");
+    }
+  }
+
+  void expect(TokenKind kind, const std::string& what) {
+    const Token token = lexer_.next();
+    if (token.kind != kind) fail(token, what);
+  }
+
+  Lexer lexer_;
+  std::string spec_;
+};
+
+}  // namespace
+
+std::unique_ptr<Kernel> make_kernel(const std::string& spec) { return Parser(spec).parse_all(); }
+
+std::vector<std::string> kernel_names() {
+  auto& reg = registry();
+  std::lock_guard<std::mutex> lock(reg.mutex);
+  std::vector<std::string> names;
+  for (const auto& [name, factory] : reg.factories) names.push_back(name);
+  return names;
+}
+
+std::vector<std::string> kernel_preset_names() {
+  auto& reg = registry();
+  std::lock_guard<std::mutex> lock(reg.mutex);
+  std::vector<std::string> names;
+  for (const auto& [name, spec] : reg.presets) names.push_back(name);
+  return names;
+}
+
+std::string kernel_preset_spec(const std::string& name) {
+  auto& reg = registry();
+  std::lock_guard<std::mutex> lock(reg.mutex);
+  const auto it = reg.presets.find(name);
+  require(it != reg.presets.end(), "unknown kernel preset '", name, "'");
+  return it->second;
+}
+
+void register_kernel(const std::string& name, KernelFactory factory) {
+  auto& reg = registry();
+  std::lock_guard<std::mutex> lock(reg.mutex);
+  require(reg.factories.count(name) == 0 && reg.presets.count(name) == 0, "kernel name '", name,
+          "' is already registered");
+  reg.factories[name] = std::move(factory);
+}
+
+}  // namespace ilosa::kernels

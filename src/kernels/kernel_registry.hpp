@@ -1,0 +1,43 @@
+#pragma once
+// Builds kernels from spec strings such as
+//     const*rbf(ard)+white
+//     const(value=0.01,bounds=[5e-4,0.04])*matern32(ard,length_scale=[0.1,0.2],bounds=[0.01,1])
+//     ilosa                       (a named preset, expanded to its spec)
+// Grammar (whitespace ignored; `*` binds tighter than `+`):
+//     sum     := product ('+' product)*
+//     product := factor ('*' factor)*
+//     factor  := NAME ['(' [arg (',' arg)*] ')'] | '(' sum ')'
+//     arg     := NAME | NAME '=' value          value := NUMBER | '[' NUMBER (',' NUMBER)* ']'
+// Kernel::to_string() returns a spec of this grammar that parses back to the same kernel.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "kernels/kernel.hpp"
+#include "kernels/kernel_arguments.hpp"
+
+namespace ilosa::kernels {
+
+using KernelFactory = std::function<std::unique_ptr<Kernel>(KernelArguments&)>;
+
+/// Parses `spec`; throws InvalidInput with the position and, for an unknown name, the known names.
+std::unique_ptr<Kernel> make_kernel(const std::string& spec);
+
+/// The names of the registered kernels and presets, sorted.
+std::vector<std::string> kernel_names();
+std::vector<std::string> kernel_preset_names();
+/// The spec a preset stands for; throws InvalidInput for an unknown preset.
+std::string kernel_preset_spec(const std::string& name);
+
+/// Adds a kernel kind (for extensions outside this library); an existing name is an error.
+void register_kernel(const std::string& name, KernelFactory factory);
+
+/// The ILoSA reference attractor kernel (the algorithm page, §2): C·RBF_ARD + White with
+/// C ∈ [5e-4, 0.04] (0.04 = Δ_lim), ℓ ∈ [0.025, 0.2] m, σn² ∈ [1e-4, 5e-4]; start C = 0.01,
+/// ℓ = 0.1, σn² = 2.5e-4.
+inline constexpr const char* kIlosaPresetSpec =
+    "const(value=0.01,bounds=[0.0005,0.04])*rbf(ard,length_scale=0.1,bounds=[0.025,0.2])"
+    "+white(noise=0.00025,bounds=[0.0001,0.0005])";
+
+}  // namespace ilosa::kernels

@@ -1,0 +1,3 @@
+ilosa_add_test(kernels_test
+  SOURCES kernel_contract_test.cpp kernel_values_test.cpp kernel_registry_test.cpp
+  DEPS ilosa::kernels)

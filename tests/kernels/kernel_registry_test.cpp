@@ -1,0 +1,109 @@
+// The spec parser: round trips, presets, and errors that show the position and known names.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "common/errors.hpp"
+#include "kernels/kernel_registry.hpp"
+
+namespace ilosa::kernels {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string error_of(const std::string& spec) {
+  try {
+    make_kernel(spec);
+  } catch (const InvalidInput& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(KernelRegistry, ToStringParsesBackToTheSameKernel) {
+  for (const std::string spec :
+       {"const*rbf(ard)+white", "ilosa", "(rbf+matern32)*const", "rq(alpha=0.3)*wendland(ard)",
+        "matern52(ard,length_scale=[0.1,0.25,0.3333333333333333],bounds=[0.01,1])"}) {
+    auto kernel = make_kernel(spec);
+    kernel->bind_input_dimension(3);
+    auto again = make_kernel(kernel->to_string());
+    again->bind_input_dimension(3);
+    EXPECT_EQ(again->to_string(), kernel->to_string()) << spec;
+    EXPECT_EQ(again->log_hyperparameters(), kernel->log_hyperparameters()) << spec;
+    EXPECT_EQ(again->log_lower_bounds(), kernel->log_lower_bounds()) << spec;
+    Eigen::MatrixXd X = Eigen::MatrixXd::Random(5, 3), K1, K2;
+    kernel->gram(X, K1);
+    again->gram(X, K2);
+    EXPECT_EQ(K1, K2) << spec;
+  }
+}
+
+TEST(KernelRegistry, IlosaPresetHasTheReferenceBoundsAndStart) {
+  auto kernel = make_kernel("ilosa");
+  kernel->bind_input_dimension(3);
+  const auto params = kernel->hyperparameters();
+  ASSERT_EQ(params.size(), 5u);
+  EXPECT_EQ(params[0].name, "const.value");
+  EXPECT_DOUBLE_EQ(params[0].value, 0.01);
+  EXPECT_DOUBLE_EQ(params[0].lower, 5e-4);
+  EXPECT_DOUBLE_EQ(params[0].upper, 0.04);
+  EXPECT_EQ(params[2].name, "rbf.length_scale[1]");
+  EXPECT_DOUBLE_EQ(params[2].value, 0.1);
+  EXPECT_DOUBLE_EQ(params[2].lower, 0.025);
+  EXPECT_DOUBLE_EQ(params[2].upper, 0.2);
+  EXPECT_EQ(params[4].name, "white.noise");
+  EXPECT_DOUBLE_EQ(params[4].value, 2.5e-4);
+  EXPECT_DOUBLE_EQ(params[4].lower, 1e-4);
+  EXPECT_DOUBLE_EQ(params[4].upper, 5e-4);
+}
+
+TEST(KernelRegistry, RepeatedLeavesGetDistinctParameterNames) {
+  auto kernel = make_kernel("rbf+rbf");
+  const auto params = kernel->hyperparameters();
+  EXPECT_EQ(params[0].name, "rbf.length_scale");
+  EXPECT_EQ(params[1].name, "rbf#2.length_scale");
+}
+
+TEST(KernelRegistry, UnknownNamesShowThePositionAndTheKnownNames) {
+  const auto message = error_of("const*rfb+white");
+  EXPECT_THAT(message, HasSubstr("unknown kernel 'rfb'"));
+  EXPECT_THAT(message, HasSubstr("position 7"));
+  EXPECT_THAT(message, HasSubstr("matern32"));
+  EXPECT_THAT(message, HasSubstr("ilosa"));
+}
+
+TEST(KernelRegistry, MalformedSpecsAreRejectedWithAPosition) {
+  EXPECT_THAT(error_of("const*"), HasSubstr("at position 7 (found the end of the spec)"));
+  EXPECT_THAT(error_of("rbf(ard"), HasSubstr("expected ',' or ')'"));
+  EXPECT_THAT(error_of("rbf ard"), HasSubstr("expected '+', '*' or the end"));
+  EXPECT_THAT(error_of("(rbf+white"), HasSubstr("expected ')'"));
+  EXPECT_THAT(error_of("rbf(length_scale=[0.1,)"), HasSubstr("expected a number"));
+  EXPECT_THAT(error_of("rbf$"), HasSubstr("unexpected character '$' at position 4"));
+  EXPECT_THAT(error_of(""), HasSubstr("expected a kernel name"));
+}
+
+TEST(KernelRegistry, BadValuesNameTheParameterAndTheValue) {
+  EXPECT_THAT(error_of("rbf(length_scale=-0.1)"), HasSubstr("length_scale must be > 0, got -0.1"));
+  EXPECT_THAT(error_of("rbf(length_scale=0)"), HasSubstr("length_scale must be > 0, got 0"));
+  EXPECT_THAT(error_of("rbf(length_scale=5,bounds=[0.1,1])"), HasSubstr("outside its bounds"));
+  EXPECT_THAT(error_of("rbf(bounds=[1,0.1])"), HasSubstr("0 < lower < upper"));
+  EXPECT_THAT(error_of("white(noise=-1)"), HasSubstr("noise must be > 0, got -1"));
+  EXPECT_THAT(error_of("rbf(lengthscale=1)"), HasSubstr("no parameter 'lengthscale'"));
+  EXPECT_THAT(error_of("rbf(fast)"), HasSubstr("no option 'fast'"));
+  EXPECT_THAT(error_of("rbf(length_scale=[1,2])"), HasSubstr("isotropic kernel takes one"));
+  EXPECT_THAT(error_of("ilosa(ard)"), HasSubstr("takes no arguments"));
+}
+
+TEST(KernelRegistry, SetLogHyperparametersRejectsWrongSizesAndNonFiniteValues) {
+  auto kernel = make_kernel("const*rbf");
+  EXPECT_THROW(kernel->set_log_hyperparameters(Eigen::VectorXd::Zero(3)), InvalidInput);
+  EXPECT_THROW(kernel->set_log_hyperparameters(Eigen::Vector2d(0, NAN)), InvalidInput);
+}
+
+TEST(KernelRegistry, ListsItsNames) {
+  EXPECT_THAT(kernel_names(), ::testing::ElementsAre("const", "matern32", "matern52", "rbf", "rq",
+                                                     "wendland", "white"));
+  EXPECT_THAT(kernel_preset_names(), ::testing::Contains("ilosa"));
+}
+
+}  // namespace
+}  // namespace ilosa::kernels
