@@ -1,0 +1,85 @@
+#include "gp/dense_cholesky.hpp"
+
+#include <cmath>
+
+#include "common/errors.hpp"
+
+// LAPACK/BLAS entry points (Fortran calling convention); Debian routes them to OpenBLAS.
+extern "C" {
+void dpotrf_(const char* uplo, const int* n, double* a, const int* lda, int* info);
+void dpotri_(const char* uplo, const int* n, double* a, const int* lda, int* info);
+void dpotrs_(const char* uplo, const int* n, const int* nrhs, const double* a, const int* lda,
+             double* b, const int* ldb, int* info);
+void dsymv_(const char* uplo, const int* n, const double* alpha, const double* a, const int* lda,
+            const double* x, const int* incx, const double* beta, double* y, const int* incy);
+}
+
+namespace ilosa::gp {
+
+void JitterOptions::validate() const {
+  require(std::isfinite(initial_jitter) && initial_jitter >= 0,
+          "jitter.initial_jitter must be >= 0, got ", initial_jitter);
+  require(std::isfinite(growth) && growth > 1, "jitter.growth must be > 1, got ", growth);
+  require(max_attempts >= 1 && max_attempts <= 20, "jitter.max_attempts must be in [1, 20], got ",
+          max_attempts);
+}
+
+std::string FactorizationReport::to_string() const {
+  return detail::concat("jitter ", jitter, " after ", attempts, " attempt(s)");
+}
+
+bool cholesky_in_place(double* A, int n, int lda) {
+  if (n == 0) return true;
+  int info = 0;
+  dpotrf_("L", &n, A, &lda, &info);
+  ILOSA_DEMAND(info >= 0);  // a negative info is a wrong argument: a bug here
+  return info == 0;
+}
+
+FactorizationReport factorize_with_jitter(const Eigen::Ref<const Eigen::MatrixXd>& K,
+                                          const JitterOptions& options, Eigen::MatrixXd& L) {
+  ILOSA_DEMAND(K.rows() == K.cols());
+  const int n = static_cast<int>(K.rows());
+  double jitter = options.initial_jitter;
+  for (int attempt = 1; attempt <= options.max_attempts; ++attempt) {
+    L = K;
+    L.diagonal().array() += jitter;
+    if (cholesky_in_place(L.data(), n, n)) return {jitter, attempt};
+    jitter = jitter > 0 ? jitter * options.growth : 1e-12 * std::max(1.0, K.diagonal().mean());
+  }
+  throw NumericalError(detail::concat(
+      "the ", n, " x ", n, " kernel matrix is not positive definite even with a diagonal jitter of ",
+      jitter / options.growth, " (", options.max_attempts, " attempts)"));
+}
+
+void inverse_from_cholesky_in_place(double* L, int n, int lda) {
+  if (n == 0) return;
+  int info = 0;
+  dpotri_("L", &n, L, &lda, &info);
+  ILOSA_DEMAND(info == 0);  // L came from a successful potrf: its diagonal is positive
+}
+
+void cholesky_solve_in_place(const Eigen::Ref<const Eigen::MatrixXd>& L,
+                             Eigen::Ref<Eigen::MatrixXd> B) {
+  const int n = static_cast<int>(L.rows());
+  const int nrhs = static_cast<int>(B.cols());
+  if (n == 0 || nrhs == 0) return;
+  const int lda = static_cast<int>(L.outerStride());
+  const int ldb = static_cast<int>(B.outerStride());
+  int info = 0;
+  dpotrs_("L", &n, &nrhs, L.data(), &lda, B.data(), &ldb, &info);
+  ILOSA_DEMAND(info == 0);
+}
+
+double log_determinant_from_cholesky(const Eigen::Ref<const Eigen::MatrixXd>& L) {
+  return 2.0 * L.diagonal().array().log().sum();
+}
+
+void symmetric_matrix_vector(const double* A, int n, int lda, const double* x, double* y) {
+  if (n == 0) return;
+  const double one = 1.0, zero = 0.0;
+  const int inc = 1;
+  dsymv_("L", &n, &one, A, &lda, x, &inc, &zero, y, &inc);
+}
+
+}  // namespace ilosa::gp

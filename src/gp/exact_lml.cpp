@@ -1,0 +1,50 @@
+#include "gp/exact_lml.hpp"
+
+#include <cmath>
+#include <vector>
+
+#include "common/errors.hpp"
+
+namespace ilosa::gp {
+
+Eigen::VectorXd lml_gradient_from_inverse(const kernels::Kernel& kernel,
+                                          const Eigen::Ref<const Eigen::MatrixXd>& X,
+                                          const Eigen::Ref<const Eigen::MatrixXd>& alpha,
+                                          const Eigen::Ref<const Eigen::MatrixXd>& K_inverse) {
+  std::vector<Eigen::MatrixXd> dK;
+  kernel.gram_gradients(X, dK);
+  Eigen::MatrixXd W = -static_cast<double>(alpha.cols()) * K_inverse;
+  W.noalias() += alpha * alpha.transpose();
+  Eigen::VectorXd gradient(static_cast<Eigen::Index>(dK.size()));
+  for (std::size_t i = 0; i < dK.size(); ++i) {
+    gradient(static_cast<Eigen::Index>(i)) = 0.5 * (W.array() * dK[i].array()).sum();
+  }
+  return gradient;
+}
+
+double exact_log_marginal_likelihood(const kernels::Kernel& kernel,
+                                     const Eigen::Ref<const Eigen::MatrixXd>& X,
+                                     const Eigen::Ref<const Eigen::MatrixXd>& Y,
+                                     const JitterOptions& jitter, Eigen::VectorXd* gradient,
+                                     FactorizationReport* report) {
+  ILOSA_DEMAND(X.rows() == Y.rows());
+  const Eigen::Index n = X.rows();
+  Eigen::MatrixXd K, L;
+  kernel.gram(X, K);
+  const FactorizationReport done = factorize_with_jitter(K, jitter, L);
+  if (report) *report = done;
+  Eigen::MatrixXd alpha = Y;
+  cholesky_solve_in_place(L, alpha);
+  const double p = static_cast<double>(Y.cols());
+  const double lml = -0.5 * (Y.array() * alpha.array()).sum() -
+                     0.5 * p * log_determinant_from_cholesky(L) -
+                     0.5 * static_cast<double>(n) * p * std::log(2.0 * M_PI);
+  if (gradient) {
+    inverse_from_cholesky_in_place(L.data(), static_cast<int>(n), static_cast<int>(n));
+    L.triangularView<Eigen::StrictlyUpper>() = L.transpose();  // the full symmetric K⁻¹
+    *gradient = lml_gradient_from_inverse(kernel, X, alpha, L);
+  }
+  return lml;
+}
+
+}  // namespace ilosa::gp

@@ -1,0 +1,79 @@
+#pragma once
+// The interface every GP regressor implements (exact now; sparse and compact variants later),
+// so that the learner, the training and the experiments pick one by name.
+//
+//   μ(x) = k*ᵀ (K + σn² I)⁻¹ Y                  (ILoSA Eq. 2; one column per output)
+//   Σ(x) = k(x, x) − k*ᵀ (K + σn² I)⁻¹ k*       (Eq. 3; "latent" variance)
+//   noisy variance = Σ(x) + σn²                 (what ILoSA's thresholds use, §2)
+//   ∇Σ(x) = −2 (∂k*/∂x)ᵀ (K + σn² I)⁻¹ k*      (stationary kernels: ∂k(x, x)/∂x = 0)
+// Inputs are N × D (one sample per row), targets N × P sharing one kernel.
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "kernels/kernel.hpp"
+
+namespace ilosa::gp {
+
+/// Prediction at one point. Sized once by Regressor::make_point_prediction(); predict_point()
+/// then fills it without allocating.
+struct PointPrediction {
+  Eigen::VectorXd mean;               ///< P
+  double latent_variance = 0;         ///< Σ(x)
+  double noisy_variance = 0;          ///< Σ(x) + noise
+  Eigen::VectorXd variance_gradient;  ///< ∇Σ(x), D
+};
+
+/// Predictions at M points.
+struct BatchPrediction {
+  Eigen::MatrixXd mean;               ///< M × P
+  Eigen::VectorXd latent_variance;    ///< M
+  Eigen::VectorXd noisy_variance;     ///< M
+  Eigen::MatrixXd variance_gradient;  ///< M × D (empty unless asked for)
+};
+
+class Regressor {
+ public:
+  Regressor() = default;
+  virtual ~Regressor() = default;
+  Regressor(const Regressor&) = delete;
+  Regressor& operator=(const Regressor&) = delete;
+
+  virtual std::string name() const = 0;
+  virtual std::unique_ptr<Regressor> clone() const = 0;
+
+  /// Conditions on (X, Y) with a copy of `kernel` (hyper-parameters fixed). Throws InvalidInput
+  /// for empty data, mismatched sizes or non-finite values (naming them), NumericalError if the
+  /// kernel matrix cannot be factorised.
+  virtual void fit(const kernels::Kernel& kernel, const Eigen::Ref<const Eigen::MatrixXd>& X,
+                   const Eigen::Ref<const Eigen::MatrixXd>& Y) = 0;
+
+  virtual void predict(const Eigen::Ref<const Eigen::MatrixXd>& X_star, BatchPrediction& out,
+                       bool with_variance_gradient) const = 0;
+  /// The 1 kHz path: no heap allocation once `out` came from make_point_prediction().
+  virtual void predict_point(const Eigen::Ref<const Eigen::VectorXd>& x,
+                             PointPrediction& out) const = 0;
+  PointPrediction make_point_prediction() const;
+
+  /// log p(Y | X, θ), summed over the outputs.
+  virtual double log_marginal_likelihood() const = 0;
+  /// ∂ log p / ∂ log θ, in the order of kernel().log_hyperparameters().
+  virtual Eigen::VectorXd log_marginal_likelihood_gradient() const = 0;
+
+  /// Adds one sample (x: D, y: P) without refitting from scratch.
+  virtual void append(const Eigen::Ref<const Eigen::VectorXd>& x,
+                      const Eigen::Ref<const Eigen::VectorXd>& y) = 0;
+  /// Y += dY (N × P) without refactorising.
+  virtual void add_to_targets(const Eigen::Ref<const Eigen::MatrixXd>& dY) = 0;
+
+  virtual Eigen::Index size() const = 0;
+  virtual Eigen::Index input_dimension() const = 0;
+  virtual Eigen::Index output_dimension() const = 0;
+  virtual const kernels::Kernel& kernel() const = 0;
+  /// The N × D inputs and N × P targets currently conditioned on.
+  virtual Eigen::MatrixXd inputs() const = 0;
+  virtual Eigen::MatrixXd targets() const = 0;
+};
+
+}  // namespace ilosa::gp
