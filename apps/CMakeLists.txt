@@ -3,7 +3,9 @@
 add_executable(ilosa
   ilosa/main.cpp
   ilosa/command_registry.cpp
+  ilosa/command_sim.cpp
 )
+target_link_libraries(ilosa PRIVATE ilosa::control)
 target_link_libraries(ilosa PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json ilosa::common
   ilosa_compile_options)
 target_include_directories(ilosa PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,336 @@
+#include "control/simbody_panda.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "common/errors.hpp"
+#include "control/detail/simbody_panda_impl.hpp"
+
+namespace ilosa::control {
+
+using Clock = std::chrono::steady_clock;
+
+void SimbodyPandaOptions::validate() const {
+  require(control_period_s > 0.0 && control_period_s <= 0.01,
+          "simbody panda: control_period_s must be in (0, 0.01], got ", control_period_s);
+  require(policy_decimation >= 1, "simbody panda: policy_decimation must be >= 1, got ",
+          policy_decimation);
+  require(substeps >= 1 && substeps <= 1000, "simbody panda: substeps must be in [1, 1000], got ",
+          substeps);
+  require(q_initial_rad.allFinite(), "simbody panda: q_initial_rad must be finite");
+  require((stop_stiffness_nm_per_rad.array() > 0.0).all(),
+          "simbody panda: stop_stiffness_nm_per_rad must be > 0");
+  require(stop_dissipation_s_per_rad >= 0.0,
+          "simbody panda: stop_dissipation_s_per_rad must be >= 0, got ",
+          stop_dissipation_s_per_rad);
+  require(gripper_speed_m_per_s > 0.0, "simbody panda: gripper_speed_m_per_s must be > 0, got ",
+          gripper_speed_m_per_s);
+  require(gripper_width_initial_m >= 0.0 && gripper_width_initial_m <= 0.08,
+          "simbody panda: gripper_width_initial_m must be in [0, 0.08], got ",
+          gripper_width_initial_m);
+  require(std::abs(controller.control_period_s - control_period_s) < 1e-12,
+          "simbody panda: controller.control_period_s (", controller.control_period_s,
+          ") must equal control_period_s (", control_period_s, ")");
+  controller.validate();
+}
+
+namespace {
+
+PandaParameters parameters_for(const SimbodyPandaOptions& options) {
+  PandaParameters params = panda_parameters();
+  if (!options.gravity) params.gravity_m_per_s2 = 0.0;
+  return params;
+}
+
+}  // namespace
+
+SimbodyPanda::Impl::Impl(SimbodyPanda& owner_in, const SimbodyPandaOptions& options_in)
+    : owner(owner_in),
+      options((options_in.validate(), options_in)),
+      params(parameters_for(options)),
+      nominal(params),
+      controller(options.controller) {
+  // One thread: deterministic, and Simbody's worker threads cost more than they save here.
+  forces.setNumberOfThreads(1);
+  if (options.gravity) {
+    SimTK::Force::Gravity(forces, matter, -SimTK::ZAxis, params.gravity_m_per_s2);
+  }
+  SimTK::MobilizedBody parent = matter.updGround();
+  for (int i = 0; i < kNumJoints; ++i) {
+    const BodyInertia& inertia = i + 1 < kNumJoints ? params.links[i] : nominal.link7_with_hand();
+    SimTK::Body::Rigid body(detail::to_simtk(inertia));
+    const SimTK::Transform X_PF(SimTK::Rotation(params.joint_roll_rad[i], SimTK::XAxis),
+                                detail::to_simtk(params.joint_xyz_m[i]));
+    SimTK::MobilizedBody::Pin joint(parent, X_PF, body, SimTK::Transform());
+    if (options.joint_stops) {
+      SimTK::Force::MobilityLinearStop(
+          forces, joint, SimTK::MobilizerQIndex(0), options.stop_stiffness_nm_per_rad[i],
+          options.stop_dissipation_s_per_rad, params.q_min_rad[i], params.q_max_rad[i]);
+    }
+    joints[i] = joint;
+    parent = joint;
+  }
+  scene.hand = joints[kNumJoints - 1];
+  scene.X_7E = detail::to_simtk(nominal.X_7E());
+  actuation.friction = options.joint_friction;
+  actuation.params = &params;
+  SimTK::Force::Custom(forces, new detail::ActuationForce(actuation, joints, scene.X_7E.p()));
+  fixed_clique = SimTK::ContactSurface::createNewContactClique();
+
+  gripper_target_m = options.gripper_width_initial_m;
+  robot_state.gripper_width_m = options.gripper_width_initial_m;
+  robot_state.q_rad = options.q_initial_rad;
+  nominal.update(options.q_initial_rad, Vector7d::Zero());
+  reset_controller();
+  refresh_state();
+}
+
+void SimbodyPanda::Impl::reset_controller() {
+  ImpedanceCommand command = controller.command();
+  if (!initialized && ticks == 0) {
+    // Start holding the initial pose.
+    command.p_WD = nominal.X_WE().translation();
+    command.Q_WD = Eigen::Quaterniond(nominal.X_WE().linear());
+    command.q_ns_rad = robot_state.q_rad;
+  }
+  controller.reset(command, Vector7d::Zero());
+}
+
+void SimbodyPanda::Impl::require_scene_open(const char* what) const {
+  require(!initialized, "simbody panda: ", what,
+          " must be added before the simulation starts (first run() or state())");
+}
+
+void SimbodyPanda::Impl::ensure_initialized() {
+  if (initialized) return;
+  system.realizeTopology();
+  state = system.getDefaultState();
+  for (int i = 0; i < kNumJoints; ++i) {
+    joints[i].setOneQ(state, SimTK::MobilizerQIndex(0), robot_state.q_rad[i]);
+    joints[i].setOneU(state, SimTK::MobilizerUIndex(0), robot_state.qd_rad_per_s[i]);
+  }
+  identity_kinematics = true;
+  for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
+    if (!scene.free[b]) continue;
+    identity_kinematics = false;
+    scene.bodies[b].setQToFitTransform(state, detail::to_simtk(scene_initial[b].X_WB));
+    const Vector6d& V = scene_initial[b].V_WB;
+    scene.bodies[b].setUToFitVelocity(
+        state, SimTK::SpatialVec(detail::to_simtk(Eigen::Vector3d(V.tail<3>())),
+                                 detail::to_simtk(Eigen::Vector3d(V.head<3>()))));
+  }
+  state.setTime(static_cast<double>(ticks) * options.control_period_s);
+  udot.resize(state.getNU());
+  qdot.resize(state.getNQ());
+  zdot.resize(state.getNZ());
+  system.realize(state, SimTK::Stage::Velocity);
+  arm_model = std::make_unique<detail::SimbodyArmModel>(system, joints, scene.X_7E, state,
+                                                        params.gravity_m_per_s2);
+  initialized = true;
+}
+
+void SimbodyPanda::Impl::step_dynamics(double h) {
+  const Clock::time_point t0 = timing_enabled ? Clock::now() : Clock::time_point{};
+  system.realize(state, SimTK::Stage::Acceleration);
+  const Clock::time_point t1 = timing_enabled ? Clock::now() : Clock::time_point{};
+  // Semi-implicit Euler: u ← u + h u̇(q, u); q ← q + h N(q) u_new. Symplectic for the
+  // conservative part, one force evaluation per step.
+  udot = state.getUDot();
+  if (zdot.size() > 0) zdot = state.getZDot();
+  SimTK::Vector& u = state.updU();
+  for (int i = 0; i < u.size(); ++i) u[i] += h * udot[i];
+  if (identity_kinematics) {
+    SimTK::Vector& q = state.updQ();
+    for (int i = 0; i < q.size(); ++i) q[i] += h * u[i];
+  } else {
+    matter.multiplyByN(state, false, state.getU(), qdot);
+    SimTK::Vector& q = state.updQ();
+    for (int i = 0; i < q.size(); ++i) q[i] += h * qdot[i];
+    matter.normalizeQuaternions(state);
+  }
+  if (zdot.size() > 0) {
+    SimTK::Vector& z = state.updZ();
+    for (int i = 0; i < z.size(); ++i) z[i] += h * zdot[i];
+  }
+  state.updTime() += h;
+  state.autoUpdateDiscreteVariables();
+  if (timing_enabled) {
+    const Clock::time_point t2 = Clock::now();
+    timing.dynamics_s += std::chrono::duration<double>(t1 - t0).count();
+    timing.stepping_s += std::chrono::duration<double>(t2 - t1).count();
+  }
+}
+
+void SimbodyPanda::Impl::refresh_state() {
+  RobotState& s = robot_state;
+  if (initialized) {
+    const SimTK::Vector& q = state.getQ();
+    const SimTK::Vector& u = state.getU();
+    for (int i = 0; i < kNumJoints; ++i) {
+      s.q_rad[i] = q[joints[i].getFirstQIndex(state)];
+      s.qd_rad_per_s[i] = u[joints[i].getFirstUIndex(state)];
+    }
+  }
+  s.time_s = static_cast<double>(ticks) * options.control_period_s;
+  nominal.update(s.q_rad, s.qd_rad_per_s);
+  s.p_WE_m = nominal.X_WE().translation();
+  s.Q_WE = Eigen::Quaterniond(nominal.X_WE().linear());
+  s.V_WE = nominal.J_WE() * s.qd_rad_per_s;
+}
+
+void SimbodyPanda::Impl::tick(const PolicyCallback& policy) {
+  if (policy && ticks % options.policy_decimation == 0) policy(robot_state, owner);
+  const Clock::time_point t0 = timing_enabled ? Clock::now() : Clock::time_point{};
+
+  const RobotState& s = robot_state;
+  RobotModel* model = &nominal;
+  if (options.controller_model == ControllerModel::kSimbody) {
+    arm_model->update(s.q_rad, s.qd_rad_per_s);
+    model = arm_model.get();
+  }
+  const Clock::time_point t1 = timing_enabled ? Clock::now() : Clock::time_point{};
+  Vector7d tau = Vector7d::Zero();
+  if (options.controller_enabled) {
+    tau = controller.compute(*model, s.q_rad, s.qd_rad_per_s).tau_total_nm;
+  }
+  Vector6d F_ext = Vector6d::Zero();
+  for (const auto& source : wrench_sources) F_ext += source->wrench(s);
+  require(
+      F_ext.allFinite(),
+      "simbody panda: an external wrench source returned a non-finite wrench at t = ", s.time_s);
+  actuation.tau_motor_nm = tau;
+  actuation.F_ext_W = F_ext;
+  robot_state.tau_J_d_nm =
+      options.controller_enabled ? controller.output().tau_d_nm : Vector7d::Zero();
+  robot_state.tau_J_nm = tau;
+  robot_state.F_ext_WE = F_ext;
+  robot_state.has_external_wrench = true;
+  const Clock::time_point t2 = timing_enabled ? Clock::now() : Clock::time_point{};
+
+  const double h = options.control_period_s / options.substeps;
+  for (int k = 0; k < options.substeps; ++k) step_dynamics(h);
+  ++ticks;
+  state.setTime(static_cast<double>(ticks) * options.control_period_s);
+
+  const double step = options.gripper_speed_m_per_s * options.control_period_s;
+  double& width = robot_state.gripper_width_m;
+  width += std::clamp(gripper_target_m - width, -step, step);
+
+  const Clock::time_point t3 = timing_enabled ? Clock::now() : Clock::time_point{};
+  refresh_state();
+  if (!robot_state.q_rad.allFinite() || !robot_state.qd_rad_per_s.allFinite()) {
+    throw NumericalError(::ilosa::detail::concat(
+        "simbody panda: the simulation diverged at t = ", robot_state.time_s,
+        " s (non-finite joint state)"));
+  }
+  if (timing_enabled) {
+    const Clock::time_point t4 = Clock::now();
+    timing.model_s += std::chrono::duration<double>(t1 - t0).count() +
+                      std::chrono::duration<double>(t4 - t3).count();
+    timing.controller_s += std::chrono::duration<double>(t2 - t1).count();
+    ++timing.ticks;
+  }
+}
+
+// ---- SimbodyPanda --------------------------------------------------------------------------
+
+SimbodyPanda::SimbodyPanda(const SimbodyPandaOptions& options)
+    : impl_(std::make_unique<Impl>(*this, options)) {}
+
+SimbodyPanda::~SimbodyPanda() = default;
+
+const RobotState& SimbodyPanda::state() const {
+  impl_->ensure_initialized();
+  return impl_->robot_state;
+}
+
+void SimbodyPanda::set_command(const ImpedanceCommand& command) {
+  impl_->controller.set_command(command);
+}
+
+const ImpedanceCommand& SimbodyPanda::command() const { return impl_->controller.command(); }
+
+void SimbodyPanda::set_mode(ControlMode mode) { impl_->controller.set_mode(mode); }
+
+ControlMode SimbodyPanda::mode() const { return impl_->controller.mode(); }
+
+void SimbodyPanda::set_gripper_width(double width_m) {
+  require(std::isfinite(width_m) && width_m >= 0.0 && width_m <= 0.08,
+          "simbody panda: gripper width must be in [0, 0.08] m, got ", width_m);
+  impl_->gripper_target_m = width_m;
+}
+
+void SimbodyPanda::run(double duration_s, const PolicyCallback& policy) {
+  require(std::isfinite(duration_s) && duration_s >= 0.0,
+          "simbody panda: run duration must be >= 0 s, got ", duration_s);
+  run_ticks(std::lround(duration_s / impl_->options.control_period_s), policy);
+}
+
+void SimbodyPanda::run_ticks(long ticks, const PolicyCallback& policy) {
+  require(ticks >= 0, "simbody panda: tick count must be >= 0, got ", ticks);
+  impl_->ensure_initialized();
+  for (long k = 0; k < ticks; ++k) impl_->tick(policy);
+}
+
+double SimbodyPanda::control_period_s() const { return impl_->options.control_period_s; }
+
+double SimbodyPanda::policy_period_s() const {
+  return impl_->options.control_period_s * impl_->options.policy_decimation;
+}
+
+void SimbodyPanda::add_tcp_wrench_source(std::shared_ptr<TcpWrenchSource> source) {
+  require(source != nullptr, "simbody panda: the TCP wrench source is null");
+  impl_->wrench_sources.push_back(std::move(source));
+}
+
+void SimbodyPanda::clear_tcp_wrench_sources() { impl_->wrench_sources.clear(); }
+
+void SimbodyPanda::set_joint_state(const Vector7d& q_rad, const Vector7d& qd_rad_per_s) {
+  require(q_rad.allFinite() && qd_rad_per_s.allFinite(),
+          "simbody panda: set_joint_state needs finite q and qd");
+  Impl& m = *impl_;
+  m.robot_state.q_rad = q_rad;
+  m.robot_state.qd_rad_per_s = qd_rad_per_s;
+  if (m.initialized) {
+    for (int i = 0; i < kNumJoints; ++i) {
+      m.joints[i].setOneQ(m.state, SimTK::MobilizerQIndex(0), q_rad[i]);
+      m.joints[i].setOneU(m.state, SimTK::MobilizerUIndex(0), qd_rad_per_s[i]);
+    }
+  }
+  m.refresh_state();
+  m.controller.reset(m.controller.command(), Vector7d::Zero());
+}
+
+double SimbodyPanda::total_energy() const {
+  impl_->ensure_initialized();
+  impl_->system.realize(impl_->state, SimTK::Stage::Dynamics);
+  return impl_->system.calcEnergy(impl_->state);
+}
+
+double SimbodyPanda::kinetic_energy() const {
+  impl_->ensure_initialized();
+  impl_->system.realize(impl_->state, SimTK::Stage::Velocity);
+  return impl_->system.calcKineticEnergy(impl_->state);
+}
+
+RobotModel& SimbodyPanda::simbody_model() {
+  impl_->ensure_initialized();
+  return *impl_->arm_model;
+}
+
+const PandaModel& SimbodyPanda::nominal_model() const { return impl_->nominal; }
+
+const ControllerOutput& SimbodyPanda::controller_output() const {
+  return impl_->controller.output();
+}
+
+const SimbodyPandaOptions& SimbodyPanda::options() const { return impl_->options; }
+
+const TickTiming& SimbodyPanda::timing() const { return impl_->timing; }
+
+void SimbodyPanda::set_timing_enabled(bool enabled) { impl_->timing_enabled = enabled; }
+
+long SimbodyPanda::tick_count() const { return impl_->ticks; }
+
+}  // namespace ilosa::control

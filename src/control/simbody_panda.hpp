@@ -1,0 +1,129 @@
+#pragma once
+// The simulated Franka Panda: Simbody multibody dynamics of the 7 links, the hand and the TCP
+// under gravity, with joint stops and optional Gaz friction, driven by the Cartesian impedance
+// controller at a fixed 1 kHz and a policy hook at 100 Hz. Time stepping is the simulator's own
+// fixed-step semi-implicit (symplectic) Euler on top of Simbody's realize-to-acceleration,
+// optionally with substeps per control tick for stiff contact (docs/control.md explains why).
+//
+//   SimbodyPanda robot;                                  // start pose, impedance mode
+//   ImpedanceCommand cmd = robot.command();
+//   cmd.p_WD += Eigen::Vector3d(0, 0.05, 0);
+//   robot.set_command(cmd);
+//   robot.run(2.0);                                      // 2000 control ticks
+//
+// Simbody stays inside the .cpp files (pimpl).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "control/cartesian_impedance_controller.hpp"
+#include "control/external_forces.hpp"
+#include "control/panda_model.hpp"
+#include "control/robot.hpp"
+#include "control/scene.hpp"
+
+namespace ilosa::control {
+
+enum class ControllerModel {
+  kNominal,  ///< PandaModel (the nominal arm, as the real robot's model): fast, the default
+  kSimbody,  ///< Simbody's own M, J, C, g of the simulated arm (slower; for cross-checks)
+};
+
+struct SimbodyPandaOptions {
+  /// Control period (s): 1 kHz as the real Panda.
+  double control_period_s = 0.001;
+  /// The policy runs every `policy_decimation` control ticks (10 → 100 Hz).
+  int policy_decimation = 10;
+  /// Dynamics substeps per control tick; raise it for stiff contact (the torque is held).
+  int substeps = 1;
+  /// Initial joint positions (rad).
+  Vector7d q_initial_rad = panda_parameters().q_start_rad;
+  bool gravity = true;
+  /// Joint stops at the Panda's limits (Simbody MobilityLinearStop): stiffness per joint
+  /// (Nm/rad, chosen so that ω√(k/I) · period < 1 at 1 kHz) and Hunt–Crossley dissipation (s/rad).
+  bool joint_stops = true;
+  Vector7d stop_stiffness_nm_per_rad = (Vector7d() << 2e4, 2e4, 2e4, 2e4, 2e3, 2e3, 2e3).finished();
+  double stop_dissipation_s_per_rad = 1.0;
+  /// Gaz et al. joint friction (off by default: the real robot's controller sees it, but the
+  /// paper's experiments are not about it).
+  bool joint_friction = false;
+  /// false: zero motor torque (a passive arm), for tests of the bare dynamics.
+  bool controller_enabled = true;
+  ControllerModel controller_model = ControllerModel::kNominal;
+  CartesianImpedanceOptions controller;
+  /// Gripper finger speed (m/s) towards the commanded width.
+  double gripper_speed_m_per_s = 0.05;
+  double gripper_width_initial_m = 0.08;
+
+  void validate() const;
+};
+
+/// Cost split of the control ticks run so far (wall-clock, steady clock).
+struct TickTiming {
+  long ticks = 0;
+  double model_s = 0.0;       ///< model update (FK, J, M, C, g) and state filling
+  double controller_s = 0.0;  ///< controller law and wrench sources
+  double dynamics_s = 0.0;    ///< Simbody realize to acceleration (forces, contact, dynamics)
+  double stepping_s = 0.0;    ///< integrator bookkeeping: state updates, quaternions, time
+};
+
+class SimbodyPanda final : public Robot {
+ public:
+  explicit SimbodyPanda(const SimbodyPandaOptions& options = {});
+  ~SimbodyPanda() override;
+
+  // Robot interface.
+  const RobotState& state() const override;
+  void set_command(const ImpedanceCommand& command) override;
+  const ImpedanceCommand& command() const override;
+  void set_mode(ControlMode mode) override;
+  ControlMode mode() const override;
+  void set_gripper_width(double width_m) override;
+  void run(double duration_s, const PolicyCallback& policy = nullptr) override;
+  double control_period_s() const override;
+  double policy_period_s() const override;
+
+  /// Runs `ticks` control ticks (the policy is called on ticks that are multiples of the
+  /// decimation, counted from the start of the simulation).
+  void run_ticks(long ticks, const PolicyCallback& policy = nullptr);
+
+  // Scene: all of it must be added before the first run()/state() (then it is frozen).
+  BodyId add_body(const BodySpec& spec);
+  /// A half-space fixed in W: the solid is on the side opposite `n_W` (outward unit normal).
+  void add_half_space(const Eigen::Vector3d& p_W, const Eigen::Vector3d& n_W,
+                      const ContactMaterialSpec& material);
+  /// A contact shape on the hand; X_BS is given in the TCP frame E.
+  void add_hand_shape(const ContactShape& shape_E);
+  void add_scene_force(SceneForce force);
+  /// Kinematics of a scene body (or kHand) now.
+  BodyKinematics body(BodyId id) const;
+  /// Moves a free scene body (pose and velocity), e.g. to reset a task.
+  void set_body(BodyId id, const BodyKinematics& kinematics);
+
+  /// External wrench sources at the TCP (evaluated each control tick; summed).
+  void add_tcp_wrench_source(std::shared_ptr<TcpWrenchSource> source);
+  void clear_tcp_wrench_sources();
+
+  /// Sets the joint state (and time keeps running); the controller's torque memory is reset.
+  void set_joint_state(const Vector7d& q_rad, const Vector7d& qd_rad_per_s);
+
+  /// Total mechanical energy (kinetic + gravity + stop potential) and kinetic energy (J).
+  double total_energy() const;
+  double kinetic_energy() const;
+
+  /// The Simbody-side model of the arm (M, J, C, g from Simbody itself) for any q.
+  RobotModel& simbody_model();
+  /// The nominal model the state and (by default) the controller use.
+  const PandaModel& nominal_model() const;
+  const ControllerOutput& controller_output() const;
+  const SimbodyPandaOptions& options() const;
+  const TickTiming& timing() const;
+  void set_timing_enabled(bool enabled);
+  long tick_count() const;
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ilosa::control
