@@ -26,4 +26,4 @@ struct CommandRegistration {
 }  // namespace ilosa::app
 
 #define ILOSA_REGISTER_COMMAND(adder) \
-  static const ::ilosa::app::CommandRegistration adder##_registration{&adder}
+  static const ::ilosa::app::CommandRegistration adder##_registration { &adder }

@@ -61,14 +61,15 @@ CsvTable CsvTable::read(const std::string& path) {
       char* end = nullptr;
       const double value = std::strtod(row[c].c_str(), &end);
       require(!row[c].empty() && end != nullptr && *end == '\0' && std::isfinite(value),
-              "CSV file '", path, "' line ", line_number, " column '", table.header_[c],
-              "': '", row[c], "' is not a finite number");
+              "CSV file '", path, "' line ", line_number, " column '", table.header_[c], "': '",
+              row[c], "' is not a finite number");
       cells.push_back(value);
     }
   }
   const auto rows = static_cast<Eigen::Index>(cells.size() / width);
-  table.values_ = Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-      cells.data(), rows, static_cast<Eigen::Index>(width));
+  table.values_ =
+      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+          cells.data(), rows, static_cast<Eigen::Index>(width));
   return table;
 }
 
@@ -78,8 +79,8 @@ int CsvTable::column_index(const std::string& name) const {
   }
   std::string known;
   for (const auto& h : header_) known += (known.empty() ? "" : ", ") + h;
-  throw InvalidInput(detail::concat("unknown column '", name, "' in '", source_,
-                                    "'; its columns are: ", known));
+  throw InvalidInput(
+      detail::concat("unknown column '", name, "' in '", source_, "'; its columns are: ", known));
 }
 
 Eigen::MatrixXd CsvTable::columns(const std::vector<std::string>& names) const {

@@ -46,5 +46,6 @@ void require(bool condition, const Parts&... message_parts) {
 }  // namespace ilosa
 
 /// Aborts with the condition's text when an internal invariant does not hold (never for input).
-#define ILOSA_DEMAND(condition) \
-  ((condition) ? static_cast<void>(0) : ::ilosa::detail::demand_failed(#condition, __FILE__, __LINE__))
+#define ILOSA_DEMAND(condition)       \
+  ((condition) ? static_cast<void>(0) \
+               : ::ilosa::detail::demand_failed(#condition, __FILE__, __LINE__))

@@ -47,9 +47,10 @@ FactorizationReport factorize_with_jitter(const Eigen::Ref<const Eigen::MatrixXd
     if (cholesky_in_place(L.data(), n, n)) return {jitter, attempt};
     jitter = jitter > 0 ? jitter * options.growth : 1e-12 * std::max(1.0, K.diagonal().mean());
   }
-  throw NumericalError(detail::concat(
-      "the ", n, " x ", n, " kernel matrix is not positive definite even with a diagonal jitter of ",
-      jitter / options.growth, " (", options.max_attempts, " attempts)"));
+  throw NumericalError(
+      detail::concat("the ", n, " x ", n,
+                     " kernel matrix is not positive definite even with a diagonal jitter of ",
+                     jitter / options.growth, " (", options.max_attempts, " attempts)"));
 }
 
 void inverse_from_cholesky_in_place(double* L, int n, int lda) {

@@ -40,7 +40,8 @@ FactorizationReport factorize_with_jitter(const Eigen::Ref<const Eigen::MatrixXd
 void inverse_from_cholesky_in_place(double* L, int n, int lda);
 
 /// Solves (L Lᵀ) X = B in place for the lower factor L.
-void cholesky_solve_in_place(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Ref<Eigen::MatrixXd> B);
+void cholesky_solve_in_place(const Eigen::Ref<const Eigen::MatrixXd>& L,
+                             Eigen::Ref<Eigen::MatrixXd> B);
 
 /// log det(L Lᵀ) = 2 Σ log L_ii.
 double log_determinant_from_cholesky(const Eigen::Ref<const Eigen::MatrixXd>& L);

@@ -103,7 +103,8 @@ void ExactGp::refit_from_stored_data() {
   alpha_.topRows(n_) = Y_.topRows(n_);
   cholesky_solve_in_place(L, alpha_.topRows(n_));
   inverse_from_cholesky_in_place(L.data(), static_cast<int>(n_), static_cast<int>(n_));
-  K_inverse_.topLeftCorner(n_, n_).triangularView<Eigen::Lower>() = L.triangularView<Eigen::Lower>();
+  K_inverse_.topLeftCorner(n_, n_).triangularView<Eigen::Lower>() =
+      L.triangularView<Eigen::Lower>();
 }
 
 void ExactGp::predict_point(const Eigen::Ref<const Eigen::VectorXd>& x,
@@ -206,7 +207,8 @@ void ExactGp::add_to_targets(const Eigen::Ref<const Eigen::MatrixXd>& dY) {
           dY.cols(), ", the targets are ", n_, " x ", Y_.cols());
   require(dY.allFinite(), "add_to_targets: dY must be finite");
   Y_.topRows(n_) += dY;
-  alpha_.topRows(n_).noalias() += K_inverse_.topLeftCorner(n_, n_).selfadjointView<Eigen::Lower>() * dY;
+  alpha_.topRows(n_).noalias() +=
+      K_inverse_.topLeftCorner(n_, n_).selfadjointView<Eigen::Lower>() * dY;
 }
 
 PointPrediction Regressor::make_point_prediction() const {

@@ -42,7 +42,8 @@ class ExactGp final : public Regressor {
            const Eigen::Ref<const Eigen::MatrixXd>& Y) override;
   void predict(const Eigen::Ref<const Eigen::MatrixXd>& X_star, BatchPrediction& out,
                bool with_variance_gradient) const override;
-  void predict_point(const Eigen::Ref<const Eigen::VectorXd>& x, PointPrediction& out) const override;
+  void predict_point(const Eigen::Ref<const Eigen::VectorXd>& x,
+                     PointPrediction& out) const override;
   double log_marginal_likelihood() const override;
   Eigen::VectorXd log_marginal_likelihood_gradient() const override;
   void append(const Eigen::Ref<const Eigen::VectorXd>& x,

@@ -102,7 +102,8 @@ void SumKernel::cross(const Eigen::Ref<const Eigen::MatrixXd>& A,
 }
 
 void SumKernel::cross_point(const Eigen::Ref<const Eigen::VectorXd>& x,
-                            const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::VectorXd> k,
+                            const Eigen::Ref<const Eigen::MatrixXd>& X,
+                            Eigen::Ref<Eigen::VectorXd> k,
                             Eigen::Ref<Eigen::MatrixXd>* dk_dx) const {
   size_scratch(X.rows(), X.cols());
   left_->cross_point(x, X, k, dk_dx);

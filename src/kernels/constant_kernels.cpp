@@ -15,8 +15,8 @@ ScalarKernel::ScalarKernel(std::string name, std::string parameter, double value
       upper_(upper) {
   require(std::isfinite(value) && value > 0, "kernel '", name_, "': ", parameter_,
           " must be > 0, got ", value);
-  require(lower > 0 && upper > lower, "kernel '", name_, "': bounds must satisfy 0 < lower < upper, got [",
-          lower, ", ", upper, "]");
+  require(lower > 0 && upper > lower, "kernel '", name_,
+          "': bounds must satisfy 0 < lower < upper, got [", lower, ", ", upper, "]");
   require(value >= lower && value <= upper, "kernel '", name_, "': ", parameter_, " ", value,
           " is outside its bounds [", lower, ", ", upper, "]");
 }
@@ -94,7 +94,8 @@ void WhiteKernel::cross(const Eigen::Ref<const Eigen::MatrixXd>& A,
 
 void WhiteKernel::cross_point(const Eigen::Ref<const Eigen::VectorXd>& /*x*/,
                               const Eigen::Ref<const Eigen::MatrixXd>& /*X*/,
-                              Eigen::Ref<Eigen::VectorXd> k, Eigen::Ref<Eigen::MatrixXd>* dk_dx) const {
+                              Eigen::Ref<Eigen::VectorXd> k,
+                              Eigen::Ref<Eigen::MatrixXd>* dk_dx) const {
   k.setZero();
   if (dk_dx) dk_dx->setZero();
 }

@@ -59,7 +59,8 @@ std::unique_ptr<Kernel> Matern32Kernel::clone() const {
 }
 
 void Matern32Kernel::profile(const Eigen::Ref<const Eigen::ArrayXd>& r2,
-                             Eigen::Ref<Eigen::ArrayXd> k, Eigen::Ref<Eigen::ArrayXd>* dk_dr2) const {
+                             Eigen::Ref<Eigen::ArrayXd> k,
+                             Eigen::Ref<Eigen::ArrayXd>* dk_dr2) const {
   const double s3 = std::sqrt(3.0);
   if (dk_dr2) {
     // df/dr = −3 r e^{−√3 r}, so df/dr² = −(3/2) e^{−√3 r}: finite at r = 0.
@@ -79,7 +80,8 @@ std::unique_ptr<Kernel> Matern52Kernel::clone() const {
 }
 
 void Matern52Kernel::profile(const Eigen::Ref<const Eigen::ArrayXd>& r2,
-                             Eigen::Ref<Eigen::ArrayXd> k, Eigen::Ref<Eigen::ArrayXd>* dk_dr2) const {
+                             Eigen::Ref<Eigen::ArrayXd> k,
+                             Eigen::Ref<Eigen::ArrayXd>* dk_dr2) const {
   const double s5 = std::sqrt(5.0);
   if (dk_dr2) {
     // df/dr = −(5/3) r (1 + √5 r) e^{−√5 r}, so df/dr² = −(5/6)(1 + √5 r) e^{−√5 r}.
@@ -131,8 +133,8 @@ void RationalQuadraticKernel::shape_gradient(int /*index*/,
 }
 
 std::string RationalQuadraticKernel::shape_spec() const {
-  return ",alpha=" + format_number(alpha_) + ",alpha_bounds=[" + format_number(alpha_lower_) +
-         "," + format_number(alpha_upper_) + "]";
+  return ",alpha=" + format_number(alpha_) + ",alpha_bounds=[" + format_number(alpha_lower_) + "," +
+         format_number(alpha_upper_) + "]";
 }
 
 // --- wendland --------------------------------------------------------------------------------
@@ -150,7 +152,8 @@ int WendlandKernel::exponent() const {
 }
 
 void WendlandKernel::profile(const Eigen::Ref<const Eigen::ArrayXd>& r2,
-                             Eigen::Ref<Eigen::ArrayXd> k, Eigen::Ref<Eigen::ArrayXd>* dk_dr2) const {
+                             Eigen::Ref<Eigen::ArrayXd> k,
+                             Eigen::Ref<Eigen::ArrayXd>* dk_dr2) const {
   const double e = exponent();
   // df/dr = −e(e+1) r (1−r)^{e−1}, so df/dr² = −e(e+1)/2 · (1−r)^{e−1} inside the support.
   if (dk_dr2) {

@@ -29,10 +29,10 @@ namespace ilosa::kernels {
 
 /// One scalar hyper-parameter, in natural units, with its box.
 struct Hyperparameter {
-  std::string name;   ///< unique within a kernel, e.g. "rbf.length_scale[1]"
-  double value = 1;   ///< natural value θ (> 0)
-  double lower = 0;   ///< θ lower bound (> 0)
-  double upper = 0;   ///< θ upper bound (> lower)
+  std::string name;  ///< unique within a kernel, e.g. "rbf.length_scale[1]"
+  double value = 1;  ///< natural value θ (> 0)
+  double lower = 0;  ///< θ lower bound (> 0)
+  double upper = 0;  ///< θ upper bound (> lower)
 };
 
 class Kernel {
@@ -75,7 +75,8 @@ class Kernel {
   /// not null, ∂k(x, X_j)/∂x_d into row j of `dk_dx` (N × D). Allocates nothing once the
   /// kernel has seen this N. `x` has D entries.
   virtual void cross_point(const Eigen::Ref<const Eigen::VectorXd>& x,
-                           const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::VectorXd> k,
+                           const Eigen::Ref<const Eigen::MatrixXd>& X,
+                           Eigen::Ref<Eigen::VectorXd> k,
                            Eigen::Ref<Eigen::MatrixXd>* dk_dx) const = 0;
   /// Latent prior variance k(x, x) of a new sample (no white noise); stationary kernels only.
   virtual double prior_variance() const = 0;

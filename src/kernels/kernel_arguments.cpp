@@ -7,8 +7,8 @@
 namespace ilosa::kernels {
 
 void KernelArguments::add_flag(const std::string& flag, std::size_t position) {
-  require(flags_.count(flag) == 0, "kernel spec: flag '", flag, "' given twice to '",
-          kernel_name_, "' at position ", position);
+  require(flags_.count(flag) == 0, "kernel spec: flag '", flag, "' given twice to '", kernel_name_,
+          "' at position ", position);
   flags_[flag] = position;
 }
 

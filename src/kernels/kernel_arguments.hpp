@@ -1,7 +1,7 @@
 #pragma once
-// The arguments of one kernel in a spec string, e.g. `rbf(ard, length_scale=[0.1,0.2], bounds=[0.01,1])`,
-// as handed to that kernel's factory. Factories take what they understand; whatever is left is
-// an error that names the argument and its position in the spec.
+// The arguments of one kernel in a spec string, e.g. `rbf(ard, length_scale=[0.1,0.2],
+// bounds=[0.01,1])`, as handed to that kernel's factory. Factories take what they understand;
+// whatever is left is an error that names the argument and its position in the spec.
 #include <cstddef>
 #include <map>
 #include <string>

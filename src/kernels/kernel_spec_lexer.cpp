@@ -9,7 +9,8 @@
 namespace ilosa::kernels {
 
 std::string describe(const Token& token) {
-  return token.kind == TokenKind::kEnd ? std::string("the end of the spec") : "'" + token.text + "'";
+  return token.kind == TokenKind::kEnd ? std::string("the end of the spec")
+                                       : "'" + token.text + "'";
 }
 
 Lexer::Lexer(std::string spec) : spec_(std::move(spec)) { current_ = scan(); }
@@ -35,21 +36,29 @@ Token Lexer::scan() {
     return token;
   };
   switch (c) {
-    case '(': return single(TokenKind::kOpenParen);
-    case ')': return single(TokenKind::kCloseParen);
-    case '[': return single(TokenKind::kOpenBracket);
-    case ']': return single(TokenKind::kCloseBracket);
-    case ',': return single(TokenKind::kComma);
-    case '=': return single(TokenKind::kEquals);
-    case '+': return single(TokenKind::kPlus);
-    case '*': return single(TokenKind::kStar);
-    default: break;
+    case '(':
+      return single(TokenKind::kOpenParen);
+    case ')':
+      return single(TokenKind::kCloseParen);
+    case '[':
+      return single(TokenKind::kOpenBracket);
+    case ']':
+      return single(TokenKind::kCloseBracket);
+    case ',':
+      return single(TokenKind::kComma);
+    case '=':
+      return single(TokenKind::kEquals);
+    case '+':
+      return single(TokenKind::kPlus);
+    case '*':
+      return single(TokenKind::kStar);
+    default:
+      break;
   }
   if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
     const std::size_t start = cursor_;
-    while (cursor_ < spec_.size() &&
-           (std::isalnum(static_cast<unsigned char>(spec_[cursor_])) || spec_[cursor_] == '_' ||
-            spec_[cursor_] == '-')) {
+    while (cursor_ < spec_.size() && (std::isalnum(static_cast<unsigned char>(spec_[cursor_])) ||
+                                      spec_[cursor_] == '_' || spec_[cursor_] == '-')) {
       ++cursor_;
     }
     token.kind = TokenKind::kName;
@@ -61,8 +70,8 @@ Token Lexer::scan() {
     char* end = nullptr;
     const double value = std::strtod(begin, &end);
     if (end == begin || !std::isfinite(value)) {
-      throw InvalidInput(detail::concat("kernel spec '", spec_, "': malformed number at position ",
-                                        cursor_ + 1));
+      throw InvalidInput(
+          detail::concat("kernel spec '", spec_, "': malformed number at position ", cursor_ + 1));
     }
     token.kind = TokenKind::kNumber;
     token.number = value;

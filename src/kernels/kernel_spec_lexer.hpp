@@ -6,14 +6,23 @@
 namespace ilosa::kernels {
 
 enum class TokenKind {
-  kName, kNumber, kOpenParen, kCloseParen, kOpenBracket, kCloseBracket,
-  kComma, kEquals, kPlus, kStar, kEnd
+  kName,
+  kNumber,
+  kOpenParen,
+  kCloseParen,
+  kOpenBracket,
+  kCloseBracket,
+  kComma,
+  kEquals,
+  kPlus,
+  kStar,
+  kEnd
 };
 
 struct Token {
   TokenKind kind = TokenKind::kEnd;
-  std::string text;        ///< the characters of the token
-  double number = 0;       ///< for kNumber
+  std::string text;          ///< the characters of the token
+  double number = 0;         ///< for kNumber
   std::size_t position = 0;  ///< 0-based offset in the spec
 };
 

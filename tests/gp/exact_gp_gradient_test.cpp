@@ -63,17 +63,20 @@ TEST_P(LmlGradient, MatchesCentralDifferencesAtRandomTheta) {
     // The fitted GP gives the same gradient from its stored inverse.
     ExactGp gp;
     gp.fit(*kernel, X, Y);
-    EXPECT_TRUE(ilosa::testing::MatricesNear(gp.log_marginal_likelihood_gradient(), analytic,
-                                             1e-8, 1e-8));
+    EXPECT_TRUE(
+        ilosa::testing::MatricesNear(gp.log_marginal_likelihood_gradient(), analytic, 1e-8, 1e-8));
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Kernels, LmlGradient,
-    ::testing::Values("ilosa", "const(bounds=[0.01,1])*matern32(ard,bounds=[0.05,1])+white(noise=0.01,bounds=[1e-3,0.1])",
-                      "const(bounds=[0.01,1])*matern52(ard,bounds=[0.05,1])+white(noise=0.01,bounds=[1e-3,0.1])",
-                      "const(bounds=[0.01,1])*rq(bounds=[0.05,1],alpha_bounds=[0.2,5])+white(noise=0.01,bounds=[1e-3,0.1])",
-                      "wendland(ard,length_scale=1,bounds=[0.3,2])+white(noise=0.01,bounds=[1e-3,0.1])"));
+    ::testing::Values(
+        "ilosa",
+        "const(bounds=[0.01,1])*matern32(ard,bounds=[0.05,1])+white(noise=0.01,bounds=[1e-3,0.1])",
+        "const(bounds=[0.01,1])*matern52(ard,bounds=[0.05,1])+white(noise=0.01,bounds=[1e-3,0.1])",
+        "const(bounds=[0.01,1])*rq(bounds=[0.05,1],alpha_bounds=[0.2,5])+white(noise=0.01,bounds=["
+        "1e-3,0.1])",
+        "wendland(ard,length_scale=1,bounds=[0.3,2])+white(noise=0.01,bounds=[1e-3,0.1])"));
 
 class VarianceGradient : public ::testing::TestWithParam<std::string> {};
 
@@ -90,8 +93,7 @@ TEST_P(VarianceGradient, MatchesCentralDifferencesOfTheVariance) {
   const double h = 1e-6;
   for (int trial = 0; trial < 10; ++trial) {
     // Points near the data, where the variance changes fastest.
-    const Eigen::Vector3d x =
-        X.row(trial * 3).transpose() + 0.05 * Eigen::Vector3d::Random();
+    const Eigen::Vector3d x = X.row(trial * 3).transpose() + 0.05 * Eigen::Vector3d::Random();
     gp.predict_point(x, p);
     Eigen::Vector3d numeric;
     for (int d = 0; d < 3; ++d) {
@@ -113,10 +115,11 @@ TEST_P(VarianceGradient, MatchesCentralDifferencesOfTheVariance) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Kernels, VarianceGradient,
-                         ::testing::Values("ilosa", "const(value=0.5)*matern52(ard,length_scale=0.2)+white(noise=0.001)",
-                                           "const(value=0.5)*matern32(length_scale=0.2)+white(noise=0.001)",
-                                           "rq(length_scale=0.2,alpha=0.7)+white(noise=0.001)"));
+INSTANTIATE_TEST_SUITE_P(
+    Kernels, VarianceGradient,
+    ::testing::Values("ilosa", "const(value=0.5)*matern52(ard,length_scale=0.2)+white(noise=0.001)",
+                      "const(value=0.5)*matern32(length_scale=0.2)+white(noise=0.001)",
+                      "rq(length_scale=0.2,alpha=0.7)+white(noise=0.001)"));
 
 }  // namespace
 }  // namespace ilosa::gp

@@ -45,7 +45,8 @@ TEST(ExactGp, AppendThenPredictEqualsBatchFit) {
   auto kernel = kernels::make_kernel("ilosa");
   ExactGp incremental;
   incremental.fit(*kernel, all.X.topRows(20), all.Y.topRows(20));
-  for (int i = 20; i < 60; ++i) incremental.append(all.X.row(i).transpose(), all.Y.row(i).transpose());
+  for (int i = 20; i < 60; ++i)
+    incremental.append(all.X.row(i).transpose(), all.Y.row(i).transpose());
   ExactGp batch;
   batch.fit(*kernel, all.X, all.Y);
   EXPECT_EQ(incremental.size(), 60);
@@ -125,7 +126,8 @@ std::string fit_error(const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y,
 
 TEST(ExactGp, BadInputNamesTheFieldAndTheValue) {
   const Data d = helix(5);
-  EXPECT_THAT(fit_error(Eigen::MatrixXd(0, 3), Eigen::MatrixXd(0, 2)), HasSubstr("inputs are empty"));
+  EXPECT_THAT(fit_error(Eigen::MatrixXd(0, 3), Eigen::MatrixXd(0, 2)),
+              HasSubstr("inputs are empty"));
   EXPECT_THAT(fit_error(d.X, d.Y.topRows(4)), HasSubstr("5 input rows but 4 target rows"));
   Eigen::MatrixXd X_nan = d.X;
   X_nan(2, 1) = std::numeric_limits<double>::quiet_NaN();

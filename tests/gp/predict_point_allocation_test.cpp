@@ -34,7 +34,8 @@ TEST(PredictPoint, AllocatesNothingInSteadyState) {
   if (ILOSA_UNDER_ASAN) GTEST_SKIP() << "malloc is AddressSanitizer's in this build";
   Eigen::MatrixXd X = Eigen::MatrixXd::Random(300, 3) * 0.3;
   Eigen::MatrixXd Y = Eigen::MatrixXd::Random(300, 3) * 0.01;
-  for (const std::string spec : {"ilosa", "const*matern32(ard)+white", "(rbf+matern52)*const+white"}) {
+  for (const std::string spec :
+       {"ilosa", "const*matern32(ard)+white", "(rbf+matern52)*const+white"}) {
     ExactGp gp;
     gp.fit(*kernels::make_kernel(spec), X, Y);
     auto p = gp.make_point_prediction();

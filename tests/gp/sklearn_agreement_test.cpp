@@ -31,9 +31,9 @@ TEST(SklearnAgreement, LmlGradientMeansAndVariancesMatchTo1e8Relative) {
     const double lml = c.at("lml").get<double>();
     EXPECT_NEAR(gp.log_marginal_likelihood(), lml, kRelativeTolerance * std::abs(lml));
     const Eigen::VectorXd expected_gradient = ilosa::testing::to_vector(c.at("lml_gradient"));
-    EXPECT_TRUE(ilosa::testing::MatricesNear(gp.log_marginal_likelihood_gradient(), expected_gradient,
-                                             kRelativeTolerance * expected_gradient.norm(),
-                                             kRelativeTolerance));
+    EXPECT_TRUE(ilosa::testing::MatricesNear(
+        gp.log_marginal_likelihood_gradient(), expected_gradient,
+        kRelativeTolerance * expected_gradient.norm(), kRelativeTolerance));
     Eigen::VectorXd standalone_gradient;
     const double standalone =
         exact_log_marginal_likelihood(gp.kernel(), X, Y, options.jitter, &standalone_gradient);
@@ -45,18 +45,19 @@ TEST(SklearnAgreement, LmlGradientMeansAndVariancesMatchTo1e8Relative) {
     BatchPrediction batch;
     gp.predict(X_star, batch, false);
     const Eigen::MatrixXd expected_mean = ilosa::testing::to_matrix(c.at("mean"));
-    EXPECT_TRUE(ilosa::testing::MatricesNear(batch.mean, expected_mean,
-                                             kRelativeTolerance * expected_mean.cwiseAbs().maxCoeff(),
-                                             kRelativeTolerance));
-    const Eigen::VectorXd expected_variance = ilosa::testing::to_vector(c.at("variance_with_noise"));
+    EXPECT_TRUE(ilosa::testing::MatricesNear(
+        batch.mean, expected_mean, kRelativeTolerance * expected_mean.cwiseAbs().maxCoeff(),
+        kRelativeTolerance));
+    const Eigen::VectorXd expected_variance =
+        ilosa::testing::to_vector(c.at("variance_with_noise"));
     const Eigen::VectorXd variance = batch.latent_variance.array() + gp.kernel().noise_variance();
     EXPECT_TRUE(ilosa::testing::MatricesNear(variance, expected_variance, 0.0, kRelativeTolerance));
 
     auto point = gp.make_point_prediction();
     for (Eigen::Index i = 0; i < X_star.rows(); ++i) {
       gp.predict_point(X_star.row(i).transpose(), point);
-      EXPECT_TRUE(ilosa::testing::MatricesNear(point.mean, batch.mean.row(i).transpose(), 1e-14,
-                                               1e-10));
+      EXPECT_TRUE(
+          ilosa::testing::MatricesNear(point.mean, batch.mean.row(i).transpose(), 1e-14, 1e-10));
       // Both paths cancel k(x,x) − k*ᵀK⁻¹k* in different orders: agree to 1e-10 of the prior
       // (round-off ≈ ε·cond(K)·prior, cond(K) up to 1e5 in these cases).
       EXPECT_NEAR(point.latent_variance, batch.latent_variance(i),

@@ -4,8 +4,8 @@
 // consistent with cross(), and θ- and input-gradients equal to central finite differences.
 #include <random>
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include "kernels/kernel.hpp"
 #include "test_support/matrix_compare.hpp"
@@ -90,7 +90,8 @@ inline void check_hyperparameter_gradients(kernels::Kernel& kernel, const Eigen:
     const Eigen::MatrixXd numeric = (K_plus - K_minus) / (2 * kFiniteDifferenceStep);
     EXPECT_TRUE(MatricesNear(dK[static_cast<std::size_t>(i)], numeric, kGradientTolerance,
                              kGradientTolerance))
-        << kernel.to_string() << " parameter " << kernel.hyperparameters()[static_cast<std::size_t>(i)].name;
+        << kernel.to_string() << " parameter "
+        << kernel.hyperparameters()[static_cast<std::size_t>(i)].name;
   }
 }
 

@@ -37,13 +37,16 @@ INSTANTIATE_TEST_SUITE_P(
         ContractCase{"const(value=1,bounds=[0.1,10])", 3},
         ContractCase{"white(noise=0.1,bounds=[0.01,1])", 3},
         ContractCase{"const(value=1,bounds=[0.1,10])*rbf(ard,length_scale=0.5,bounds=[0.2,3])"
-                     "+white(noise=0.01,bounds=[0.001,0.1])", 3},
+                     "+white(noise=0.01,bounds=[0.001,0.1])",
+                     3},
         ContractCase{"ilosa", 3},
         ContractCase{"const*matern32(ard,bounds=[0.2,3])+white(noise=0.01,bounds=[0.001,1])", 2},
         ContractCase{"(rbf(bounds=[0.2,3])+matern52(bounds=[0.2,3]))*(const(bounds=[0.5,2])+white("
-                     "noise=0.1,bounds=[0.01,1]))", 3},
+                     "noise=0.1,bounds=[0.01,1]))",
+                     3},
         ContractCase{"rbf(ard,bounds=[0.2,3])*rq(bounds=[0.2,3],alpha_bounds=[0.5,5])*white("
-                     "noise=0.5,bounds=[0.1,1])", 2}));
+                     "noise=0.5,bounds=[0.1,1])",
+                     2}));
 
 }  // namespace
 }  // namespace ilosa::kernels

@@ -22,9 +22,9 @@ TEST(KernelValues, RbfUsesTheGpmlLengthScaleConvention) {
   EXPECT_NEAR(value_at("rbf(length_scale=2)", Eigen::RowVector2d(0, 0), Eigen::RowVector2d(1, 0)),
               std::exp(-1.0 / 8.0), 1e-15);
   // ARD: r² = (1/2)² + (3/1)².
-  EXPECT_NEAR(value_at("rbf(ard,length_scale=[2,1])", Eigen::RowVector2d(0, 0),
-                       Eigen::RowVector2d(1, 3)),
-              std::exp(-0.5 * (0.25 + 9.0)), 1e-15);
+  EXPECT_NEAR(
+      value_at("rbf(ard,length_scale=[2,1])", Eigen::RowVector2d(0, 0), Eigen::RowVector2d(1, 3)),
+      std::exp(-0.5 * (0.25 + 9.0)), 1e-15);
 }
 
 TEST(KernelValues, MaternAndRqMatchTheirFormulas) {
@@ -39,10 +39,12 @@ TEST(KernelValues, MaternAndRqMatchTheirFormulas) {
 
 TEST(KernelValues, WendlandHasCompactSupport) {
   // D = 2: e = 4, k = (1 − r)⁴ (4r + 1).
-  EXPECT_NEAR(value_at("wendland(length_scale=2)", Eigen::RowVector2d(0, 0), Eigen::RowVector2d(1, 0)),
-              std::pow(0.5, 4) * 3.0, 1e-15);
-  EXPECT_EQ(value_at("wendland(length_scale=2)", Eigen::RowVector2d(0, 0), Eigen::RowVector2d(2.5, 0)),
-            0.0);
+  EXPECT_NEAR(
+      value_at("wendland(length_scale=2)", Eigen::RowVector2d(0, 0), Eigen::RowVector2d(1, 0)),
+      std::pow(0.5, 4) * 3.0, 1e-15);
+  EXPECT_EQ(
+      value_at("wendland(length_scale=2)", Eigen::RowVector2d(0, 0), Eigen::RowVector2d(2.5, 0)),
+      0.0);
 }
 
 TEST(KernelValues, WhiteNoiseIsAddedBySampleIndexNotByInputValue) {
