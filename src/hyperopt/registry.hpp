@@ -1,0 +1,21 @@
+#pragma once
+// Optimiser backends by name, for configs and the CLI. The table lives in registry.cpp (one line
+// per backend) rather than in self-registering statics, which a static library would drop.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hyperopt/optimizer.hpp"
+#include "hyperopt/optimizer_options.hpp"
+
+namespace ilosa::hyperopt {
+
+/// Builds the named backend ("nlopt-lbfgs", "ceres-lbfgs"). Throws InvalidInput listing the
+/// known names for an unknown one, and naming the field for invalid options.
+std::unique_ptr<Optimizer> make_optimizer(const std::string& name,
+                                          const OptimizerOptions& options = {});
+
+/// The known names, sorted.
+std::vector<std::string> optimizer_names();
+
+}  // namespace ilosa::hyperopt
