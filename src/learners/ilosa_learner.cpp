@@ -1,0 +1,308 @@
+#include "learners/ilosa_learner.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/errors.hpp"
+#include "kernels/kernel_registry.hpp"
+#include "learners/orientation.hpp"
+
+namespace ilosa::learners {
+namespace {
+
+constexpr Eigen::Index kOutputs = 6;  // Δx (3), then ΔK (3)
+
+gp::ExactGpOptions gp_options(const LearnerConfig& config) {
+  gp::ExactGpOptions options;
+  options.jitter.initial_jitter = config.gp_jitter;
+  return options;
+}
+
+const LearnerConfig& validated(const LearnerConfig& config) {
+  config.validate();
+  return config;
+}
+
+HyperparameterTrainingOptions training_options(const LearnerConfig& config) {
+  HyperparameterTrainingOptions options;
+  options.optimizer = config.optimizer;
+  options.restarts = config.optimizer_restarts;
+  options.seed = config.optimizer_seed;
+  options.jitter = config.gp_jitter;
+  return options;
+}
+
+// Grows the rows of `m` to at least `rows`, keeping the first `keep` rows.
+void grow_rows(Eigen::MatrixXd& m, Eigen::Index rows, Eigen::Index keep) {
+  if (m.rows() >= rows) return;
+  Eigen::MatrixXd bigger(rows, m.cols());
+  bigger.topRows(keep) = m.topRows(keep);
+  m.swap(bigger);
+}
+
+}  // namespace
+
+IlosaLearner::IlosaLearner(LearnerConfig config)
+    : config_(validated(config)),
+      force_split_(force_split_from_string(config_.force_split)),
+      rule_(make_update_rule(config_.update_rule, {config_.clip_pseudo_inverse})),
+      stabilizer_(make_stabilizer(config_.stabilizer)),
+      policy_gp_(gp_options(config_)) {}
+
+IlosaLearner::IlosaLearner(LearnerConfig config, const LearnerState& state)
+    : IlosaLearner(std::move(config)) {
+  state.validate();
+  n_ = state.positions_m.rows();
+  positions_ = state.positions_m;
+  Y_.resize(n_, kOutputs);
+  Y_ << state.attractor_targets_m, state.stiffness_targets;
+  orientations_ = state.orientations;
+  gripper_ = state.gripper_width_m;
+  fit_policy(*kernels::make_kernel(state.attractor_kernel_spec));
+  if (!state.nullspace_kernel_spec.empty()) {
+    nullspace_positions_ = state.nullspace_positions_m;
+    nullspace_joints_ = state.nullspace_joints_rad;
+    fit_nullspace(*kernels::make_kernel(state.nullspace_kernel_spec));
+  }
+  stabilizer_->set_gain(state.stabilizer_gain);
+  counters_ = state.counters;
+}
+
+HyperparameterTrainingSummary IlosaLearner::train(const TrainingSet& data) {
+  const Eigen::Index n = data.positions_m.rows();
+  require(n > 0 && data.positions_m.cols() == 3, "train: positions must be N x 3 with N > 0, got ",
+          n, " x ", data.positions_m.cols());
+  require(data.attractor_targets_m.rows() == n && data.attractor_targets_m.cols() == 3 &&
+              data.stiffness_targets.rows() == n && data.stiffness_targets.cols() == 3 &&
+              data.orientations.rows() == n && data.orientations.cols() == 4 &&
+              data.gripper_width_m.size() == n,
+          "train: the targets, orientations and gripper widths must have one row per position (", n,
+          ")");
+  auto kernel = kernels::make_kernel(config_.attractor_kernel);
+  kernel->bind_input_dimension(3);
+  const auto summary = train_hyperparameters(*kernel, data.positions_m, data.attractor_targets_m,
+                                             training_options(config_));
+  n_ = n;
+  positions_ = data.positions_m;
+  Y_.resize(n, kOutputs);
+  Y_ << data.attractor_targets_m, data.stiffness_targets;  // kept as demonstrated, not clipped
+  orientations_ = data.orientations;
+  gripper_ = data.gripper_width_m;
+  fit_policy(*kernel);
+  stabilizer_->calibrate(policy_gp_, config_.max_stabilizing_force_n);
+  nullspace_gp_.reset();
+  if (data.nullspace_positions_m.rows() > 0) {
+    nullspace_positions_ = data.nullspace_positions_m;
+    nullspace_joints_ = data.nullspace_joints_rad;
+    auto nullspace_kernel = kernels::make_kernel(config_.nullspace_kernel);
+    nullspace_kernel->bind_input_dimension(3);
+    train_hyperparameters(*nullspace_kernel, nullspace_positions_, nullspace_joints_,
+                          training_options(config_));
+    fit_nullspace(*nullspace_kernel);
+  }
+  counters_ = {};
+  return summary;
+}
+
+void IlosaLearner::fit_policy(const kernels::Kernel& kernel) {
+  policy_gp_.fit(kernel, positions_.topRows(n_), Y_.topRows(n_));
+  kernel_ = policy_gp_.kernel().clone();
+  if (rule_->needs_posterior_weights())
+    weights_.compute(*kernel_, positions_.topRows(n_), policy_gp_.factorization_report().jitter);
+  prediction_ = policy_gp_.make_point_prediction();
+  const Eigen::Index capacity = std::max(positions_.rows(), n_);
+  k_star_.resize(capacity);
+  a_.resize(capacity);
+  dY_.resize(capacity, kOutputs);
+  new_target_.resize(kOutputs);
+  have_prediction_ = false;
+}
+
+void IlosaLearner::fit_nullspace(const kernels::Kernel& kernel) {
+  nullspace_gp_ = std::make_unique<gp::ExactGp>(gp_options(config_));
+  nullspace_gp_->fit(kernel, nullspace_positions_, nullspace_joints_);
+  nullspace_prediction_ = nullspace_gp_->make_point_prediction();
+}
+
+Command IlosaLearner::make_command() const {
+  require(trained(), "make_command: the learner is not trained");
+  Command command;
+  command.nullspace_configuration_rad.setZero(nullspace_gp_ ? nullspace_joints_.cols() : 0);
+  return command;
+}
+
+void IlosaLearner::predict_at(const Eigen::Vector3d& x) {
+  policy_gp_.predict_point(x, prediction_);
+  auto k = k_star_.head(n_);
+  kernel_->cross_point(x, positions_.topRows(n_), k, nullptr);
+  k.maxCoeff(&nearest_);
+  const double limit = config_.attractor_distance_limit_m;
+  predicted_distance_ = prediction_.mean.head<3>().cwiseMax(-limit).cwiseMin(limit);
+  predicted_increment_ = prediction_.mean.tail<3>()
+                             .cwiseMax(config_.min_stiffness_increment_n_per_m)
+                             .cwiseMin(config_.max_stiffness_increment_n_per_m);
+  unshaped_stiffness_ = (predicted_increment_.array() + config_.mean_stiffness_n_per_m)
+                            .cwiseMax(config_.min_stiffness_n_per_m)
+                            .cwiseMin(config_.max_stiffness_n_per_m)
+                            .matrix();
+  last_x_ = x;
+  have_prediction_ = true;
+}
+
+void IlosaLearner::command(const Eigen::Vector3d& x, const Eigen::Vector4d& current_orientation,
+                           Command& out) {
+  ILOSA_DEMAND(trained());
+  predict_at(x);
+  const double prior = policy_gp_.kernel().prior_variance() + policy_gp_.observation_noise();
+  out.variance = prediction_.noisy_variance;
+  out.prior_variance = prior;
+  out.predicted_attractor_distance_m = predicted_distance_;
+  out.predicted_stiffness_increment_n_per_m = predicted_increment_;
+  out.unshaped_stiffness_n_per_m = unshaped_stiffness_;
+  out.most_correlated_sample = nearest_;
+  out.stabilizing_force_n = stabilizer_->force(prediction_);
+  out.attractor_distance_m = predicted_distance_;
+  out.stiffness_n_per_m = unshaped_stiffness_;
+  split_force(force_split_, out.stabilizing_force_n, config_.attractor_distance_limit_m,
+              out.attractor_distance_m, out.stiffness_n_per_m);
+  const double factor =
+      uncertainty_stiffness_factor(out.variance, prior, config_.stiffness_modulation_threshold);
+  out.stiffness_n_per_m *= factor;
+  out.rotational_stiffness_nm_per_rad = config_.rotational_stiffness_nm_per_rad * factor;
+  out.attractor_position_m = x + out.attractor_distance_m;
+  const Eigen::Vector4d goal = orientations_.row(nearest_).transpose();
+  out.orientation =
+      saturated_slerp(current_orientation, goal, config_.max_orientation_step_fraction * M_PI / 2);
+  out.gripper_width_m = gripper_(nearest_);
+  if (nullspace_gp_) {
+    // As the public code: the null-space reference is taken at the commanded attractor.
+    nullspace_gp_->predict_point(out.attractor_position_m, nullspace_prediction_);
+    out.nullspace_configuration_rad = nullspace_prediction_.mean;
+    const double nullspace_prior =
+        nullspace_gp_->kernel().prior_variance() + nullspace_gp_->observation_noise();
+    out.nullspace_stiffness_nm_per_rad =
+        config_.nullspace_stiffness_nm_per_rad *
+        uncertainty_stiffness_factor(nullspace_prediction_.noisy_variance, nullspace_prior,
+                                     config_.nullspace_modulation_threshold);
+  } else {
+    out.nullspace_stiffness_nm_per_rad = 0;
+  }
+}
+
+CorrectionResult IlosaLearner::correct(const Eigen::Vector3d& x, const Eigen::Vector3d& input,
+                                       bool goal_pressed) {
+  ILOSA_DEMAND(trained());
+  require(x.allFinite() && input.allFinite(), "correct: x and u must be finite");
+  CorrectionResult result;
+  const bool goal = goal_pressed && config_.goal_labelling;
+  if (!goal && !is_feedback(input, config_.feedback_dead_band)) return result;
+  if (!have_prediction_ || x != last_x_) predict_at(x);
+  result.feedback = true;
+  ++counters_.feedback_steps;
+  if (goal) {
+    // The goal: no attractor distance, the highest stiffness increment.
+    result.increments.attractor_distance_m = -predicted_distance_;
+    result.increments.stiffness_n_per_m =
+        (config_.max_stiffness_increment_n_per_m - predicted_increment_.array()).matrix();
+    ++counters_.goal_labels;
+  } else {
+    result.increments =
+        interpret_feedback(input, predicted_distance_, unshaped_stiffness_,
+                           config_.attractor_distance_limit_m, config_.mean_stiffness_n_per_m);
+  }
+  const double noise = policy_gp_.observation_noise();
+  const double prior = policy_gp_.kernel().prior_variance() + noise;
+  const bool uncertain =
+      (prediction_.noisy_variance - noise) / (prior - noise) > config_.add_point_threshold;
+  new_target_ << result.increments.attractor_distance_m, result.increments.stiffness_n_per_m;
+  if (uncertain || rule_->always_adds_points()) {
+    new_target_.head<3>() += predicted_distance_;
+    new_target_.tail<3>() += predicted_increment_;
+    Eigen::Map<Eigen::MatrixXd> target_row(new_target_.data(), 1, kOutputs);
+    clip_targets(target_row);
+    add_point(x, new_target_);
+    ++counters_.additions;
+    result.added_point = true;
+  } else {
+    change_targets(new_target_);
+    ++counters_.modifications;
+    result.modified_existing = true;
+  }
+  have_prediction_ = false;
+  return result;
+}
+
+void IlosaLearner::clip_targets(Eigen::Ref<Eigen::MatrixXd> Y) const {
+  const double limit = config_.attractor_distance_limit_m;
+  Y.leftCols(3) = Y.leftCols(3).cwiseMax(-limit).cwiseMin(limit);
+  Y.rightCols(3) = Y.rightCols(3)
+                       .cwiseMax(config_.min_stiffness_target_n_per_m)
+                       .cwiseMin(config_.max_stiffness_target_n_per_m);
+}
+
+void IlosaLearner::add_point(const Eigen::Vector3d& x, const Eigen::Ref<const Eigen::VectorXd>& y) {
+  const Eigen::Index nearest = nearest_;
+  if (n_ + 1 > positions_.rows()) {
+    const Eigen::Index capacity = std::max<Eigen::Index>(2 * n_, 16);
+    grow_rows(positions_, capacity, n_);
+    grow_rows(Y_, capacity, n_);
+    grow_rows(orientations_, capacity, n_);
+    Eigen::VectorXd gripper(capacity);
+    gripper.head(n_) = gripper_.head(n_);
+    gripper_.swap(gripper);
+    k_star_.resize(capacity);
+    a_.resize(capacity);
+    dY_.resize(capacity, kOutputs);
+  }
+  policy_gp_.append(x, y);
+  if (rule_->needs_posterior_weights()) weights_.append(positions_.topRows(n_), x);
+  positions_.row(n_) = x.transpose();
+  Y_.row(n_) = y.transpose();
+  // A new point keeps the orientation and gripper width of the sample it was most like.
+  orientations_.row(n_) = orientations_.row(nearest);
+  gripper_(n_) = gripper_(nearest);
+  ++n_;
+}
+
+void IlosaLearner::change_targets(const Eigen::Ref<const Eigen::VectorXd>& epsilon) {
+  const double prior = policy_gp_.kernel().prior_variance() + policy_gp_.observation_noise();
+  auto k = k_star_.head(n_);
+  auto a = a_.head(n_);
+  if (rule_->needs_posterior_weights()) weights_.weights(k, a);
+  const CorrectionContext context{k, a, prior};
+  auto dY = dY_.topRows(n_);
+  rule_->target_change(context, epsilon, dY);
+  // Clip the updated targets to the output limits; dY becomes the change actually made.
+  auto Y = Y_.topRows(n_);
+  dY += Y;
+  clip_targets(dY);
+  dY -= Y;
+  Y += dY;
+  policy_gp_.add_to_targets(dY);
+}
+
+Eigen::Vector4d IlosaLearner::sample_orientation(Eigen::Index i) const {
+  require(i >= 0 && i < n_, "sample_orientation: index ", i, " outside the database of ", n_);
+  return orientations_.row(i).transpose();
+}
+
+LearnerState IlosaLearner::state() const {
+  require(trained(), "state: the learner is not trained");
+  LearnerState s;
+  s.attractor_kernel_spec = policy_gp_.kernel().to_string();
+  s.positions_m = positions_.topRows(n_);
+  s.attractor_targets_m = Y_.topRows(n_).leftCols(3);
+  s.stiffness_targets = Y_.topRows(n_).rightCols(3);
+  s.orientations = orientations_.topRows(n_);
+  s.gripper_width_m = gripper_.head(n_);
+  s.stabilizer_gain = stabilizer_->gain();
+  if (nullspace_gp_) {
+    s.nullspace_kernel_spec = nullspace_gp_->kernel().to_string();
+    s.nullspace_positions_m = nullspace_positions_;
+    s.nullspace_joints_rad = nullspace_joints_;
+  }
+  s.counters = counters_;
+  return s;
+}
+
+}  // namespace ilosa::learners

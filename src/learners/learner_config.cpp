@@ -1,0 +1,103 @@
+#include "learners/learner_config.hpp"
+
+#include <cmath>
+
+#include "common/errors.hpp"
+
+namespace ilosa::learners {
+namespace {
+
+void require_finite(double value, const char* field) {
+  require(std::isfinite(value), "learner config: ", field, " must be finite, got ", value);
+}
+
+void require_non_negative(double value, const char* field) {
+  require_finite(value, field);
+  require(value >= 0, "learner config: ", field, " must be >= 0, got ", value);
+}
+
+void require_positive(double value, const char* field) {
+  require_finite(value, field);
+  require(value > 0, "learner config: ", field, " must be > 0, got ", value);
+}
+
+void require_open_unit(double value, const char* field) {
+  require_finite(value, field);
+  require(value > 0 && value < 1, "learner config: ", field, " must be in (0, 1), got ", value);
+}
+
+}  // namespace
+
+void LearnerConfig::validate() const {
+  require_non_negative(min_stiffness_n_per_m, "min_stiffness_n_per_m");
+  require_non_negative(max_stiffness_n_per_m, "max_stiffness_n_per_m");
+  require_non_negative(mean_stiffness_n_per_m, "mean_stiffness_n_per_m");
+  require(min_stiffness_n_per_m <= mean_stiffness_n_per_m &&
+              mean_stiffness_n_per_m <= max_stiffness_n_per_m,
+          "learner config: need min_stiffness_n_per_m <= mean_stiffness_n_per_m <= "
+          "max_stiffness_n_per_m, got ",
+          min_stiffness_n_per_m, ", ", mean_stiffness_n_per_m, ", ", max_stiffness_n_per_m);
+  require_finite(min_stiffness_increment_n_per_m, "min_stiffness_increment_n_per_m");
+  require_finite(max_stiffness_increment_n_per_m, "max_stiffness_increment_n_per_m");
+  require(min_stiffness_increment_n_per_m <= max_stiffness_increment_n_per_m,
+          "learner config: min_stiffness_increment_n_per_m (", min_stiffness_increment_n_per_m,
+          ") must be <= max_stiffness_increment_n_per_m (", max_stiffness_increment_n_per_m, ")");
+  require_finite(min_stiffness_target_n_per_m, "min_stiffness_target_n_per_m");
+  require_finite(max_stiffness_target_n_per_m, "max_stiffness_target_n_per_m");
+  require(min_stiffness_target_n_per_m <= 0 && 0 <= max_stiffness_target_n_per_m,
+          "learner config: the stiffness target range [min_stiffness_target_n_per_m, "
+          "max_stiffness_target_n_per_m] must contain 0 (the demonstration's targets), got [",
+          min_stiffness_target_n_per_m, ", ", max_stiffness_target_n_per_m, "]");
+  require_non_negative(rotational_stiffness_nm_per_rad, "rotational_stiffness_nm_per_rad");
+  require_non_negative(nullspace_stiffness_nm_per_rad, "nullspace_stiffness_nm_per_rad");
+  require_positive(attractor_distance_limit_m, "attractor_distance_limit_m");
+  require(resampling_step >= 1, "learner config: resampling_step must be >= 1, got ",
+          resampling_step);
+  require_finite(max_orientation_step_fraction, "max_orientation_step_fraction");
+  require(max_orientation_step_fraction > 0 && max_orientation_step_fraction <= 2,
+          "learner config: max_orientation_step_fraction must be in (0, 2], got ",
+          max_orientation_step_fraction);
+  require_open_unit(add_point_threshold, "add_point_threshold");
+  require_open_unit(stiffness_modulation_threshold, "stiffness_modulation_threshold");
+  require_finite(nullspace_modulation_threshold, "nullspace_modulation_threshold");
+  require(nullspace_modulation_threshold >= 0 && nullspace_modulation_threshold < 1,
+          "learner config: nullspace_modulation_threshold must be in [0, 1), got ",
+          nullspace_modulation_threshold);
+  require_finite(feedback_dead_band, "feedback_dead_band");
+  require(feedback_dead_band >= 0 && feedback_dead_band < 1,
+          "learner config: feedback_dead_band must be in [0, 1), got ", feedback_dead_band);
+  require(!update_rule.empty(), "learner config: update_rule must not be empty");
+  require(!stabilizer.empty(), "learner config: stabilizer must not be empty");
+  require_positive(max_stabilizing_force_n, "max_stabilizing_force_n");
+  require(force_split == "symmetric" || force_split == "one-sided",
+          "learner config: force_split must be 'symmetric' or 'one-sided', got '", force_split,
+          "'");
+  require(!attractor_kernel.empty(), "learner config: attractor_kernel must not be empty");
+  require(!nullspace_kernel.empty(), "learner config: nullspace_kernel must not be empty");
+  require_positive(gp_jitter, "gp_jitter");
+  require(!optimizer.empty(), "learner config: optimizer must not be empty");
+  require(optimizer_restarts >= 0, "learner config: optimizer_restarts must be >= 0, got ",
+          optimizer_restarts);
+  require_positive(recording_rate_hz, "recording_rate_hz");
+  require_positive(control_rate_hz, "control_rate_hz");
+}
+
+LearnerConfig learner_preset(const std::string& name) {
+  LearnerConfig config;
+  if (name == "default") return config;
+  if (name == "reference") {
+    // The authors' public code (ILoSA.py, gaussian_process.py, utils.py) number for number.
+    config.update_rule = "kernel-scaled";
+    config.clip_pseudo_inverse = true;
+    config.force_split = "one-sided";
+    config.min_stiffness_target_n_per_m = config.min_stiffness_n_per_m;
+    config.max_stiffness_target_n_per_m = config.max_stiffness_n_per_m;
+    config.goal_labelling = false;
+    return config;
+  }
+  throw InvalidInput("unknown learner preset '" + name + "'; known: " + learner_preset_names());
+}
+
+std::string learner_preset_names() { return "default, reference"; }
+
+}  // namespace ilosa::learners

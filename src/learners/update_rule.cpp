@@ -1,0 +1,94 @@
+#include "learners/update_rule.hpp"
+
+#include <functional>
+#include <map>
+
+#include "common/errors.hpp"
+
+namespace ilosa::learners {
+namespace {
+
+// Eq. 4: Y ← Y + A⁺ ε with A = k*ᵀ(K + σn² I)⁻¹ a row, so A⁺ = Aᵀ / (A Aᵀ) (no SVD needed);
+// unclipped, the posterior mean at x moves by exactly A A⁺ ε = ε.
+class PseudoInverseRule final : public UpdateRule {
+ public:
+  explicit PseudoInverseRule(bool clip) : clip_(clip) {}
+  std::string name() const override { return "pseudo-inverse"; }
+  bool needs_posterior_weights() const override { return true; }
+  void target_change(const CorrectionContext& context,
+                     const Eigen::Ref<const Eigen::VectorXd>& epsilon,
+                     Eigen::Ref<Eigen::MatrixXd> dY) const override {
+    const auto& a = context.posterior_weights;
+    const double squared_norm = a.squaredNorm();
+    if (!(squared_norm > 0)) {  // the pseudo-inverse of a zero row is zero
+      dY.setZero();
+      return;
+    }
+    for (Eigen::Index j = 0; j < a.size(); ++j) {
+      double a_plus = a(j) / squared_norm;
+      if (clip_) a_plus = std::min(1.0, std::max(-1.0, a_plus));
+      dY.row(j) = a_plus * epsilon.transpose();
+    }
+  }
+
+ private:
+  bool clip_;
+};
+
+// The public code's default (Mészáros et al., RA-L 2022): Y ← Y + ε k*ᵀ / Σ_max.
+class KernelScaledRule final : public UpdateRule {
+ public:
+  std::string name() const override { return "kernel-scaled"; }
+  void target_change(const CorrectionContext& context,
+                     const Eigen::Ref<const Eigen::VectorXd>& epsilon,
+                     Eigen::Ref<Eigen::MatrixXd> dY) const override {
+    dY.noalias() = (context.cross_covariance / context.prior_variance) * epsilon.transpose();
+  }
+};
+
+// HG-DAgger-style baseline: every correction becomes a new point; existing targets never change.
+class AggregateRule final : public UpdateRule {
+ public:
+  std::string name() const override { return "aggregate"; }
+  bool always_adds_points() const override { return true; }
+  void target_change(const CorrectionContext&, const Eigen::Ref<const Eigen::VectorXd>&,
+                     Eigen::Ref<Eigen::MatrixXd> dY) const override {
+    dY.setZero();
+  }
+};
+
+using Factory = std::function<std::unique_ptr<UpdateRule>(const UpdateRuleOptions&)>;
+
+const std::map<std::string, Factory>& registry() {
+  static const std::map<std::string, Factory> factories{
+      {"pseudo-inverse",
+       [](const UpdateRuleOptions& o) {
+         return std::make_unique<PseudoInverseRule>(o.clip_pseudo_inverse);
+       }},
+      {"kernel-scaled",
+       [](const UpdateRuleOptions&) { return std::make_unique<KernelScaledRule>(); }},
+      {"aggregate", [](const UpdateRuleOptions&) { return std::make_unique<AggregateRule>(); }},
+  };
+  return factories;
+}
+
+}  // namespace
+
+std::vector<std::string> update_rule_names() {
+  std::vector<std::string> names;
+  for (const auto& [name, factory] : registry()) names.push_back(name);
+  return names;
+}
+
+std::unique_ptr<UpdateRule> make_update_rule(const std::string& name,
+                                             const UpdateRuleOptions& options) {
+  const auto it = registry().find(name);
+  if (it == registry().end()) {
+    std::string known;
+    for (const auto& n : update_rule_names()) known += (known.empty() ? "" : ", ") + n;
+    throw InvalidInput("unknown update rule '" + name + "'; known: " + known);
+  }
+  return it->second(options);
+}
+
+}  // namespace ilosa::learners

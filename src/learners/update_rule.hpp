@@ -1,0 +1,54 @@
+#pragma once
+// Database update rules (Sec. III-A, §6): how a correction ε at a position x where the GP is
+// certain changes the existing targets Y (N × P). Where the GP is uncertain the learner adds a
+// point instead, whatever the rule (and `aggregate` always adds one).
+//
+// Extension point: derive from UpdateRule, implement target_change(), add a line to the registry
+// in update_rule.cpp. Targets are clipped to the output limits by the learner afterwards.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace ilosa::learners {
+
+/// What a rule may use about the query point x.
+struct CorrectionContext {
+  /// k*(ξ, x), N: the noise-free cross-covariances to the database.
+  Eigen::Ref<const Eigen::VectorXd> cross_covariance;
+  /// A(ξ, x)ᵀ = (K + σn² I)⁻¹ k*, N: filled only for rules with needs_posterior_weights().
+  Eigen::Ref<const Eigen::VectorXd> posterior_weights;
+  /// Σ_max, the prior (noisy) variance of the GP.
+  double prior_variance;
+};
+
+struct UpdateRuleOptions {
+  /// The public code's clip of the pseudo-inverse A⁺ to [−1, 1] (pseudo-inverse rule only).
+  bool clip_pseudo_inverse = false;
+};
+
+class UpdateRule {
+ public:
+  UpdateRule() = default;
+  virtual ~UpdateRule() = default;
+  UpdateRule(const UpdateRule&) = delete;
+  UpdateRule& operator=(const UpdateRule&) = delete;
+
+  virtual std::string name() const = 0;
+  /// Whether every correction adds a point, certain or not (the aggregation baseline).
+  virtual bool always_adds_points() const { return false; }
+  /// Whether target_change() reads context.posterior_weights (costs an O(N²) product).
+  virtual bool needs_posterior_weights() const { return false; }
+  /// The target change dY (N × P) for the output correction ε (P) at x. Allocates nothing.
+  virtual void target_change(const CorrectionContext& context,
+                             const Eigen::Ref<const Eigen::VectorXd>& epsilon,
+                             Eigen::Ref<Eigen::MatrixXd> dY) const = 0;
+};
+
+/// "pseudo-inverse", "kernel-scaled" or "aggregate"; an unknown name lists the known ones.
+std::unique_ptr<UpdateRule> make_update_rule(const std::string& name,
+                                             const UpdateRuleOptions& options = {});
+std::vector<std::string> update_rule_names();
+
+}  // namespace ilosa::learners

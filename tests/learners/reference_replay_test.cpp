@@ -1,0 +1,75 @@
+// The `reference` preset against the authors' public code on data/reference-replay/ (its
+// README): train on demo.csv, replay events.csv, compare with reference_out.csv.
+//
+// Hyper-parameter training (gp/training.hpp) has not landed yet, so this test uses the known
+// trained optimum from the README (C = 5e-4, ℓ = 0.2 m on every axis, σn² = 1e-4, all on the
+// bounds of the ilosa preset) as the kernel spec with optimizer "none". Once training lands it
+// must train with the preset's optimiser instead.
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "common/csv_table.hpp"
+#include "learners/demonstration.hpp"
+#include "learners/ilosa_learner.hpp"
+#include "learners/replay.hpp"
+
+namespace ilosa::learners {
+namespace {
+
+const std::string kData = std::string(ILOSA_SOURCE_DIR) + "/data/reference-replay/";
+
+constexpr const char* kTrainedKernel =
+    "const(value=0.0005,bounds=[0.0005,0.04])*rbf(ard,length_scale=[0.2,0.2,0.2],"
+    "bounds=[0.025,0.2])+white(noise=0.0001,bounds=[0.0001,0.0005])";
+
+LearnerConfig reference_config_with_known_optimum() {
+  LearnerConfig config = learner_preset("reference");
+  config.attractor_kernel = kTrainedKernel;
+  config.optimizer = "none";
+  return config;
+}
+
+TEST(ReferenceReplay, StabilizerGainIsTwiceThePublicCodesAlpha) {
+  IlosaLearner learner(reference_config_with_known_optimum());
+  learner.train(build_training_set({read_demonstration_csv(kData + "demo.csv")}, 2));
+  // The public code's gradient is twice the true one, so its α = 4741.23 is half of ours.
+  EXPECT_NEAR(learner.stabilizer_gain() / 2, 4741.23, 0.01);
+}
+
+TEST(ReferenceReplay, MatchesThePublicCodeNumberForNumber) {
+  IlosaLearner learner(reference_config_with_known_optimum());
+  learner.train(build_training_set({read_demonstration_csv(kData + "demo.csv")}, 2));
+  const CsvTable out = replay_events(learner, CsvTable::read(kData + "events.csv"));
+  const CsvTable ref = CsvTable::read(kData + "reference_out.csv");
+  ASSERT_EQ(out.header(), ref.header());
+  ASSERT_EQ(out.rows(), ref.rows());
+  const Eigen::MatrixXd& a = out.values();
+  const Eigen::MatrixXd& b = ref.values();
+  double worst_attractor = 0, worst_stiffness = 0, worst_variance = 0, worst_force = 0;
+  for (Eigen::Index i = 0; i < a.rows(); ++i) {
+    SCOPED_TRACE("event row " + std::to_string(i));
+    EXPECT_NEAR(a(i, 0), b(i, 0), 1e-9);
+    for (int c = 1; c <= 3; ++c)
+      worst_attractor = std::max(worst_attractor, std::abs(a(i, c) - b(i, c)));
+    for (int c = 4; c <= 6; ++c)
+      worst_stiffness = std::max(worst_stiffness, std::abs(a(i, c) - b(i, c)));
+    worst_variance = std::max(worst_variance, std::abs(a(i, 7) - b(i, 7)));
+    for (int c = 8; c <= 10; ++c) worst_force = std::max(worst_force, std::abs(a(i, c) - b(i, c)));
+    for (int c = 1; c <= 3; ++c) EXPECT_NEAR(a(i, c), b(i, c), 1e-4) << "column " << c;
+    for (int c = 4; c <= 6; ++c) EXPECT_NEAR(a(i, c), b(i, c), 1.0) << "column " << c;
+    EXPECT_NEAR(a(i, 7), b(i, 7), 1e-6);
+    for (int c = 8; c <= 10; ++c) EXPECT_NEAR(a(i, c), b(i, c), 0.05) << "column " << c;
+    EXPECT_EQ(a(i, 11), b(i, 11));
+    EXPECT_EQ(a(i, 12), b(i, 12));
+  }
+  std::printf(
+      "reference replay, worst deviation: attractor %.3g m, stiffness %.3g N/m, "
+      "variance %.3g, force %.3g N\n",
+      worst_attractor, worst_stiffness, worst_variance, worst_force);
+}
+
+}  // namespace
+}  // namespace ilosa::learners
