@@ -11,15 +11,11 @@ Eigen::VectorXd lml_gradient_from_inverse(const kernels::Kernel& kernel,
                                           const Eigen::Ref<const Eigen::MatrixXd>& X,
                                           const Eigen::Ref<const Eigen::MatrixXd>& alpha,
                                           const Eigen::Ref<const Eigen::MatrixXd>& K_inverse) {
-  std::vector<Eigen::MatrixXd> dK;
-  kernel.gram_gradients(X, dK);
   Eigen::MatrixXd W = -static_cast<double>(alpha.cols()) * K_inverse;
   W.noalias() += alpha * alpha.transpose();
-  Eigen::VectorXd gradient(static_cast<Eigen::Index>(dK.size()));
-  for (std::size_t i = 0; i < dK.size(); ++i) {
-    gradient(static_cast<Eigen::Index>(i)) = 0.5 * (W.array() * dK[i].array()).sum();
-  }
-  return gradient;
+  Eigen::VectorXd gradient(kernel.num_hyperparameters());
+  kernel.contract_gram_gradients(X, W, gradient);
+  return 0.5 * gradient;
 }
 
 double exact_log_marginal_likelihood(const kernels::Kernel& kernel,

@@ -93,6 +93,14 @@ void SumKernel::gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& X,
   for (auto& m : right_dK) dK.push_back(std::move(m));
 }
 
+void SumKernel::contract_gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& X,
+                                        const Eigen::Ref<const Eigen::MatrixXd>& W,
+                                        Eigen::Ref<Eigen::VectorXd> out) const {
+  const int n_left = left_->num_hyperparameters();
+  left_->contract_gram_gradients(X, W, out.head(n_left));
+  right_->contract_gram_gradients(X, W, out.tail(right_->num_hyperparameters()));
+}
+
 void SumKernel::cross(const Eigen::Ref<const Eigen::MatrixXd>& A,
                       const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::MatrixXd& K) const {
   Eigen::MatrixXd other;
@@ -157,6 +165,20 @@ void ProductKernel::gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& X,
     m.array() *= K_left.array();
     dK.push_back(std::move(m));
   }
+}
+
+void ProductKernel::contract_gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& X,
+                                            const Eigen::Ref<const Eigen::MatrixXd>& W,
+                                            Eigen::Ref<Eigen::VectorXd> out) const {
+  // Σ W ∘ (∂K_a ∘ K_b) = Σ (W ∘ K_b) ∘ ∂K_a: each side contracts against W weighted by the other.
+  const int n_left = left_->num_hyperparameters();
+  Eigen::MatrixXd weighted;
+  right_->gram(X, weighted);
+  weighted.array() *= W.array();
+  left_->contract_gram_gradients(X, weighted, out.head(n_left));
+  left_->gram(X, weighted);
+  weighted.array() *= W.array();
+  right_->contract_gram_gradients(X, weighted, out.tail(right_->num_hyperparameters()));
 }
 
 void ProductKernel::cross(const Eigen::Ref<const Eigen::MatrixXd>& A,

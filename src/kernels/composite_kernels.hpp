@@ -42,6 +42,9 @@ class SumKernel final : public CompositeKernel {
   void gram(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::MatrixXd& K) const override;
   void gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& X,
                       std::vector<Eigen::MatrixXd>& dK) const override;
+  void contract_gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& X,
+                               const Eigen::Ref<const Eigen::MatrixXd>& W,
+                               Eigen::Ref<Eigen::VectorXd> out) const override;
   void cross(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::MatrixXd>& B,
              Eigen::MatrixXd& K) const override;
   void cross_point(const Eigen::Ref<const Eigen::VectorXd>& x,
@@ -59,6 +62,9 @@ class ProductKernel final : public CompositeKernel {
   void gram(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::MatrixXd& K) const override;
   void gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& X,
                       std::vector<Eigen::MatrixXd>& dK) const override;
+  void contract_gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& X,
+                               const Eigen::Ref<const Eigen::MatrixXd>& W,
+                               Eigen::Ref<Eigen::VectorXd> out) const override;
   void cross(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::MatrixXd>& B,
              Eigen::MatrixXd& K) const override;
   void cross_point(const Eigen::Ref<const Eigen::VectorXd>& x,

@@ -56,6 +56,12 @@ void ConstantKernel::gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& X,
   dK[0].setConstant(X.rows(), X.rows(), value_);  // ∂c/∂ log c = c
 }
 
+void ConstantKernel::contract_gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& /*X*/,
+                                             const Eigen::Ref<const Eigen::MatrixXd>& W,
+                                             Eigen::Ref<Eigen::VectorXd> out) const {
+  out(0) = value_ * W.sum();
+}
+
 void ConstantKernel::cross(const Eigen::Ref<const Eigen::MatrixXd>& A,
                            const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::MatrixXd& K) const {
   K.setConstant(A.rows(), B.rows(), value_);
@@ -85,6 +91,12 @@ void WhiteKernel::gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& X,
                                  std::vector<Eigen::MatrixXd>& dK) const {
   dK.resize(1);
   dK[0] = Eigen::MatrixXd::Identity(X.rows(), X.rows()) * value_;
+}
+
+void WhiteKernel::contract_gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& /*X*/,
+                                          const Eigen::Ref<const Eigen::MatrixXd>& W,
+                                          Eigen::Ref<Eigen::VectorXd> out) const {
+  out(0) = value_ * W.trace();
 }
 
 void WhiteKernel::cross(const Eigen::Ref<const Eigen::MatrixXd>& A,

@@ -42,6 +42,9 @@ class ConstantKernel final : public ScalarKernel {
   void cross_point(const Eigen::Ref<const Eigen::VectorXd>& x,
                    const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::VectorXd> k,
                    Eigen::Ref<Eigen::MatrixXd>* dk_dx) const override;
+  void contract_gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& X,
+                               const Eigen::Ref<const Eigen::MatrixXd>& W,
+                               Eigen::Ref<Eigen::VectorXd> out) const override;
   double prior_variance() const override { return value_; }
   double noise_variance() const override { return 0.0; }
 };
@@ -58,6 +61,9 @@ class WhiteKernel final : public ScalarKernel {
   void cross_point(const Eigen::Ref<const Eigen::VectorXd>& x,
                    const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::VectorXd> k,
                    Eigen::Ref<Eigen::MatrixXd>* dk_dx) const override;
+  void contract_gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& X,
+                               const Eigen::Ref<const Eigen::MatrixXd>& W,
+                               Eigen::Ref<Eigen::VectorXd> out) const override;
   double prior_variance() const override { return 0.0; }
   double noise_variance() const override { return value_; }
 };

@@ -161,6 +161,45 @@ void DistanceKernel::gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& X,
   }
 }
 
+void DistanceKernel::contract_gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& X,
+                                             const Eigen::Ref<const Eigen::MatrixXd>& W,
+                                             Eigen::Ref<Eigen::VectorXd> out) const {
+  check_dimension(X.cols(), "the input matrix");
+  const Eigen::Index n = X.rows();
+  Eigen::MatrixXd r2, k(n, n), dk_dr2(n, n);
+  squared_distances(X, X, r2);
+  {
+    Eigen::Map<const Eigen::ArrayXd> r2_flat(r2.data(), r2.size());
+    Eigen::Map<Eigen::ArrayXd> k_flat(k.data(), k.size());
+    Eigen::Map<Eigen::ArrayXd> dk_flat(dk_dr2.data(), dk_dr2.size());
+    Eigen::Ref<Eigen::ArrayXd> dk_ref(dk_flat);
+    profile(r2_flat, k_flat, &dk_ref);
+  }
+  // ∂K/∂ log ℓ_d = −2 f'(r²) Δ_d²/ℓ_d²: fold W ∘ f' once, then one pass per dimension.
+  dk_dr2.array() *= -2.0 * W.array();
+  if (ard_) {
+    for (Eigen::Index d = 0; d < X.cols(); ++d) {
+      const double inv_l = 1.0 / length_scale_(d);
+      const Eigen::ArrayXd x = X.col(d).array() * inv_l;
+      double sum = 0;
+      for (Eigen::Index j = 0; j < n; ++j) sum += (dk_dr2.col(j).array() * (x - x(j)).square()).sum();
+      out(d) = sum;
+    }
+  } else {
+    out(0) = (dk_dr2.array() * r2.array()).sum();
+  }
+  const int shapes = static_cast<int>(shape_parameters().size());
+  if (shapes == 0) return;
+  Eigen::Map<const Eigen::ArrayXd> r2_flat(r2.data(), r2.size());
+  Eigen::Map<const Eigen::ArrayXd> k_flat(k.data(), k.size());
+  Eigen::ArrayXd gradient(r2.size());
+  for (int s = 0; s < shapes; ++s) {
+    shape_gradient(s, r2_flat, k_flat, gradient);
+    out(num_length_scales() + s) =
+        (Eigen::Map<const Eigen::ArrayXd>(W.data(), W.size()) * gradient).sum();
+  }
+}
+
 void DistanceKernel::cross_point(const Eigen::Ref<const Eigen::VectorXd>& x,
                                  const Eigen::Ref<const Eigen::MatrixXd>& X,
                                  Eigen::Ref<Eigen::VectorXd> k,

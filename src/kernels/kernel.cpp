@@ -39,6 +39,16 @@ void Kernel::set_log_hyperparameters(const Eigen::Ref<const Eigen::VectorXd>& lo
   assign_log_hyperparameters(copy.data());
 }
 
+void Kernel::contract_gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& X,
+                                     const Eigen::Ref<const Eigen::MatrixXd>& W,
+                                     Eigen::Ref<Eigen::VectorXd> out) const {
+  std::vector<Eigen::MatrixXd> dK;
+  gram_gradients(X, dK);
+  for (std::size_t i = 0; i < dK.size(); ++i) {
+    out(static_cast<Eigen::Index>(i)) = (W.array() * dK[i].array()).sum();
+  }
+}
+
 std::string format_number(double value) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.17g", value);

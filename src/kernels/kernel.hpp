@@ -68,6 +68,12 @@ class Kernel {
   /// ∂K(X, X)/∂ log θ_i for every hyper-parameter i, as whole N × N matrices.
   virtual void gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& X,
                               std::vector<Eigen::MatrixXd>& dK) const = 0;
+  /// out_i = Σ_jk W_jk ∂K_jk/∂ log θ_i for every hyper-parameter i, for a symmetric W: the
+  /// trace terms of the log-marginal-likelihood gradient without materialising one N × N
+  /// matrix per hyper-parameter. The default goes through gram_gradients().
+  virtual void contract_gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& X,
+                                       const Eigen::Ref<const Eigen::MatrixXd>& W,
+                                       Eigen::Ref<Eigen::VectorXd> out) const;
   /// K(A, B), rows of A against rows of B, as distinct samples (no white noise).
   virtual void cross(const Eigen::Ref<const Eigen::MatrixXd>& A,
                      const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::MatrixXd& K) const = 0;

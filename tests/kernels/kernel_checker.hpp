@@ -95,6 +95,20 @@ inline void check_hyperparameter_gradients(kernels::Kernel& kernel, const Eigen:
   }
 }
 
+inline void check_contraction_matches_gradients(const kernels::Kernel& kernel,
+                                                const Eigen::MatrixXd& X) {
+  std::vector<Eigen::MatrixXd> dK;
+  kernel.gram_gradients(X, dK);
+  Eigen::MatrixXd W = Eigen::MatrixXd::Random(X.rows(), X.rows());
+  W = (W + W.transpose()).eval();
+  Eigen::VectorXd expected(kernel.num_hyperparameters()), contracted(kernel.num_hyperparameters());
+  for (std::size_t i = 0; i < dK.size(); ++i) {
+    expected(static_cast<Eigen::Index>(i)) = (W.array() * dK[i].array()).sum();
+  }
+  kernel.contract_gram_gradients(X, W, contracted);
+  EXPECT_TRUE(MatricesNear(contracted, expected, 1e-12, 1e-10)) << kernel.to_string();
+}
+
 inline void check_input_gradient(const kernels::Kernel& kernel, const Eigen::MatrixXd& X,
                                  const Eigen::VectorXd& x) {
   Eigen::MatrixXd G(X.rows(), X.cols());
@@ -127,6 +141,7 @@ inline void check_kernel_contract(kernels::Kernel& kernel, int dimension, std::u
     check_cross_agrees_with_gram(kernel, X);
     check_cross_point_agrees_with_cross(kernel, X, x);
     check_hyperparameter_gradients(kernel, X);
+    check_contraction_matches_gradients(kernel, X);
     check_input_gradient(kernel, X, x);
   }
 }

@@ -1,0 +1,97 @@
+#include "gp/training.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "common/errors.hpp"
+#include "gp/exact_gp.hpp"
+#include "gp/exact_lml.hpp"
+#include "gp/large_buffers.hpp"
+#include "hyperopt/registry.hpp"
+
+namespace ilosa::gp {
+namespace {
+
+/// −log p(Y | X, θ) as a function of log θ, for a minimiser. One instance per thread: it owns
+/// its kernel copy; the data are shared read-only.
+class NegativeLogMarginalLikelihood final : public hyperopt::Objective {
+ public:
+  NegativeLogMarginalLikelihood(const kernels::Kernel& kernel,
+                                const Eigen::Ref<const Eigen::MatrixXd>& X,
+                                const Eigen::Ref<const Eigen::MatrixXd>& Y, JitterOptions jitter)
+      : kernel_(kernel.clone()), X_(X), Y_(Y), jitter_(jitter) {}
+
+  int dimension() const override { return kernel_->num_hyperparameters(); }
+
+  double evaluate(const Eigen::VectorXd& log_theta, Eigen::VectorXd& gradient) override {
+    kernel_->set_log_hyperparameters(log_theta);
+    try {
+      const double lml = exact_log_marginal_likelihood(*kernel_, X_, Y_, jitter_, &gradient_);
+      gradient = -gradient_;
+      return std::isfinite(lml) ? -lml : std::numeric_limits<double>::infinity();
+    } catch (const NumericalError&) {
+      return std::numeric_limits<double>::infinity();  // not positive definite: infinitely bad
+    }
+  }
+
+ private:
+  std::unique_ptr<kernels::Kernel> kernel_;
+  Eigen::Ref<const Eigen::MatrixXd> X_, Y_;
+  JitterOptions jitter_;
+  Eigen::VectorXd gradient_;
+};
+
+}  // namespace
+
+void TrainingOptions::validate() const {
+  optimizer_options.validate();
+  jitter.validate();
+  require(restarts >= 0 && restarts <= 10000, "training: restarts must be in [0, 10000], got ",
+          restarts);
+  require(threads >= 1 && threads <= 256, "training: threads must be in [1, 256], got ", threads);
+}
+
+TrainingResult train_hyperparameters(const kernels::Kernel& initial,
+                                     const Eigen::Ref<const Eigen::MatrixXd>& X,
+                                     const Eigen::Ref<const Eigen::MatrixXd>& Y,
+                                     const TrainingOptions& options) {
+  options.validate();
+  validate_training_data(X, Y);
+  retain_large_buffers();
+  const auto start_time = std::chrono::steady_clock::now();
+  auto kernel = initial.clone();
+  kernel->bind_input_dimension(static_cast<int>(X.cols()));
+  const auto optimizer = hyperopt::make_optimizer(options.optimizer, options.optimizer_options);
+
+  hyperopt::Bounds bounds{kernel->log_lower_bounds(), kernel->log_upper_bounds()};
+  const Eigen::VectorXd x0 = bounds.clamp(kernel->log_hyperparameters());
+  hyperopt::MultiStartOptions multistart;
+  multistart.restarts = options.restarts;
+  multistart.seed = options.seed;
+  multistart.threads = options.threads;
+  const kernels::Kernel& prototype = *kernel;
+  auto summary = hyperopt::minimize_multistart(
+      [&] { return std::make_unique<NegativeLogMarginalLikelihood>(prototype, X, Y, options.jitter); },
+      *optimizer, bounds, x0, multistart);
+
+  TrainingResult result;
+  result.status = summary.best.status;
+  result.message = summary.best.message;
+  result.evaluations = summary.total_evaluations;
+  for (const auto& s : summary.starts) result.failed_evaluations += s.infeasible_evaluations;
+  if (std::isfinite(summary.best.value)) {
+    kernel->set_log_hyperparameters(summary.best.x);
+    result.log_marginal_likelihood = -summary.best.value;
+    result.kernel = std::move(kernel);
+  } else {
+    result.status = hyperopt::Status::failure;
+    result.message = "no start reached a point where the kernel matrix is positive definite";
+  }
+  result.starts = std::move(summary);
+  result.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+  return result;
+}
+
+}  // namespace ilosa::gp
