@@ -1,6 +1,5 @@
 #include "hyperopt/evaluation_tracker.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -19,7 +18,6 @@ EvaluationTracker::EvaluationTracker(Objective& f, const Bounds& bounds,
       x_(bounds.dimension()),
       g_(bounds.dimension()),
       best_value_(kInf),
-      highest_value_(-kInf),
       start_value_(kInf) {}
 
 EvaluationTracker::Outcome EvaluationTracker::call(double* value) {
@@ -54,7 +52,6 @@ EvaluationTracker::Outcome EvaluationTracker::call(double* value) {
 }
 
 void EvaluationTracker::record(double value) {
-  highest_value_ = std::max(highest_value_, value);
   if (has_feasible_ && !(value < best_value_)) return;
   has_feasible_ = true;
   best_value_ = value;

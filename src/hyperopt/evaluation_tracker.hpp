@@ -77,8 +77,6 @@ class EvaluationTracker {
   bool has_feasible() const { return has_feasible_; }
   double best_value() const { return best_value_; }
   const Eigen::VectorXd& best_x() const { return best_x_; }
-  /// The largest feasible value seen so far (−infinity before the first feasible point).
-  double highest_value() const { return highest_value_; }
 
   /// Rethrows the exception f threw, if it threw.
   void rethrow_if_failed() const;
@@ -104,7 +102,6 @@ class EvaluationTracker {
 
   bool has_feasible_ = false;
   double best_value_;
-  double highest_value_;
   double start_value_;
   Eigen::VectorXd best_x_, best_gradient_;
 

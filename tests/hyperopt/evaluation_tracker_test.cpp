@@ -51,7 +51,6 @@ TEST(EvaluationTracker, KeepsTheBestFeasiblePointAndCountsEveryCall) {
   EXPECT_EQ(t.evaluations(), 5);
   EXPECT_DOUBLE_EQ(t.best_value(), 0.0625);
   EXPECT_EQ(t.best_x(), Eigen::Vector2d(0.25, 0.5));
-  EXPECT_DOUBLE_EQ(t.highest_value(), 0.25);
   const auto s = t.summary(Eigen::Vector2d::Zero());
   EXPECT_EQ(s.evaluations, 5);
   EXPECT_EQ(s.infeasible_evaluations, 1);
@@ -99,6 +98,23 @@ TEST(EvaluationTracker, RefusesCallsOnceTheBudgetIsSpent) {
   EXPECT_THAT(t.stop_message(), HasSubstr("max_evaluations 2"));
 }
 
+TEST(EvaluationTracker, ABudgetStopOverridesTheSolversVerdictOnlyIfItShapedIt) {
+  Fixture fx;
+  OptimizerOptions options;
+  options.max_evaluations = 1;
+  EvaluationTracker t(fx.f, fx.bounds, options);
+  double value = 0;
+  Eigen::Vector2d g;
+  eval(t, {0.1, 0.1}, &value, &g);
+  // The solver stopped by itself at the budget: its verdict stands, unless it says "forced".
+  EXPECT_EQ(t.overriding_status(false), std::nullopt);
+  EXPECT_EQ(t.overriding_status(true), Status::max_evaluations);
+  // After a refusal the solver's verdict is an artefact of the refusals.
+  EXPECT_EQ(eval(t, {0.2, 0.1}, &value, &g), Outcome::refused);
+  EXPECT_EQ(t.refusals(), 1);
+  EXPECT_EQ(t.overriding_status(false), Status::max_evaluations);
+}
+
 TEST(EvaluationTracker, RequestsAStopWhenANewBestPassesTheGradientTest) {
   Fixture fx;
   OptimizerOptions options;
@@ -111,6 +127,7 @@ TEST(EvaluationTracker, RequestsAStopWhenANewBestPassesTheGradientTest) {
   eval(t, {0.5, 0.5 + 1e-4}, &value, &g);
   EXPECT_EQ(t.stop_reason(), StopReason::gradient_tolerance);
   EXPECT_EQ(t.stop_status(), Status::converged_gradient_tolerance);
+  EXPECT_EQ(t.overriding_status(false), Status::converged_gradient_tolerance);
   EXPECT_EQ(eval(t, {0.5, 0.5}, &value, &g), Outcome::refused);
 }
 

@@ -1,7 +1,9 @@
 // Checks every registered backend must pass: standard test functions to stated tolerances,
 // infeasible regions and starts, budgets, exceptions, determinism and input errors.
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <thread>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -171,6 +173,24 @@ TEST_P(OptimizerConformance, StopsWhenTheEvaluationBudgetIsSpent) {
       EXPECT_LT(s.value, s.initial_value);
     }
   }
+}
+
+TEST_P(OptimizerConformance, StopsWhenTheTimeLimitIsSpent) {
+  // Every call takes 2 ms against a limit of 1 ms, so the first check after a call stops it.
+  struct Slow final : Objective {
+    int dimension() const override { return 2; }
+    double evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& g) override {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      return rosenbrock.evaluate(x, g);
+    }
+    Rosenbrock rosenbrock{2};
+  } f;
+  OptimizerOptions options;
+  options.max_seconds = 1e-3;
+  const auto s = make(options)->minimize(f, cube(2, -5, 5), Eigen::Vector2d(-1.2, 1.0));
+  EXPECT_EQ(s.status, Status::max_time) << s.brief_report();
+  EXPECT_TRUE(s.usable());
+  EXPECT_LT(s.evaluations, 30) << s.brief_report();
 }
 
 TEST_P(OptimizerConformance, AStationaryStartConvergesOnTheGradientTestAtOnce) {
