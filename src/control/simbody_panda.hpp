@@ -39,11 +39,14 @@ struct SimbodyPandaOptions {
   /// Initial joint positions (rad).
   Vector7d q_initial_rad = panda_parameters().q_start_rad;
   bool gravity = true;
-  /// Joint stops at the Panda's limits (Simbody MobilityLinearStop): stiffness per joint
-  /// (Nm/rad, chosen so that ω√(k/I) · period < 1 at 1 kHz) and Hunt–Crossley dissipation (s/rad).
+  /// Joint stops at the Panda's limits (Simbody MobilityLinearStop). Stiffness per joint
+  /// (Nm/rad) is k = I_min ω² with I_min the smallest apparent inertia of the joint over the
+  /// workspace (1/(M⁻¹)_ii) and ω = 400 rad/s, so that ω·h = 0.4 at h = 1 ms keeps the explicit
+  /// step stable; dissipation (Hunt–Crossley, s/rad) stays stable up to impacts of ~20 rad/s.
   bool joint_stops = true;
-  Vector7d stop_stiffness_nm_per_rad = (Vector7d() << 2e4, 2e4, 2e4, 2e4, 2e3, 2e3, 2e3).finished();
-  double stop_dissipation_s_per_rad = 1.0;
+  Vector7d stop_stiffness_nm_per_rad =
+      (Vector7d() << 6e3, 6e4, 3e3, 1.5e4, 2e3, 4e3, 8e2).finished();
+  double stop_dissipation_s_per_rad = 0.2;
   /// Gaz et al. joint friction (off by default: the real robot's controller sees it, but the
   /// paper's experiments are not about it).
   bool joint_friction = false;
