@@ -1,0 +1,109 @@
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "common/errors.hpp"
+#include "learners/config_io.hpp"
+#include "learners/learner_config.hpp"
+
+namespace ilosa::learners {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string error_of(const LearnerConfig& config) {
+  try {
+    config.validate();
+  } catch (const InvalidInput& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(LearnerConfig, DefaultsAndPresetsAreValid) {
+  EXPECT_NO_THROW(LearnerConfig{}.validate());
+  EXPECT_NO_THROW(learner_preset("default").validate());
+  EXPECT_NO_THROW(learner_preset("reference").validate());
+}
+
+TEST(LearnerConfig, DefaultsAreTheParameterTable) {
+  const LearnerConfig c;
+  EXPECT_EQ(c.min_stiffness_n_per_m, 0);
+  EXPECT_EQ(c.max_stiffness_n_per_m, 2000);
+  EXPECT_EQ(c.mean_stiffness_n_per_m, 600);
+  EXPECT_EQ(c.max_stiffness_increment_n_per_m, 1400);
+  EXPECT_EQ(c.attractor_distance_limit_m, 0.04);
+  EXPECT_EQ(c.add_point_threshold, 0.4);
+  EXPECT_EQ(c.stiffness_modulation_threshold, 0.99);
+  EXPECT_EQ(c.max_stabilizing_force_n, 20);
+  EXPECT_EQ(c.feedback_dead_band, 0.05);
+  EXPECT_EQ(c.rotational_stiffness_nm_per_rad, 30);
+  EXPECT_EQ(c.resampling_step, 2);
+  EXPECT_EQ(c.recording_rate_hz, 10);
+  EXPECT_EQ(c.control_rate_hz, 100);
+}
+
+TEST(LearnerConfig, ReferencePresetIsThePublicCode) {
+  const LearnerConfig c = learner_preset("reference");
+  EXPECT_EQ(c.update_rule, "kernel-scaled");
+  EXPECT_TRUE(c.clip_pseudo_inverse);
+  EXPECT_EQ(c.force_split, "one-sided");
+  EXPECT_EQ(c.max_stiffness_target_n_per_m, 2000);
+  EXPECT_FALSE(c.goal_labelling);
+}
+
+TEST(LearnerConfig, ErrorsNameTheFieldAndValue) {
+  LearnerConfig c;
+  c.mean_stiffness_n_per_m = -5;
+  EXPECT_THAT(error_of(c), HasSubstr("mean_stiffness_n_per_m must be >= 0, got -5"));
+  c = {};
+  c.add_point_threshold = 1.2;
+  EXPECT_THAT(error_of(c), HasSubstr("add_point_threshold must be in (0, 1), got 1.2"));
+  c = {};
+  c.stiffness_modulation_threshold = 0;
+  EXPECT_THAT(error_of(c), HasSubstr("stiffness_modulation_threshold"));
+  c = {};
+  c.attractor_distance_limit_m = 0;
+  EXPECT_THAT(error_of(c), HasSubstr("attractor_distance_limit_m must be > 0"));
+  c = {};
+  c.force_split = "sideways";
+  EXPECT_THAT(error_of(c), HasSubstr("sideways"));
+  c = {};
+  c.resampling_step = 0;
+  EXPECT_THAT(error_of(c), HasSubstr("resampling_step"));
+  EXPECT_THROW(learner_preset("fancy"), InvalidInput);
+}
+
+TEST(ConfigIo, JsonRoundTripKeepsEveryField) {
+  LearnerConfig c = learner_preset("reference");
+  c.max_stabilizing_force_n = 12.5;
+  c.optimizer_seed = 7;
+  const LearnerConfig back = config_from_json(config_to_json(c));
+  EXPECT_EQ(config_to_json(back), config_to_json(c));
+}
+
+TEST(ConfigIo, UnknownKeysAndWrongTypesAreErrors) {
+  EXPECT_THROW(config_from_json(nlohmann::json{{"stiffnes", 1}}), InvalidInput);
+  EXPECT_THROW(config_from_json(nlohmann::json{{"update_rule", 3}}), InvalidInput);
+  EXPECT_THROW(config_from_json(nlohmann::json{{"resampling_step", 2.5}}), InvalidInput);
+  EXPECT_THROW(config_from_json(nlohmann::json{{"add_point_threshold", 2.0}}), InvalidInput);
+}
+
+TEST(ConfigIo, ReadsYamlOverAPreset) {
+  const std::string path = ::testing::TempDir() + "learner_config_test.yaml";
+  std::ofstream(path) << "update_rule: pseudo-inverse\nmax_stabilizing_force_n: 15\n";
+  const LearnerConfig c = read_config_file(path, learner_preset("reference"));
+  EXPECT_EQ(c.update_rule, "pseudo-inverse");
+  EXPECT_EQ(c.max_stabilizing_force_n, 15);
+  EXPECT_EQ(c.force_split, "one-sided");  // from the preset
+  std::ofstream(path) << "theta: 0.4\n";
+  EXPECT_THROW(read_config_file(path), InvalidInput);
+  std::ofstream(path) << "add_point_threshold: abc\n";
+  EXPECT_THROW(read_config_file(path), InvalidInput);
+  std::ofstream(path) << "mean_stiffness_n_per_m: -1\n";
+  EXPECT_THROW(read_config_file(path), InvalidInput);
+}
+
+}  // namespace
+}  // namespace ilosa::learners
