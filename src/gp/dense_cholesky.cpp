@@ -10,6 +10,8 @@ void dpotrf_(const char* uplo, const int* n, double* a, const int* lda, int* inf
 void dpotri_(const char* uplo, const int* n, double* a, const int* lda, int* info);
 void dpotrs_(const char* uplo, const int* n, const int* nrhs, const double* a, const int* lda,
              double* b, const int* ldb, int* info);
+void openblas_set_num_threads(int threads);
+char* openblas_get_config(void);
 void dsymv_(const char* uplo, const int* n, const double* alpha, const double* a, const int* lda,
             const double* x, const int* incx, const double* beta, double* y, const int* incy);
 }
@@ -75,6 +77,13 @@ void cholesky_solve_in_place(const Eigen::Ref<const Eigen::MatrixXd>& L,
 double log_determinant_from_cholesky(const Eigen::Ref<const Eigen::MatrixXd>& L) {
   return 2.0 * L.diagonal().array().log().sum();
 }
+
+void set_blas_threads(int threads) {
+  require(threads >= 1, "BLAS threads must be >= 1, got ", threads);
+  openblas_set_num_threads(threads);
+}
+
+std::string blas_description() { return std::string("OpenBLAS ") + openblas_get_config(); }
 
 void symmetric_matrix_vector(const double* A, int n, int lda, const double* x, double* y) {
   if (n == 0) return;

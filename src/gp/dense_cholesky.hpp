@@ -46,6 +46,12 @@ void cholesky_solve_in_place(const Eigen::Ref<const Eigen::MatrixXd>& L,
 /// log det(L Lᵀ) = 2 Σ log L_ii.
 double log_determinant_from_cholesky(const Eigen::Ref<const Eigen::MatrixXd>& L);
 
+/// Sets the BLAS library's own thread count (OpenBLAS); callers that run several factorisations
+/// in parallel set it to 1 so that the threads do not oversubscribe the cores.
+void set_blas_threads(int threads);
+/// The BLAS library in use and its configuration, for reports (e.g. "OpenBLAS 0.3.21 ...").
+std::string blas_description();
+
 /// y = A x for the symmetric A whose lower triangle is stored (n × n, leading dimension lda).
 void symmetric_matrix_vector(const double* A, int n, int lda, const double* x, double* y);
 

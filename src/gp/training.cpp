@@ -72,7 +72,9 @@ TrainingResult train_hyperparameters(const kernels::Kernel& initial,
   multistart.threads = options.threads;
   const kernels::Kernel& prototype = *kernel;
   auto summary = hyperopt::minimize_multistart(
-      [&] { return std::make_unique<NegativeLogMarginalLikelihood>(prototype, X, Y, options.jitter); },
+      [&] {
+        return std::make_unique<NegativeLogMarginalLikelihood>(prototype, X, Y, options.jitter);
+      },
       *optimizer, bounds, x0, multistart);
 
   TrainingResult result;

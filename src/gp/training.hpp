@@ -38,13 +38,13 @@ struct TrainingOptions {
 };
 
 struct TrainingResult {
-  std::unique_ptr<kernels::Kernel> kernel;  ///< the kernel with the best θ found
-  double log_marginal_likelihood = 0;       ///< at that θ
+  std::unique_ptr<kernels::Kernel> kernel;              ///< the kernel with the best θ found
+  double log_marginal_likelihood = 0;                   ///< at that θ
   hyperopt::Status status = hyperopt::Status::failure;  ///< of the best start
   std::string message;
-  int evaluations = 0;       ///< objective evaluations over all starts
-  int failed_evaluations = 0;  ///< of which the kernel matrix could not be factorised
-  double seconds = 0;        ///< wall time
+  int evaluations = 0;                 ///< objective evaluations over all starts
+  int failed_evaluations = 0;          ///< of which the kernel matrix could not be factorised
+  double seconds = 0;                  ///< wall time
   hyperopt::MultiStartSummary starts;  ///< every start's summary
   bool usable() const { return kernel != nullptr && hyperopt::is_usable(status); }
 };

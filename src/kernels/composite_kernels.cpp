@@ -42,6 +42,10 @@ std::vector<Hyperparameter> CompositeKernel::hyperparameters() const {
   return params;
 }
 
+int CompositeKernel::set_bounds(const std::string& group, double lower, double upper) {
+  return left_->set_bounds(group, lower, upper) + right_->set_bounds(group, lower, upper);
+}
+
 void CompositeKernel::assign_log_hyperparameters(const double* log_theta) {
   const int n_left = left_->num_hyperparameters();
   left_->set_log_hyperparameters(Eigen::Map<const Eigen::VectorXd>(log_theta, n_left));

@@ -16,6 +16,7 @@ class CompositeKernel : public Kernel {
   int input_dimension() const override;
   int num_hyperparameters() const override;
   std::vector<Hyperparameter> hyperparameters() const override;
+  int set_bounds(const std::string& group, double lower, double upper) override;
   const Kernel& left() const { return *left_; }
   const Kernel& right() const { return *right_; }
 

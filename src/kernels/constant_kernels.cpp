@@ -34,6 +34,16 @@ std::vector<Hyperparameter> ScalarKernel::hyperparameters() const {
   return {{name_ + "." + parameter_, value_, lower_, upper_}};
 }
 
+int ScalarKernel::set_bounds(const std::string& group, double lower, double upper) {
+  if (group != name_ + "." + parameter_) return 0;
+  require(lower > 0 && upper > lower && std::isfinite(upper), "bounds of '", group,
+          "' must satisfy 0 < lower < upper < inf, got [", lower, ", ", upper, "]");
+  lower_ = lower;
+  upper_ = upper;
+  value_ = std::min(std::max(value_, lower), upper);
+  return 1;
+}
+
 void ScalarKernel::assign_log_hyperparameters(const double* log_theta) {
   value_ = std::exp(log_theta[0]);
 }

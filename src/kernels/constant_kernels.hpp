@@ -16,6 +16,7 @@ class ScalarKernel : public Kernel {
   int input_dimension() const override { return 0; }
   int num_hyperparameters() const override { return 1; }
   std::vector<Hyperparameter> hyperparameters() const override;
+  int set_bounds(const std::string& group, double lower, double upper) override;
   double value() const { return value_; }
 
  protected:

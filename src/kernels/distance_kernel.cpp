@@ -65,6 +65,20 @@ std::vector<Hyperparameter> DistanceKernel::hyperparameters() const {
   return out;
 }
 
+void check_new_bounds(const std::string& group, double lower, double upper) {
+  require(lower > 0 && upper > lower && std::isfinite(upper), "bounds of '", group,
+          "' must satisfy 0 < lower < upper < inf, got [", lower, ", ", upper, "]");
+}
+
+int DistanceKernel::set_bounds(const std::string& group, double lower, double upper) {
+  if (group != name_ + ".length_scale") return set_shape_bounds(group, lower, upper);
+  check_new_bounds(group, lower, upper);
+  length_scale_lower_ = lower;
+  length_scale_upper_ = upper;
+  length_scale_ = length_scale_.cwiseMax(lower).cwiseMin(upper);
+  return num_length_scales();
+}
+
 void DistanceKernel::assign_log_hyperparameters(const double* log_theta) {
   for (int i = 0; i < num_length_scales(); ++i) length_scale_(i) = std::exp(log_theta[i]);
   assign_log_shape_parameters(log_theta + num_length_scales());
@@ -182,7 +196,8 @@ void DistanceKernel::contract_gram_gradients(const Eigen::Ref<const Eigen::Matri
       const double inv_l = 1.0 / length_scale_(d);
       const Eigen::ArrayXd x = X.col(d).array() * inv_l;
       double sum = 0;
-      for (Eigen::Index j = 0; j < n; ++j) sum += (dk_dr2.col(j).array() * (x - x(j)).square()).sum();
+      for (Eigen::Index j = 0; j < n; ++j)
+        sum += (dk_dr2.col(j).array() * (x - x(j)).square()).sum();
       out(d) = sum;
     }
   } else {

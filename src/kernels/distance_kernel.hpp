@@ -12,6 +12,9 @@
 
 namespace ilosa::kernels {
 
+/// Throws InvalidInput unless 0 < lower < upper < inf, naming the parameter group.
+void check_new_bounds(const std::string& group, double lower, double upper);
+
 /// A hyper-parameter's value and bounds as parsed from a spec.
 struct ParameterSetting {
   std::vector<double> values;  ///< one value, or one per input dimension (ARD length scales)
@@ -38,6 +41,7 @@ class DistanceKernel : public Kernel {
   void cross_point(const Eigen::Ref<const Eigen::VectorXd>& x,
                    const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::VectorXd> k,
                    Eigen::Ref<Eigen::MatrixXd>* dk_dx) const override;
+  int set_bounds(const std::string& group, double lower, double upper) override;
   double prior_variance() const override { return 1.0; }
   double noise_variance() const override { return 0.0; }
 
@@ -57,6 +61,10 @@ class DistanceKernel : public Kernel {
   virtual void shape_gradient(int /*index*/, const Eigen::Ref<const Eigen::ArrayXd>& /*r2*/,
                               const Eigen::Ref<const Eigen::ArrayXd>& /*k*/,
                               Eigen::Ref<Eigen::ArrayXd> /*out*/) const {}
+  /// set_bounds for a shape parameter group; returns the number of parameters changed.
+  virtual int set_shape_bounds(const std::string& /*group*/, double /*lower*/, double /*upper*/) {
+    return 0;
+  }
   /// Extra "key=value" items for to_string (shape parameters), each starting with ','.
   virtual std::string shape_spec() const { return ""; }
   void copy_state_to(DistanceKernel& other) const;

@@ -132,6 +132,16 @@ void RationalQuadraticKernel::shape_gradient(int /*index*/,
   out = k * alpha_ * (-b.log() + (r2 / (2.0 * alpha_)) / b);
 }
 
+int RationalQuadraticKernel::set_shape_bounds(const std::string& group, double lower,
+                                              double upper) {
+  if (group != "rq.alpha") return 0;
+  check_new_bounds(group, lower, upper);
+  alpha_lower_ = lower;
+  alpha_upper_ = upper;
+  alpha_ = std::min(std::max(alpha_, lower), upper);
+  return 1;
+}
+
 std::string RationalQuadraticKernel::shape_spec() const {
   return ",alpha=" + format_number(alpha_) + ",alpha_bounds=[" + format_number(alpha_lower_) + "," +
          format_number(alpha_upper_) + "]";

@@ -59,6 +59,7 @@ class RationalQuadraticKernel final : public DistanceKernel {
                       const Eigen::Ref<const Eigen::ArrayXd>& k,
                       Eigen::Ref<Eigen::ArrayXd> out) const override;
   std::string shape_spec() const override;
+  int set_shape_bounds(const std::string& group, double lower, double upper) override;
 
  private:
   double alpha_;

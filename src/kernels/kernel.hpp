@@ -63,6 +63,12 @@ class Kernel {
   /// finite; a wrong size or a non-finite value is an InvalidInput error.
   void set_log_hyperparameters(const Eigen::Ref<const Eigen::VectorXd>& log_theta);
 
+  /// Replaces the bounds of a parameter group, e.g. "rbf.length_scale" (all its dimensions),
+  /// "const.value", "white.noise", "rq.alpha", in every leaf of that kind; values outside the new
+  /// bounds are moved onto them. Returns how many hyper-parameters changed bounds (0: no such
+  /// group). Bounds must satisfy 0 < lower < upper < inf.
+  virtual int set_bounds(const std::string& group, double lower, double upper) = 0;
+
   /// K(X, X) for the N training samples in X (white noise on the diagonal, by index).
   virtual void gram(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::MatrixXd& K) const = 0;
   /// ∂K(X, X)/∂ log θ_i for every hyper-parameter i, as whole N × N matrices.

@@ -99,6 +99,22 @@ TEST(KernelRegistry, SetLogHyperparametersRejectsWrongSizesAndNonFiniteValues) {
   EXPECT_THROW(kernel->set_log_hyperparameters(Eigen::Vector2d(0, NAN)), InvalidInput);
 }
 
+TEST(KernelRegistry, SetBoundsChangesAGroupAndMovesValuesInside) {
+  auto kernel = make_kernel("ilosa");
+  kernel->bind_input_dimension(3);
+  EXPECT_EQ(kernel->set_bounds("rbf.length_scale", 0.2, 0.5), 3);
+  EXPECT_EQ(kernel->set_bounds("white.noise", 1e-6, 1e-5), 1);
+  EXPECT_EQ(kernel->set_bounds("matern32.length_scale", 0.2, 0.5), 0);
+  const auto params = kernel->hyperparameters();
+  EXPECT_DOUBLE_EQ(params[1].lower, 0.2);
+  EXPECT_DOUBLE_EQ(params[1].value, 0.2);  // 0.1 moved onto the new lower bound
+  EXPECT_DOUBLE_EQ(params[4].value, 1e-5);
+  EXPECT_THROW(kernel->set_bounds("const.value", 1, 0.5), InvalidInput);
+  auto again = make_kernel(kernel->to_string());
+  again->bind_input_dimension(3);
+  EXPECT_EQ(again->log_upper_bounds(), kernel->log_upper_bounds());
+}
+
 TEST(KernelRegistry, ListsItsNames) {
   EXPECT_THAT(kernel_names(), ::testing::ElementsAre("const", "matern32", "matern52", "rbf", "rq",
                                                      "wendland", "white"));
