@@ -77,7 +77,9 @@ int run_gp_train(const GpTrainArguments& args) {
   options.seed = args.seed;
   options.threads = args.threads;
   options.jitter.initial_jitter = args.jitter;
-  if (args.threads > 1) gp::set_blas_threads(1);  // the starts run in parallel instead
+  // One BLAS thread always: the starts run in parallel instead, and a multi-threaded BLAS sums in
+  // a thread-count-dependent order, which would make θ depend on --threads.
+  gp::set_blas_threads(1);
   const auto result = gp::train_hyperparameters(*kernel, X, Y, options);
 
   nlohmann::ordered_json out;
