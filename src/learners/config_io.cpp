@@ -39,6 +39,7 @@ std::vector<Field> fields(LearnerConfig& c) {
       {"stiffness_modulation_threshold", &c.stiffness_modulation_threshold},
       {"nullspace_modulation_threshold", &c.nullspace_modulation_threshold},
       {"feedback_dead_band", &c.feedback_dead_band},
+      {"stiffness_comparison_tolerance_n_per_m", &c.stiffness_comparison_tolerance_n_per_m},
       {"goal_labelling", &c.goal_labelling},
       {"update_rule", &c.update_rule},
       {"clip_pseudo_inverse", &c.clip_pseudo_inverse},

@@ -14,7 +14,8 @@ struct FeedbackIncrements {
   Eigen::Vector3d stiffness_n_per_m = Eigen::Vector3d::Zero();  ///< ΔK_inc (ε of the stiffness GP)
 };
 
-/// `attractor_distance_m` Δx and `stiffness_n_per_m` K are the clipped predictions at x.
+/// `attractor_distance_m` Δx and `stiffness_n_per_m` K are the clipped predictions at x;
+/// `mean_stiffness_n_per_m` is the K_mean of the test K_i > K_mean (plus any round-off margin).
 FeedbackIncrements interpret_feedback(const Eigen::Vector3d& input,
                                       const Eigen::Vector3d& attractor_distance_m,
                                       const Eigen::Vector3d& stiffness_n_per_m,

@@ -2,6 +2,7 @@
 
 #include "common/errors.hpp"
 #include "gp/exact_lml.hpp"
+#include "gp/training.hpp"
 
 namespace ilosa::learners {
 
@@ -9,17 +10,31 @@ HyperparameterTrainingSummary train_hyperparameters(kernels::Kernel& kernel,
                                                     const Eigen::Ref<const Eigen::MatrixXd>& X,
                                                     const Eigen::Ref<const Eigen::MatrixXd>& Y,
                                                     const HyperparameterTrainingOptions& options) {
-  require(options.optimizer == "none", "hyper-parameter training with optimizer '",
-          options.optimizer,
-          "' is not available in this build yet: the GP training entry point (gp/training.hpp) "
-          "has not landed. Use optimizer 'none' with trained values in the kernel spec.");
-  gp::JitterOptions jitter;
-  jitter.initial_jitter = options.jitter;
   HyperparameterTrainingSummary summary;
-  summary.optimizer = "none";
-  summary.log_marginal_likelihood =
-      gp::exact_log_marginal_likelihood(kernel, X, Y, jitter, nullptr);
-  summary.message = "kept the kernel spec's hyper-parameters (optimizer 'none')";
+  summary.optimizer = options.optimizer;
+  if (options.optimizer == "none") {
+    gp::JitterOptions jitter;
+    jitter.initial_jitter = options.jitter;
+    summary.log_marginal_likelihood =
+        gp::exact_log_marginal_likelihood(kernel, X, Y, jitter, nullptr);
+    summary.message = "kept the kernel spec's hyper-parameters (optimizer 'none')";
+    return summary;
+  }
+  gp::TrainingOptions training;
+  training.optimizer = options.optimizer;
+  training.restarts = options.restarts;
+  training.seed = options.seed;
+  training.jitter.initial_jitter = options.jitter;
+  const gp::TrainingResult result = gp::train_hyperparameters(kernel, X, Y, training);
+  if (!result.usable())
+    throw NumericalError("hyper-parameter training with '" + options.optimizer +
+                         "' failed: " + result.message);
+  kernel.set_log_hyperparameters(result.kernel->log_hyperparameters());
+  summary.optimized = true;
+  summary.log_marginal_likelihood = result.log_marginal_likelihood;
+  summary.message = "trained with " + options.optimizer + " (" + std::to_string(options.restarts) +
+                    " restarts, " + std::to_string(result.evaluations) + " evaluations, " +
+                    std::to_string(result.seconds) + " s): " + result.message;
   return summary;
 }
 

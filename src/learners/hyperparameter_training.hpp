@@ -3,9 +3,9 @@
 // demonstration, maximise the log marginal likelihood). Everything else in the learner only
 // *fits* with fixed hyper-parameters.
 //
-// Status: the GP training entry point (gp/training.hpp, on the hyperopt backends) has not landed
-// yet. Until it does, only optimizer "none" (keep the kernel spec's values) is accepted; any
-// other backend name is an InvalidInput error that says so. Nothing is silently left untrained.
+// Backends come from gp::train_hyperparameters (gp/training.hpp, on the hyperopt registry:
+// "nlopt-lbfgs", "ceres-lbfgs"); "none" keeps the kernel spec's values. An unknown backend is an
+// InvalidInput error listing the known ones; a run with no usable result is a NumericalError.
 #include <string>
 
 #include <Eigen/Core>

@@ -206,9 +206,9 @@ CorrectionResult IlosaLearner::correct(const Eigen::Vector3d& x, const Eigen::Ve
         (config_.max_stiffness_increment_n_per_m - predicted_increment_.array()).matrix();
     ++counters_.goal_labels;
   } else {
-    result.increments =
-        interpret_feedback(input, predicted_distance_, unshaped_stiffness_,
-                           config_.attractor_distance_limit_m, config_.mean_stiffness_n_per_m);
+    result.increments = interpret_feedback(
+        input, predicted_distance_, unshaped_stiffness_, config_.attractor_distance_limit_m,
+        config_.mean_stiffness_n_per_m + config_.stiffness_comparison_tolerance_n_per_m);
   }
   const double noise = policy_gp_.observation_noise();
   const double prior = policy_gp_.kernel().prior_variance() + noise;

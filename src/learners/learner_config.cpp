@@ -66,6 +66,8 @@ void LearnerConfig::validate() const {
   require_finite(feedback_dead_band, "feedback_dead_band");
   require(feedback_dead_band >= 0 && feedback_dead_band < 1,
           "learner config: feedback_dead_band must be in [0, 1), got ", feedback_dead_band);
+  require_non_negative(stiffness_comparison_tolerance_n_per_m,
+                       "stiffness_comparison_tolerance_n_per_m");
   require(!update_rule.empty(), "learner config: update_rule must not be empty");
   require(!stabilizer.empty(), "learner config: stabilizer must not be empty");
   require_positive(max_stabilizing_force_n, "max_stabilizing_force_n");

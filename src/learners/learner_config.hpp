@@ -52,6 +52,10 @@ struct LearnerConfig {
   // --- feedback ---
   /// Teleoperation inputs u ∈ [−1, 1]³ count as feedback only if some |u_i| exceeds this.
   double feedback_dead_band = 0.05;
+  /// Eq. 5 treats K as above K_mean only beyond this margin (N/m). The incremental target
+  /// updates leave round-off of ~1e-13 N/m in ΔK where the targets are back at 0; without the
+  /// margin that round-off alone would flip the interpretation (the public code refits exactly).
+  double stiffness_comparison_tolerance_n_per_m = 1e-6;
   /// Whether the goal button labels the current position (zero Δx, ΔK at its maximum).
   bool goal_labelling = true;
   /// Database update rule by name: "pseudo-inverse", "kernel-scaled" or "aggregate".

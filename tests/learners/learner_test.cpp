@@ -47,10 +47,33 @@ TEST(TrainingSet, RejectsBadDemonstrations) {
   EXPECT_THROW(build_training_set({}, 2), InvalidInput);
 }
 
-TEST(Training, UntrainableOptimizerIsAClearError) {
-  LearnerConfig config;  // optimizer nlopt-lbfgs: not wired until gp/training.hpp lands
+TEST(Training, UnknownOptimizerIsAnErrorNamingIt) {
+  LearnerConfig config;
+  config.optimizer = "simplex-of-doom";
   IlosaLearner learner(config);
-  EXPECT_THROW(learner.train(build_training_set({arc_demonstration()}, 2)), InvalidInput);
+  try {
+    learner.train(build_training_set({arc_demonstration()}, 2));
+    FAIL() << "no error";
+  } catch (const InvalidInput& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("simplex-of-doom"));
+  }
+}
+
+TEST(Training, EveryBackendRaisesTheLikelihoodAndTheStiffnessGpSharesTheKernel) {
+  const TrainingSet data = build_training_set({arc_demonstration()}, 2);
+  IlosaLearner fixed(fixed_kernel_config("ilosa"));  // the preset's initial θ, not trained
+  const double initial = fixed.train(data).log_marginal_likelihood;
+  for (const char* backend : {"nlopt-lbfgs", "ceres-lbfgs"}) {
+    LearnerConfig config;
+    config.optimizer = backend;
+    config.optimizer_restarts = 3;
+    IlosaLearner learner(config);
+    const auto summary = learner.train(data);
+    EXPECT_TRUE(summary.optimized) << backend;
+    EXPECT_GT(summary.log_marginal_likelihood, initial) << backend << ": " << summary.message;
+    // The trained kernel is the one saved (and so the stiffness GP's, which shares the GP).
+    EXPECT_EQ(learner.state().attractor_kernel_spec, learner.attractor_kernel().to_string());
+  }
 }
 
 struct Trained {

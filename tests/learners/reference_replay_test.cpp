@@ -1,10 +1,6 @@
-// The `reference` preset against the authors' public code on data/reference-replay/ (its
-// README): train on demo.csv, replay events.csv, compare with reference_out.csv.
-//
-// Hyper-parameter training (gp/training.hpp) has not landed yet, so this test uses the known
-// trained optimum from the README (C = 5e-4, ℓ = 0.2 m on every axis, σn² = 1e-4, all on the
-// bounds of the ilosa preset) as the kernel spec with optimizer "none". Once training lands it
-// must train with the preset's optimiser instead.
+// `ilosa train --preset reference` then `ilosa replay` against the authors' public code on
+// data/reference-replay/ (its README): train on demo.csv for real (NLopt L-BFGS, 20 restarts),
+// replay events.csv, compare with reference_out.csv.
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -21,26 +17,28 @@ namespace {
 
 const std::string kData = std::string(ILOSA_SOURCE_DIR) + "/data/reference-replay/";
 
-constexpr const char* kTrainedKernel =
-    "const(value=0.0005,bounds=[0.0005,0.04])*rbf(ard,length_scale=[0.2,0.2,0.2],"
-    "bounds=[0.025,0.2])+white(noise=0.0001,bounds=[0.0001,0.0005])";
-
-LearnerConfig reference_config_with_known_optimum() {
-  LearnerConfig config = learner_preset("reference");
-  config.attractor_kernel = kTrainedKernel;
-  config.optimizer = "none";
-  return config;
+// The README's trained optimum: C = 5e-4, ℓ = 0.2 m on every axis, σn² = 1e-4, all on the bounds.
+TEST(ReferenceReplay, TrainingFindsThePublicCodesOptimum) {
+  IlosaLearner learner(learner_preset("reference"));
+  const auto summary =
+      learner.train(build_training_set({read_demonstration_csv(kData + "demo.csv")}, 2));
+  EXPECT_TRUE(summary.optimized) << summary.message;
+  const auto h = learner.attractor_kernel().hyperparameters();
+  ASSERT_EQ(h.size(), 5u);
+  EXPECT_NEAR(h[0].value, 5e-4, 1e-9) << h[0].name;
+  for (int i = 1; i <= 3; ++i) EXPECT_NEAR(h[i].value, 0.2, 1e-6) << h[i].name;
+  EXPECT_NEAR(h[4].value, 1e-4, 1e-9) << h[4].name;
 }
 
 TEST(ReferenceReplay, StabilizerGainIsTwiceThePublicCodesAlpha) {
-  IlosaLearner learner(reference_config_with_known_optimum());
+  IlosaLearner learner(learner_preset("reference"));
   learner.train(build_training_set({read_demonstration_csv(kData + "demo.csv")}, 2));
   // The public code's gradient is twice the true one, so its α = 4741.23 is half of ours.
   EXPECT_NEAR(learner.stabilizer_gain() / 2, 4741.23, 0.01);
 }
 
 TEST(ReferenceReplay, MatchesThePublicCodeNumberForNumber) {
-  IlosaLearner learner(reference_config_with_known_optimum());
+  IlosaLearner learner(learner_preset("reference"));
   learner.train(build_training_set({read_demonstration_csv(kData + "demo.csv")}, 2));
   const CsvTable out = replay_events(learner, CsvTable::read(kData + "events.csv"));
   const CsvTable ref = CsvTable::read(kData + "reference_out.csv");
