@@ -1,0 +1,57 @@
+// command() runs in the control loop: once sized by make_command(), it must not touch the heap.
+// Counts calls to malloc by interposing it in this executable (as tests/gp does); skipped under
+// AddressSanitizer, which replaces malloc itself.
+#include <atomic>
+#include <cstdlib>
+
+#include <gtest/gtest.h>
+
+#include "learner_fixtures.hpp"
+
+#if defined(__SANITIZE_ADDRESS__)
+#define ILOSA_UNDER_ASAN 1
+#else
+#define ILOSA_UNDER_ASAN 0
+#endif
+
+namespace {
+std::atomic<long> malloc_calls{0};
+}
+
+#if !ILOSA_UNDER_ASAN
+extern "C" void* __libc_malloc(std::size_t size);
+extern "C" void* malloc(std::size_t size) {
+  malloc_calls.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(size);
+}
+#endif
+
+namespace ilosa::learners {
+namespace {
+
+TEST(Command, AllocatesNothingInSteadyState) {
+  if (ILOSA_UNDER_ASAN) GTEST_SKIP() << "malloc is AddressSanitizer's in this build";
+  for (const char* rule : {"kernel-scaled", "pseudo-inverse"}) {
+    LearnerConfig config = testing::fixed_kernel_config(testing::kShortKernel);
+    config.update_rule = rule;
+    IlosaLearner learner(config);
+    learner.train(build_training_set({testing::arc_demonstration(60, 7)}, 2));
+    Command command = learner.make_command();
+    const Eigen::Vector4d q(1, 0, 0, 0);
+    const Eigen::Vector3d x(0.55, 0.12, 0.31);
+    learner.command(x, q, command);  // sizes the kernels' scratch
+    // A correction on the data changes targets but not the database size.
+    ASSERT_TRUE(learner.correct(x, {0.2, 0, 0}, false).modified_existing);
+    const long before = malloc_calls.load();
+    for (int i = 0; i < 100; ++i) {
+      learner.command(x + Eigen::Vector3d(0.001 * i, 0, 0), q, command);
+    }
+    EXPECT_EQ(malloc_calls.load() - before, 0) << rule;
+    // The counter works: training allocates.
+    learner.train(build_training_set({testing::arc_demonstration(60, 7)}, 2));
+    EXPECT_GT(malloc_calls.load() - before, 0);
+  }
+}
+
+}  // namespace
+}  // namespace ilosa::learners
