@@ -6,8 +6,9 @@
 //
 // Output keys (other tools parse them; extend, never rename): lml, theta (name → value),
 // kernel (spec with the fitted values), seconds, evaluations, status, plus message,
-// failed_evaluations, n, regressor, optimizer, restarts, seed, threads, peak_memory_bytes.
-// Bad input → message on stderr, exit code 2; no usable optimum → the JSON, exit code 1.
+// failed_evaluations, cached_evaluations, n, regressor, optimizer, restarts, seed, threads,
+// peak_memory_bytes. Bad input → message on stderr, exit code 2; no usable optimum → the JSON, exit
+// code 1.
 #include <iostream>
 #include <thread>
 
@@ -95,6 +96,7 @@ int run_gp_train(const GpTrainArguments& args) {
   out["status"] = hyperopt::to_string(result.status);
   out["message"] = result.message;
   out["failed_evaluations"] = result.failed_evaluations;
+  out["cached_evaluations"] = result.cached_evaluations;
   out["n"] = X.rows();
   out["regressor"] = "exact";
   out["optimizer"] = args.optimizer;

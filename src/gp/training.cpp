@@ -82,6 +82,7 @@ TrainingResult train_hyperparameters(const kernels::Kernel& initial,
   result.message = summary.best.message;
   result.evaluations = summary.total_evaluations;
   for (const auto& s : summary.starts) result.failed_evaluations += s.infeasible_evaluations;
+  result.cached_evaluations = summary.cache_hits;
   if (std::isfinite(summary.best.value)) {
     kernel->set_log_hyperparameters(summary.best.x);
     result.log_marginal_likelihood = -summary.best.value;

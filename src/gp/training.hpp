@@ -44,6 +44,7 @@ struct TrainingResult {
   std::string message;
   int evaluations = 0;                 ///< objective evaluations over all starts
   int failed_evaluations = 0;          ///< of which the kernel matrix could not be factorised
+  int cached_evaluations = 0;          ///< of which answered from the multi-start's shared cache
   double seconds = 0;                  ///< wall time
   hyperopt::MultiStartSummary starts;  ///< every start's summary
   bool usable() const { return kernel != nullptr && hyperopt::is_usable(status); }

@@ -20,6 +20,8 @@ find_package(Ceres 2.1 REQUIRED GLOBAL)
 ilosa_add_library(hyperopt
   SOURCES
     bounds.cpp
+    bound_corner_probe.cpp
+    shared_evaluation_cache.cpp
     status.cpp
     optimizer_options.cpp
     optimization_summary.cpp

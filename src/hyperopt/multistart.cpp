@@ -9,6 +9,8 @@
 #include <thread>
 
 #include "common/errors.hpp"
+#include "hyperopt/bound_corner_probe.hpp"
+#include "hyperopt/shared_evaluation_cache.hpp"
 
 namespace ilosa::hyperopt {
 namespace {
@@ -95,6 +97,7 @@ MultiStartSummary minimize_multistart(
   std::vector<std::exception_ptr> errors(count);
   // Starts are claimed in index order, so every start below one that threw has been claimed
   // and run; the lowest-index exception is therefore the same for every thread count.
+  SharedEvaluationCache cache;
   std::atomic<int> next{0};
   std::atomic<bool> failed{false};
   const auto work = [&] {
@@ -102,10 +105,12 @@ MultiStartSummary minimize_multistart(
       const int i = next.fetch_add(1);
       if (i >= count) return;
       try {
-        const std::unique_ptr<Objective> f = make_objective();
-        require(f != nullptr, "minimize_multistart: make_objective returned null for start ", i);
+        std::unique_ptr<Objective> inner = make_objective();
+        require(inner != nullptr, "minimize_multistart: make_objective returned null for start ",
+                i);
+        const auto f = std::make_unique<CachedObjective>(std::move(inner), cache);
         const Eigen::VectorXd start = points.col(i);
-        results[i] = optimizer.minimize(*f, bounds, start);
+        results[i] = minimize_with_corner_probe(optimizer, *f, bounds, start);
       } catch (...) {
         errors[i] = std::current_exception();
         failed = true;
@@ -132,6 +137,7 @@ MultiStartSummary minimize_multistart(
   summary.best_start = choose_best(results);
   summary.best = results[summary.best_start];
   for (const auto& r : results) summary.total_evaluations += r.evaluations;
+  summary.cache_hits = cache.hits();
   summary.starts = std::move(results);
   summary.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

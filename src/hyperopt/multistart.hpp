@@ -49,8 +49,11 @@ struct MultiStartSummary {
   int best_start = 0;
   /// One summary per start, in start order: index 0 is x0, 1..restarts the random starts.
   std::vector<OptimizationSummary> starts;
-  /// Sum of evaluations over all starts.
+  /// Sum of evaluations over all starts, as the optimisers requested them (deterministic).
   int total_evaluations = 0;
+  /// Of those, answered from the shared cache of bit-identical points (shared_evaluation_cache.hpp)
+  /// instead of evaluating again; depends on thread timing, so informational only.
+  int cache_hits = 0;
   /// Wall-clock time of the whole multi-start.
   double seconds = 0;
 };

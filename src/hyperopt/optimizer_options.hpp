@@ -26,6 +26,11 @@ struct OptimizerOptions {
   /// means the same thing for each. >= 0; 0 disables the test.
   double gradient_tolerance = 1e-8;
 
+  /// In a multi-start, probe the box corner that the start's gradient points to before running
+  /// the backend (bound_corner_probe.hpp): two evaluations instead of ~6 (NLopt) or ~30 (Ceres)
+  /// when the optimum lies on the bounds, one extra evaluation otherwise.
+  bool probe_bound_corner = true;
+
   /// Correction pairs kept by L-BFGS (NLopt vector_storage, Ceres max_lbfgs_rank). More pairs
   /// model curvature better at O(memory · n) cost per iteration. Must be in [1, 1000].
   int lbfgs_memory = 10;

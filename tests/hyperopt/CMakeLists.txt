@@ -13,5 +13,6 @@ ilosa_add_test(hyperopt_test
     optimizer_conformance_test.cpp
     registry_test.cpp
     multistart_test.cpp
+    bound_corner_probe_test.cpp
   DEPS ilosa::hyperopt Ceres::ceres
     $<TARGET_NAME_IF_EXISTS:NLopt::nlopt_cxx> $<TARGET_NAME_IF_EXISTS:NLopt::nlopt>)
