@@ -171,6 +171,40 @@ TEST(Learner, PseudoInverseMovesTheMeanByExactlyEpsilon) {
             1e-10);
 }
 
+TEST(Learner, PseudoInverseStaysExactAfterAddedPoints) {
+  // The posterior weights grow with the database by the same block update as the GP.
+  LearnerConfig config = fixed_kernel_config(kShortKernel);
+  config.update_rule = "pseudo-inverse";
+  Trained t(config);
+  for (int i = 0; i < 5; ++i) {
+    const Eigen::Vector3d far(0.9 + 0.08 * i, 0.1, 0.3);
+    ASSERT_TRUE(t.learner.correct(far, {0.2, 0, 0}, false).added_point);
+  }
+  EXPECT_EQ(t.learner.size(), 45);
+  const Eigen::Vector3d x(0.99, 0.1, 0.3);  // next to an added point: certain now
+  t.learner.command(x, kIdentity, t.command);
+  const Eigen::Vector3d before = t.command.predicted_attractor_distance_m;
+  const CorrectionResult r = t.learner.correct(x, {-0.1, 0.1, 0}, false);
+  ASSERT_TRUE(r.modified_existing);
+  t.learner.command(x, kIdentity, t.command);
+  EXPECT_LT((t.command.predicted_attractor_distance_m - before - r.increments.attractor_distance_m)
+                .cwiseAbs()
+                .maxCoeff(),
+            1e-10);
+}
+
+TEST(Learner, CorrectWithoutAPrecedingCommandPredictsItself) {
+  Trained a(fixed_kernel_config(kShortKernel)), b(fixed_kernel_config(kShortKernel));
+  const Eigen::Vector3d x(0.6, 0.01, 0.3), elsewhere(0.4, 0.2, 0.3);
+  a.learner.command(elsewhere, kIdentity, a.command);  // a stale prediction at another x
+  b.learner.command(x, kIdentity, b.command);
+  const CorrectionResult ra = a.learner.correct(x, {0.3, 0, -0.2}, false);
+  const CorrectionResult rb = b.learner.correct(x, {0.3, 0, -0.2}, false);
+  EXPECT_EQ(ra.increments.attractor_distance_m, rb.increments.attractor_distance_m);
+  EXPECT_EQ(ra.modified_existing, rb.modified_existing);
+  EXPECT_EQ(a.learner.state().attractor_targets_m, b.learner.state().attractor_targets_m);
+}
+
 TEST(Learner, TargetsStayInsideTheirLimits) {
   for (const char* rule : {"kernel-scaled", "pseudo-inverse", "aggregate"}) {
     LearnerConfig config = fixed_kernel_config(kShortKernel);
