@@ -19,5 +19,7 @@ ilosa_add_library(control
 # Debian's Simbody 3.7 is built without NDEBUG, and some of its inline header code differs with
 # NDEBUG (class layouts seen through inlined members): a Release translation unit that includes
 # Simbody with -DNDEBUG crashes inside realizeTopology(). Compile those files as Simbody was.
+# GCC 12 with the sanitizers reports a false -Warray-bounds inside Simbody's Rotation (a strided
+# Row view of a Mat33, inlined into these files); it is off for them only.
 set_source_files_properties(simbody_panda.cpp simbody_scene.cpp simbody_arm_model.cpp
-  PROPERTIES COMPILE_OPTIONS "-UNDEBUG")
+  PROPERTIES COMPILE_OPTIONS "-UNDEBUG;-Wno-array-bounds")

@@ -2,9 +2,9 @@
 // The scene API of the simulated Panda, free of Simbody types: tasks add rigid bodies with
 // contact shapes, contact surfaces fixed in the world, contact shapes on the hand, and custom
 // forces written as callbacks (a plug held in a socket by a detent, a box on a table, a board to
-// wipe). Contact is Simbody's compliant Hunt–Crossley contact with Hosford–Stribeck friction;
-// supported pairs: half-space with sphere, ellipsoid or brick; sphere with sphere; ellipsoid
-// pairs. Other pairs are ignored by Simbody: write a custom force for them.
+// wipe). Contact is Simbody's compliant Hunt–Crossley contact with Stribeck friction; the pairs
+// it handles among these shapes: half-space with sphere, ellipsoid or brick, and sphere with
+// sphere. Other pairs (brick–brick, sphere–brick) produce no force: write a custom force.
 #include <functional>
 #include <string>
 #include <vector>
@@ -19,7 +19,7 @@ inline constexpr BodyId kGround = -1;
 inline constexpr BodyId kHand = -2;
 
 struct ContactMaterialSpec {
-  double stiffness_n_per_m = 1e6;    ///< Hunt–Crossley plane-strain stiffness (Pa-like, N/m²)
+  double stiffness_pa = 1e6;  ///< Hunt–Crossley plane-strain modulus (Pa); Simbody combines two
   double dissipation_s_per_m = 1.0;  ///< Hunt–Crossley dissipation (s/m)
   double static_friction = 0.5;
   double dynamic_friction = 0.4;

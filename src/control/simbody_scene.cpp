@@ -8,8 +8,8 @@
 namespace ilosa::control {
 
 void ContactMaterialSpec::validate() const {
-  require(stiffness_n_per_m > 0.0 && std::isfinite(stiffness_n_per_m),
-          "contact material: stiffness_n_per_m must be > 0, got ", stiffness_n_per_m);
+  require(stiffness_pa > 0.0 && std::isfinite(stiffness_pa),
+          "contact material: stiffness_pa must be > 0, got ", stiffness_pa);
   require(dissipation_s_per_m >= 0.0, "contact material: dissipation_s_per_m must be >= 0, got ",
           dissipation_s_per_m);
   require(static_friction >= dynamic_friction && dynamic_friction >= 0.0,
@@ -50,7 +50,7 @@ namespace {
 
 SimTK::ContactSurface make_surface(const ContactShape& shape) {
   const SimTK::ContactMaterial material(
-      shape.material.stiffness_n_per_m, shape.material.dissipation_s_per_m,
+      shape.material.stiffness_pa, shape.material.dissipation_s_per_m,
       shape.material.static_friction, shape.material.dynamic_friction,
       shape.material.viscous_friction);
   switch (shape.kind) {
@@ -178,7 +178,7 @@ void SimbodyPanda::add_half_space(const Eigen::Vector3d& p_W, const Eigen::Vecto
   // Simbody's half-space fills x > 0 of its frame: its frame's x axis must point along −n.
   const SimTK::Rotation R_WS(SimTK::UnitVec3(detail::to_simtk(Eigen::Vector3d(-n_W.normalized()))),
                              SimTK::XAxis);
-  const SimTK::ContactMaterial mat(material.stiffness_n_per_m, material.dissipation_s_per_m,
+  const SimTK::ContactMaterial mat(material.stiffness_pa, material.dissipation_s_per_m,
                                    material.static_friction, material.dynamic_friction,
                                    material.viscous_friction);
   SimTK::ContactSurface surface(SimTK::ContactGeometry::HalfSpace(), mat);

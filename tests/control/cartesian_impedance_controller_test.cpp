@@ -102,7 +102,8 @@ TEST(CartesianImpedanceController, ClipsTheAttractorErrorAndLimitsTheTorqueRate)
     EXPECT_NEAR(out.error[0], -0.05, 1e-12);
     EXPECT_LE((out.tau_d_nm - tau_prev).cwiseAbs().maxCoeff(), 1.0 + 1e-12);
     EXPECT_TRUE(out.tau_total_nm.allFinite());
-    EXPECT_TRUE((out.tau_total_nm.cwiseAbs().array() <= panda_parameters().tau_max_nm.array()).all());
+    EXPECT_TRUE(
+        (out.tau_total_nm.cwiseAbs().array() <= panda_parameters().tau_max_nm.array()).all());
     tau_prev = out.tau_d_nm;
   }
   // After the ramp the torque is the clipped spring: K · 0.05 m = 30 N along x.

@@ -27,8 +27,11 @@ TEST(ScheduledWrench, ActsOnItsHalfOpenIntervalsAndAdds) {
   EXPECT_EQ(schedule.wrench(at_time(0.25)), a.F_W + b.F_W);
   EXPECT_EQ(schedule.wrench(at_time(0.3))[0], 0.0);
   EXPECT_EQ(schedule.wrench(at_time(0.4)), Vector6d::Zero());
-  EXPECT_THAT([] { ScheduledWrench({{0.5, 0.5, Vector6d::Zero()}}); },
-              ::testing::ThrowsMessage<InvalidInput>(::testing::HasSubstr("segment 0")));
+  EXPECT_THAT(
+      [] {
+        ScheduledWrench({{0.5, 0.5, Vector6d::Zero()}});
+      },
+      ::testing::ThrowsMessage<InvalidInput>(::testing::HasSubstr("segment 0")));
 }
 
 TEST(RandomForceDisturbance, IsReproducibleFromItsSeedAndHasThePapersStatistics) {
@@ -50,15 +53,15 @@ TEST(RandomForceDisturbance, IsReproducibleFromItsSeedAndHasThePapersStatistics)
   double var = 0.0;
   for (double m : magnitudes) var += (m - mean) * (m - mean);
   const double stddev = std::sqrt(var / static_cast<double>(magnitudes.size() - 1));
-  std::printf("random pushes (seed 42): mean |F| %.3f N, std %.3f N over %zu draws\n", mean,
-              stddev, magnitudes.size());
+  std::printf("random pushes (seed 42): mean |F| %.3f N, std %.3f N over %zu draws\n", mean, stddev,
+              magnitudes.size());
   EXPECT_NEAR(mean, 10.0, 0.3);
   EXPECT_NEAR(stddev, 5.0, 0.3);
 
   options.seed = 43;
   RandomForceDisturbance c(options);
-  EXPECT_NE(c.wrench(at_time(0.05)), RandomForceDisturbance(RandomForceDisturbance::Options{})
-                                         .wrench(at_time(0.05)));
+  EXPECT_NE(c.wrench(at_time(0.05)),
+            RandomForceDisturbance(RandomForceDisturbance::Options{}).wrench(at_time(0.05)));
 }
 
 TEST(RandomForceDisturbance, HoldsEachPushForItsHoldTimeAndThenStops) {

@@ -24,9 +24,9 @@ Eigen::Matrix4d dh(double a, double d, double alpha, double theta) {
   const double ca = std::cos(alpha), sa = std::sin(alpha);
   const double ct = std::cos(theta), st = std::sin(theta);
   Eigen::Matrix4d T;
-  T << ct, -st, 0, a,  //
+  T << ct, -st, 0, a,                  //
       st * ca, ct * ca, -sa, -d * sa,  //
-      st * sa, ct * sa, ca, d * ca,  //
+      st * sa, ct * sa, ca, d * ca,    //
       0, 0, 0, 1;
   return T;
 }
@@ -37,9 +37,9 @@ Eigen::Matrix4d dh_tcp(const Vector7d& q) {
   const double alpha[7] = {0, -kPi / 2, kPi / 2, kPi / 2, -kPi / 2, kPi / 2, kPi / 2};
   Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
   for (int i = 0; i < 7; ++i) T = T * dh(a[i], d[i], alpha[i], q[i]);
-  T = T * dh(0, 0.107, 0, 0);      // flange
-  T = T * dh(0, 0, 0, -kPi / 4);   // hand
-  T = T * dh(0, 0.1034, 0, 0);     // TCP
+  T = T * dh(0, 0.107, 0, 0);     // flange
+  T = T * dh(0, 0, 0, -kPi / 4);  // hand
+  T = T * dh(0, 0.1034, 0, 0);    // TCP
   return T;
 }
 

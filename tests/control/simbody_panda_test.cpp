@@ -20,7 +20,7 @@ namespace {
 using ilosa::testing::MatricesNear;
 
 struct EnergyRun {
-  double max_error_j = 0.0;   // max |E(t) − E(0)|
+  double max_error_j = 0.0;  // max |E(t) − E(0)|
   double peak_kinetic_j = 0.0;
   double max_qd_rad_per_s = 0.0;
 };
@@ -60,10 +60,11 @@ TEST(SimbodyPanda, PassiveArmConservesEnergyAtRobotSpeeds) {
   hanging[1] = 3.14159265358979;
   hanging[3] = -0.3;
   const EnergyRun pendulum = passive_energy(true, hanging, 0.5 * kSwing, 1, 2.0);
-  std::printf("energy over 2 s at h = 1 ms: spinning |dE| = %.3g J (peak kinetic %.3g J, "
-              "|qd| <= %.2f rad/s); pendulum |dE| = %.3g J (peak kinetic %.3g J, |qd| <= %.2f)\n",
-              spin.max_error_j, spin.peak_kinetic_j, spin.max_qd_rad_per_s, pendulum.max_error_j,
-              pendulum.peak_kinetic_j, pendulum.max_qd_rad_per_s);
+  std::printf(
+      "energy over 2 s at h = 1 ms: spinning |dE| = %.3g J (peak kinetic %.3g J, "
+      "|qd| <= %.2f rad/s); pendulum |dE| = %.3g J (peak kinetic %.3g J, |qd| <= %.2f)\n",
+      spin.max_error_j, spin.peak_kinetic_j, spin.max_qd_rad_per_s, pendulum.max_error_j,
+      pendulum.peak_kinetic_j, pendulum.max_qd_rad_per_s);
   // Stated tolerances over 2 s: 0.5 % of the peak kinetic energy spinning, 2 % swinging.
   EXPECT_LT(spin.max_error_j, 5e-3 * spin.peak_kinetic_j);
   EXPECT_LT(pendulum.max_error_j, 2e-2 * pendulum.peak_kinetic_j);
@@ -76,9 +77,10 @@ TEST(SimbodyPanda, PassiveFallEnergyErrorIsFirstOrderInTheStep) {
   const Vector7d q0 = panda_parameters().q_start_rad;
   const EnergyRun h1 = passive_energy(true, q0, kSwing, 1, 2.0);
   const EnergyRun h4 = passive_energy(true, q0, kSwing, 4, 2.0);
-  std::printf("tumbling arm over 2 s: |dE| = %.3g J at h = 1 ms, %.3g J at h = 0.25 ms (peak "
-              "kinetic %.3g J, |qd| <= %.0f rad/s)\n",
-              h1.max_error_j, h4.max_error_j, h1.peak_kinetic_j, h1.max_qd_rad_per_s);
+  std::printf(
+      "tumbling arm over 2 s: |dE| = %.3g J at h = 1 ms, %.3g J at h = 0.25 ms (peak "
+      "kinetic %.3g J, |qd| <= %.0f rad/s)\n",
+      h1.max_error_j, h4.max_error_j, h1.peak_kinetic_j, h1.max_qd_rad_per_s);
   EXPECT_LT(h1.max_error_j, 0.2 * h1.peak_kinetic_j);  // stated worst-case tolerance
   EXPECT_LT(h4.max_error_j, 0.4 * h1.max_error_j);     // at least first order
 }
@@ -94,8 +96,8 @@ TEST(SimbodyPanda, GravityCompensationHoldsAPose) {
 }
 
 struct StepResult {
-  double overshoot = 0.0;     // fraction of the step
-  double settling_s = 0.0;    // last time outside 2 % of the step
+  double overshoot = 0.0;   // fraction of the step
+  double settling_s = 0.0;  // last time outside 2 % of the step
   double final_error_m = 0.0;
   double max_torque_step_nm = 0.0;
   bool finite = true;
@@ -131,9 +133,10 @@ StepResult step_response(DampingMode damping, const Eigen::Vector3d& step_m, dou
 
 TEST(SimbodyPanda, ImpedanceStepResponseAt600NPerMSettles) {
   const StepResult r = step_response(DampingMode::kUnitMass, Eigen::Vector3d(0, 0.04, 0), 3.0);
-  std::printf("step 4 cm in y at K = 600 N/m, D = 2 sqrt(K): overshoot %.1f %%, settling (2 %%) "
-              "%.3f s, final error %.3g m, max torque step %.4f Nm/ms\n",
-              100 * r.overshoot, r.settling_s, r.final_error_m, r.max_torque_step_nm);
+  std::printf(
+      "step 4 cm in y at K = 600 N/m, D = 2 sqrt(K): overshoot %.1f %%, settling (2 %%) "
+      "%.3f s, final error %.3g m, max torque step %.4f Nm/ms\n",
+      100 * r.overshoot, r.settling_s, r.final_error_m, r.max_torque_step_nm);
   EXPECT_TRUE(r.finite);
   EXPECT_LT(r.overshoot, 0.30);
   EXPECT_LT(r.settling_s, 2.0);
@@ -145,9 +148,10 @@ TEST(SimbodyPanda, CriticalInertiaDampingStepHasLessOvershoot) {
   const StepResult unit = step_response(DampingMode::kUnitMass, Eigen::Vector3d(0.04, 0, 0), 2.0);
   const StepResult crit =
       step_response(DampingMode::kCriticalInertia, Eigen::Vector3d(0.04, 0, 0), 2.0);
-  std::printf("step 4 cm in x: overshoot %.1f %% (2 sqrt(K)) vs %.1f %% (critical in Lambda), "
-              "settling %.3f s vs %.3f s\n",
-              100 * unit.overshoot, 100 * crit.overshoot, unit.settling_s, crit.settling_s);
+  std::printf(
+      "step 4 cm in x: overshoot %.1f %% (2 sqrt(K)) vs %.1f %% (critical in Lambda), "
+      "settling %.3f s vs %.3f s\n",
+      100 * unit.overshoot, 100 * crit.overshoot, unit.settling_s, crit.settling_s);
   EXPECT_TRUE(crit.finite);
   EXPECT_LT(crit.overshoot, unit.overshoot);
   EXPECT_LT(crit.overshoot, 0.05);
@@ -282,8 +286,8 @@ TEST(SimbodyPanda, RandomPushesDisplaceTheTcpBoundedlyAndItReturns) {
     max_dev = std::max(max_dev, (robot.state().p_WE_m - p0).norm());
     max_force = std::max(max_force, robot.state().F_ext_WE.head<3>().norm());
   }
-  std::printf("random pushes N(10, 5) N: max force %.1f N, max TCP deviation %.3f m\n",
-              max_force, max_dev);
+  std::printf("random pushes N(10, 5) N: max force %.1f N, max TCP deviation %.3f m\n", max_force,
+              max_dev);
   EXPECT_GT(max_dev, 0.01);
   EXPECT_LT(max_dev, 0.2);
   EXPECT_LT((robot.state().p_WE_m - p0).norm(), 2e-3);

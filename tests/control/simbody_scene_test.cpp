@@ -31,7 +31,8 @@ TEST(SimbodyScene, ABoxSettlesOnATable) {
   const double half = 0.05;
   robot.add_half_space(Eigen::Vector3d(0, 0, table_z), Eigen::Vector3d::UnitZ(),
                        ContactMaterialSpec{});
-  const BodyId box = robot.add_body(box_spec(Eigen::Vector3d(0.6, 0.4, table_z + half + 0.01), half));
+  const BodyId box =
+      robot.add_body(box_spec(Eigen::Vector3d(0.6, 0.4, table_z + half + 0.01), half));
   robot.run(1.5);
   const BodyKinematics k = robot.body(box);
   std::printf("box on table: centre height %.5f m (free height %.3f), speed %.2g m/s\n",
@@ -83,8 +84,9 @@ TEST(SimbodyScene, AHandSphereRestsOnATableTheAttractorIsBelow) {
 TEST(SimbodyScene, IsFrozenOnceTheSimulationStarts) {
   SimbodyPanda robot;
   robot.run(0.01);
-  EXPECT_THAT([&] { robot.add_body(box_spec(Eigen::Vector3d(0.5, 0, 0.1), 0.02)); },
-              ::testing::ThrowsMessage<InvalidInput>(::testing::HasSubstr("before the simulation")));
+  EXPECT_THAT(
+      [&] { robot.add_body(box_spec(Eigen::Vector3d(0.5, 0, 0.1), 0.02)); },
+      ::testing::ThrowsMessage<InvalidInput>(::testing::HasSubstr("before the simulation")));
   BodySpec bad;
   bad.mass_kg = -1.0;
   SimbodyPanda fresh;
