@@ -4,11 +4,15 @@ target_compile_options(ilosa_compile_options INTERFACE -Wall -Wextra -Wpedantic)
 if(ILOSA_WARNINGS_AS_ERRORS)
   target_compile_options(ilosa_compile_options INTERFACE -Werror)
 endif()
+# The instruction set is part of the libraries' ABI (Eigen aligns and lays out fixed-size types
+# by it), so ilosa_add_library makes these flags PUBLIC: an installed package passes them on to
+# the projects that use it. AVX-512 is left out: GCC 12 reports false "uninitialized" errors
+# inside its own AVX-512 intrinsics when Eigen inlines them (GCC bug 105593), and on this
+# machine's CPU AVX2+FMA reaches the same memory-bound speed.
+set(ILOSA_ISA_FLAGS "")
 if(ILOSA_NATIVE)
-  # AVX-512 is left out: GCC 12 reports false "uninitialized" errors inside its own AVX-512
-  # intrinsics when Eigen inlines them (GCC bug 105593), and on this machine's CPU AVX2+FMA
-  # reaches the same memory-bound speed.
-  target_compile_options(ilosa_compile_options INTERFACE -march=native -mno-avx512f)
+  set(ILOSA_ISA_FLAGS -march=native -mno-avx512f)
+  target_compile_options(ilosa_compile_options INTERFACE ${ILOSA_ISA_FLAGS})
 endif()
 if(ILOSA_SANITIZE)
   target_compile_options(ilosa_compile_options INTERFACE

@@ -11,6 +11,7 @@ function(ilosa_add_library name)
     $<INSTALL_INTERFACE:include/ilosa>)
   target_link_libraries(ilosa_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS}
     $<BUILD_INTERFACE:ilosa_compile_options>)
+  target_compile_options(ilosa_${name} PUBLIC ${ILOSA_ISA_FLAGS})
   file(GLOB headers "${CMAKE_CURRENT_SOURCE_DIR}/*.hpp")
   install(FILES ${headers} DESTINATION include/ilosa/${name})
   install(TARGETS ilosa_${name} EXPORT ilosaTargets

@@ -6,9 +6,10 @@
 //
 // Output keys (other tools parse them; extend, never rename): lml, theta (name → value),
 // kernel (spec with the fitted values), seconds, evaluations, status, plus message,
-// failed_evaluations, cached_evaluations, n, regressor, optimizer, restarts, seed, threads,
-// peak_memory_bytes. Bad input → message on stderr, exit code 2; no usable optimum → the JSON, exit
-// code 1.
+// failed_evaluations, cached_evaluations, n, regressor, train_rmse, optimizer, restarts, seed,
+// threads, peak_memory_bytes. Bad input → message on stderr, exit code 2; no usable optimum → the
+// JSON, exit code 1.
+#include <cmath>
 #include <iostream>
 #include <thread>
 
@@ -20,6 +21,7 @@
 #include "common/csv_table.hpp"
 #include "common/errors.hpp"
 #include "gp/dense_cholesky.hpp"
+#include "gp/exact_gp.hpp"
 #include "gp/training.hpp"
 #include "ilosa/command_registry.hpp"
 #include "kernels/kernel_registry.hpp"
@@ -31,6 +33,7 @@ struct GpTrainArguments {
   std::string data, inputs, outputs, kernel = "ilosa", optimizer = "nlopt-lbfgs";
   std::vector<std::string> bounds;
   int restarts = 20;
+  int every = 1;
   std::uint64_t seed = 0;
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   double jitter = 1e-10;
@@ -66,8 +69,15 @@ long peak_memory_bytes() {
 
 int run_gp_train(const GpTrainArguments& args) {
   const CsvTable table = CsvTable::read(args.data);
-  const Eigen::MatrixXd X = table.columns(split_list(args.inputs, "--inputs"));
-  const Eigen::MatrixXd Y = table.columns(split_list(args.outputs, "--outputs"));
+  require(args.every >= 1, "--every must be >= 1, got ", args.every);
+  const Eigen::Index rows = (table.rows() + args.every - 1) / args.every;
+  const Eigen::MatrixXd all_X = table.columns(split_list(args.inputs, "--inputs"));
+  const Eigen::MatrixXd all_Y = table.columns(split_list(args.outputs, "--outputs"));
+  Eigen::MatrixXd X(rows, all_X.cols()), Y(rows, all_Y.cols());
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    X.row(r) = all_X.row(r * args.every);
+    Y.row(r) = all_Y.row(r * args.every);
+  }
   auto kernel = kernels::make_kernel(args.kernel);
   kernel->bind_input_dimension(static_cast<int>(X.cols()));
   for (const auto& b : args.bounds) apply_bounds(*kernel, b);
@@ -103,6 +113,15 @@ int run_gp_train(const GpTrainArguments& args) {
   out["restarts"] = args.restarts;
   out["seed"] = args.seed;
   out["threads"] = args.threads;
+  if (result.kernel) {
+    // How well the trained GP's posterior mean reproduces the training targets.
+    gp::ExactGp fitted;
+    fitted.fit(*result.kernel, X, Y);
+    gp::BatchPrediction prediction;
+    fitted.predict(X, prediction, false);
+    out["train_rmse"] =
+        std::sqrt((prediction.mean - Y).squaredNorm() / static_cast<double>(Y.size()));
+  }
   out["peak_memory_bytes"] = peak_memory_bytes();
   std::cout << out.dump() << std::endl;
   return result.usable() ? 0 : 1;
@@ -124,6 +143,7 @@ void add_gp_train(CLI::App& app) {
   cmd->add_option("--seed", args->seed, "seed of the restart points")->capture_default_str();
   cmd->add_option("--threads", args->threads, "threads running the restarts")
       ->capture_default_str();
+  cmd->add_option("--every", args->every, "use every k-th row of the file")->capture_default_str();
   cmd->add_option("--jitter", args->jitter, "diagonal jitter of the factorisation")
       ->capture_default_str();
   cmd->callback([args] {

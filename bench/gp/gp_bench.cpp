@@ -11,6 +11,7 @@
 
 #include "gp/exact_gp.hpp"
 #include "gp/exact_lml.hpp"
+#include "gp/large_buffers.hpp"
 #include "kernels/kernel_registry.hpp"
 #include "trajectory.hpp"
 
@@ -86,6 +87,7 @@ void BM_ExactLmlWithGradient(benchmark::State& state) {
   ilosa::bench::benchmark_trajectory(n, X, Y);
   auto kernel = ilosa::kernels::make_kernel("ilosa");
   kernel->bind_input_dimension(3);
+  ilosa::gp::retain_large_buffers();  // as the training entry point does
   Eigen::VectorXd gradient;
   for (auto _ : state) {
     double lml = ilosa::gp::exact_log_marginal_likelihood(*kernel, X, Y, {}, &gradient);

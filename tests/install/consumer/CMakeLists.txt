@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.25)
+project(ilosa_consumer LANGUAGES CXX)
+find_package(ilosa 0.1 REQUIRED)
+add_executable(ilosa_consumer main.cpp)
+target_link_libraries(ilosa_consumer PRIVATE ilosa::gp ilosa::kernels)
+target_compile_features(ilosa_consumer PRIVATE cxx_std_17)
