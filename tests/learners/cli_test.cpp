@@ -8,7 +8,9 @@
 #include <sys/wait.h>
 
 #include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
+#include "temp_files.hpp"
 
 #include "common/atomic_file.hpp"
 #include "common/csv_table.hpp"
@@ -24,7 +26,7 @@ int run(const std::string& arguments) {
 }
 
 TEST(Cli, TrainReferenceThenReplayMatchesThePublicCode) {
-  const std::string dir = ::testing::TempDir();
+  const std::string dir = ilosa::learners::testing::temp_path("");
   const std::string model = dir + "cli_reference_model.json";
   const std::string out = dir + "cli_reference_out.csv";
   const std::string saved = dir + "cli_reference_model2.json";
@@ -51,7 +53,7 @@ TEST(Cli, TrainReferenceThenReplayMatchesThePublicCode) {
 }
 
 TEST(Cli, BadInputIsExitCodeTwo) {
-  const std::string dir = ::testing::TempDir();
+  const std::string dir = ilosa::learners::testing::temp_path("");
   EXPECT_EQ(run("train --demo " + kData + "events.csv --out " + dir + "x.json"), 2);
   EXPECT_EQ(run("train --demo " + kData + "demo.csv --out " + dir + "x.json --preset fancy"), 2);
   ilosa::write_file_atomically(dir + "broken.json", "{\"format\": \"ilosa-learner-model\", ");

@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "temp_files.hpp"
+
 #include "common/errors.hpp"
 #include "learners/config_io.hpp"
 #include "learners/learner_config.hpp"
@@ -91,7 +93,7 @@ TEST(ConfigIo, UnknownKeysAndWrongTypesAreErrors) {
 }
 
 TEST(ConfigIo, ReadsYamlOverAPreset) {
-  const std::string path = ::testing::TempDir() + "learner_config_test.yaml";
+  const std::string path = testing::temp_path("learner_config_test.yaml");
   std::ofstream(path) << "update_rule: pseudo-inverse\nmax_stabilizing_force_n: 15\n";
   const LearnerConfig c = read_config_file(path, learner_preset("reference"));
   EXPECT_EQ(c.update_rule, "pseudo-inverse");

@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "temp_files.hpp"
+
 #include "common/errors.hpp"
 #include "learners/demonstration.hpp"
 
@@ -10,7 +12,7 @@ namespace ilosa::learners {
 namespace {
 
 std::string write(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
+  const std::string path = testing::temp_path(name);
   std::ofstream(path) << text;
   return path;
 }
@@ -53,7 +55,7 @@ TEST(DemonstrationCsv, RejectsBadFiles) {
                                             "t,x,y,z,qw,qx,qy,qz,gripper\n"
                                             "0,0,0,0,1,0,0,0,0.04\n0,0,0,0,1,0,0,0,0.04\n")),
                InvalidInput);  // time does not increase
-  EXPECT_THROW(read_demonstration_csv(::testing::TempDir() + "missing.csv"), InvalidInput);
+  EXPECT_THROW(read_demonstration_csv(testing::temp_path("missing.csv")), InvalidInput);
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "temp_files.hpp"
+
 #include "common/atomic_file.hpp"
 #include "common/errors.hpp"
 #include "learner_fixtures.hpp"
@@ -54,7 +56,7 @@ void expect_same_commands(IlosaLearner& a, IlosaLearner& b) {
 TEST(ModelFile, SaveLoadGivesIdenticalCommands) {
   for (int joints : {0, 7}) {
     auto learner = corrected_learner(joints);
-    const std::string path = ::testing::TempDir() + "learner_model_test.json";
+    const std::string path = testing::temp_path("learner_model_test.json");
     save_model(*learner, path);
     auto loaded = load_model(path);
     EXPECT_EQ(loaded->size(), learner->size());
@@ -68,7 +70,7 @@ TEST(ModelFile, SaveLoadGivesIdenticalCommands) {
 }
 
 std::string load_error(const std::string& contents) {
-  const std::string path = ::testing::TempDir() + "learner_model_bad.json";
+  const std::string path = testing::temp_path("learner_model_bad.json");
   write_file_atomically(path, contents);
   try {
     load_model(path);
