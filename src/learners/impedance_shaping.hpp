@@ -3,8 +3,8 @@
 //
 // Per axis, f = K Δx + f_stable. Symmetric split (default): if |f| > K Δ_lim then
 // Δx = sign(f) Δ_lim and K = |f| / Δ_lim, else Δx ← Δx + f_stable / K. One-sided split (the
-// public code): the same test on f > K Δ_lim only. Either way the force K Δx + ... the robot
-// feels is f whenever the attractor stays inside its limit.
+// public code): the same test on f > K Δ_lim only. Either way the new K Δx equals f, so the
+// spring force the robot feels is f; the symmetric split also keeps |Δx| ≤ Δ_lim.
 //
 // Eq. 7: where r = Σ/Σ_max > θ_K, K ← K (1 − r)/(1 − θ_K); the same factor scales the
 // rotational stiffness. Returned as a factor so callers scale what they need.
