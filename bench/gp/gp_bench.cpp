@@ -9,6 +9,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "gp/dense_cholesky.hpp"
 #include "gp/exact_gp.hpp"
 #include "gp/exact_lml.hpp"
 #include "gp/large_buffers.hpp"
@@ -120,4 +121,10 @@ BENCHMARK(BM_ExactGpAppend)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  benchmark::AddCustomContext("blas", ilosa::gp::blas_description());
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -83,7 +83,7 @@ void set_blas_threads(int threads) {
   openblas_set_num_threads(threads);
 }
 
-std::string blas_description() { return std::string("OpenBLAS ") + openblas_get_config(); }
+std::string blas_description() { return openblas_get_config(); }  // "OpenBLAS 0.3.21 ..."
 
 void symmetric_matrix_vector(const double* A, int n, int lda, const double* x, double* y) {
   if (n == 0) return;

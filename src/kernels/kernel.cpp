@@ -49,6 +49,18 @@ void Kernel::contract_gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& X,
   }
 }
 
+double Kernel::value(const Eigen::Ref<const Eigen::VectorXd>& a,
+                     const Eigen::Ref<const Eigen::VectorXd>& b) const {
+  Eigen::MatrixXd K;
+  cross(a.transpose(), b.transpose(), K);
+  return K(0, 0);
+}
+
+Eigen::VectorXd Kernel::gram_diagonal(const Eigen::Ref<const Eigen::MatrixXd>& X) const {
+  // Stationary kernels: the same prior variance at every input, plus each sample's own noise.
+  return Eigen::VectorXd::Constant(X.rows(), prior_variance() + noise_variance());
+}
+
 std::string format_number(double value) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.17g", value);

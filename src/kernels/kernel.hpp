@@ -90,6 +90,12 @@ class Kernel {
                            const Eigen::Ref<const Eigen::MatrixXd>& X,
                            Eigen::Ref<Eigen::VectorXd> k,
                            Eigen::Ref<Eigen::MatrixXd>* dk_dx) const = 0;
+  /// k(a, b) for two distinct samples a and b (D entries each; no white noise).
+  double value(const Eigen::Ref<const Eigen::VectorXd>& a,
+               const Eigen::Ref<const Eigen::VectorXd>& b) const;
+  /// The diagonal of gram(X) without forming it: k(x_i, x_i) + noise for each row.
+  Eigen::VectorXd gram_diagonal(const Eigen::Ref<const Eigen::MatrixXd>& X) const;
+
   /// Latent prior variance k(x, x) of a new sample (no white noise); stationary kernels only.
   virtual double prior_variance() const = 0;
   /// Variance a new *observation* adds on top of prior_variance() (the white-noise part).

@@ -55,6 +55,9 @@ inline void check_cross_agrees_with_gram(const kernels::Kernel& kernel, const Ei
   EXPECT_TRUE(MatricesNear(K_off, C_off, 1e-14)) << kernel.to_string();
   EXPECT_NEAR(K(0, 0) - C(0, 0), kernel.noise_variance(), 1e-12) << kernel.to_string();
   EXPECT_NEAR(C(0, 0), kernel.prior_variance(), 1e-12) << kernel.to_string();
+  EXPECT_TRUE(MatricesNear(kernel.gram_diagonal(X), K.diagonal(), 1e-14)) << kernel.to_string();
+  EXPECT_NEAR(kernel.value(X.row(0).transpose(), X.row(1).transpose()), K(0, 1), 1e-15)
+      << kernel.to_string();
 }
 
 inline void check_cross_point_agrees_with_cross(const kernels::Kernel& kernel,
