@@ -69,5 +69,18 @@ TEST(ReferenceReplay, MatchesThePublicCodeNumberForNumber) {
       worst_attractor, worst_stiffness, worst_variance, worst_force);
 }
 
+TEST(ReferenceReplay, DefaultPresetKeepsTheAttractorInsideItsLimit) {
+  // The defaults differ from the public code (symmetric split, stiffness targets ≤ ΔK_max):
+  // the same stream stays inside every bound.
+  IlosaLearner learner(learner_preset("default"));
+  learner.train(build_training_set({read_demonstration_csv(kData + "demo.csv")}, 2));
+  const CsvTable out = replay_events(learner, CsvTable::read(kData + "events.csv"));
+  const Eigen::MatrixXd& a = out.values();
+  EXPECT_LE(a.middleCols(1, 3).cwiseAbs().maxCoeff(), 0.04 + 1e-15);
+  EXPECT_GE(a.middleCols(4, 3).minCoeff(), 0);
+  EXPECT_LE(learner.state().stiffness_targets.maxCoeff(), 1400);
+  EXPECT_EQ(a(a.rows() - 1, 11), static_cast<double>(learner.size()));
+}
+
 }  // namespace
 }  // namespace ilosa::learners
