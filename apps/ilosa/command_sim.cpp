@@ -2,7 +2,10 @@
 // radius in the horizontal plane, one turn per 10 s) under the Cartesian impedance controller.
 // The quickest check that an installation works. With --json it prints one object whose keys
 // other programs parse: real_time_factor, max_tracking_error_m, max_torque_rate_nm_per_s,
-// nan_torques (keep them exactly).
+// nan_torques (keep them exactly). real_time_factor is simulated over wall-clock time;
+// cpu_real_time_factor uses this thread's CPU time (what a loaded shared machine leaves alone).
+#include <time.h>
+
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -26,6 +29,13 @@ struct SimArgs {
 constexpr double kCircleRadius_m = 0.10;
 constexpr double kCirclePeriod_s = 10.0;
 constexpr double kPi = 3.14159265358979323846;
+
+// CPU time of this thread (s): the real-time factor a busy shared machine cannot distort.
+double thread_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 void run_sim(const SimArgs& args) {
   require(std::isfinite(args.seconds) && args.seconds > 0.0 && args.seconds <= 3600.0,
@@ -56,6 +66,7 @@ void run_sim(const SimArgs& args) {
   long nan_torques = 0;
   control::Vector7d tau_prev = robot.controller_output().tau_d_nm;
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = thread_cpu_s();
   for (long k = 0; k < ticks; ++k) {
     robot.run_ticks(1, policy);
     const control::Vector7d& tau = robot.controller_output().tau_d_nm;
@@ -70,6 +81,7 @@ void run_sim(const SimArgs& args) {
   }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double cpu_s = thread_cpu_s() - cpu_start;
   const double sim_s = static_cast<double>(ticks) * robot.control_period_s();
   const double rtf = sim_s / wall_s;
   const double final_error = (robot.state().p_WE_m - robot.command().p_WD).norm();
@@ -82,6 +94,8 @@ void run_sim(const SimArgs& args) {
     out["nan_torques"] = nan_torques;
     out["simulated_s"] = sim_s;
     out["wall_s"] = wall_s;
+    out["cpu_s"] = cpu_s;
+    out["cpu_real_time_factor"] = sim_s / cpu_s;
     out["ticks"] = ticks;
     out["stiffness_n_per_m"] = args.stiffness;
     out["final_tracking_error_m"] = final_error;
@@ -89,7 +103,7 @@ void run_sim(const SimArgs& args) {
   } else {
     std::cout << "ilosa sim: " << sim_s << " s simulated in " << wall_s << " s (" << rtf
               << "x real time, " << 1e6 * wall_s / static_cast<double>(ticks)
-              << " us per 1 ms tick)\n"
+              << " us per 1 ms tick; " << sim_s / cpu_s << "x on CPU time)\n"
               << "  attractor: circle of radius " << kCircleRadius_m << " m, period "
               << kCirclePeriod_s << " s, stiffness " << args.stiffness << " N/m\n"
               << "  max tracking error " << 1e3 * max_error << " mm, final " << 1e3 * final_error
