@@ -3,8 +3,10 @@
 //
 //   build/<dir>/bench/control/control_bench --benchmark_min_time=2
 #include <benchmark/benchmark.h>
+#include <time.h>
 
 #include <cmath>
+#include <string>
 
 #include "control/simbody_panda.hpp"
 
@@ -24,21 +26,33 @@ PolicyCallback circle_policy(SimbodyPanda& robot) {
   };
 }
 
-void report(benchmark::State& state, const SimbodyPanda& robot, long ticks) {
-  const double per_tick = 1.0 / static_cast<double>(ticks);
+double thread_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// Per-tick counters. The split is timed with the steady clock inside the tick, which a loaded
+// shared machine inflates; the *_us counters rescale it so that its parts add up to the thread's
+// CPU time per tick. us_per_tick and real_time_factor are on CPU time (Google Benchmark's rate
+// counters), the wall-clock time is the Time column.
+void report(benchmark::State& state, const SimbodyPanda& robot, long ticks, double cpu_s) {
   state.counters["us_per_tick"] = benchmark::Counter(
       static_cast<double>(ticks) * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["real_time_factor"] = benchmark::Counter(
       static_cast<double>(ticks) * robot.control_period_s(), benchmark::Counter::kIsRate);
   const TickTiming& t = robot.timing();
   if (t.ticks > 0) {
-    const double n = 1e6 / static_cast<double>(t.ticks);
-    state.counters["model_us"] = t.model_s * n;
-    state.counters["controller_us"] = t.controller_s * n;
-    state.counters["dynamics_us"] = t.dynamics_s * n;
-    state.counters["stepping_us"] = t.stepping_s * n;
+    const double total = t.model_s + t.controller_s + t.dynamics_s + t.stepping_s;
+    const double cpu_us_per_tick = 1e6 * cpu_s / static_cast<double>(ticks);
+    auto part = [&](const char* name, double seconds) {
+      state.counters[std::string(name) + "_us"] = cpu_us_per_tick * seconds / total;
+    };
+    part("model", t.model_s);
+    part("controller", t.controller_s);
+    part("dynamics", t.dynamics_s);
+    part("stepping", t.stepping_s);
   }
-  (void)per_tick;
 }
 
 void run_ticks(benchmark::State& state, SimbodyPandaOptions options, bool timing) {
@@ -47,12 +61,14 @@ void run_ticks(benchmark::State& state, SimbodyPandaOptions options, bool timing
   robot.set_timing_enabled(timing);
   const long batch = 1000;  // one simulated second per iteration
   long ticks = 0;
+  const double cpu0 = thread_cpu_s();
   for (auto _ : state) {
     robot.run_ticks(batch, policy);
     ticks += batch;
   }
+  const double cpu_s = thread_cpu_s() - cpu0;
   benchmark::DoNotOptimize(robot.state().q_rad.data());
-  report(state, robot, ticks);
+  report(state, robot, ticks, cpu_s);
 }
 
 void BM_TickFullController(benchmark::State& state) { run_ticks(state, {}, false); }
@@ -99,11 +115,12 @@ void BM_TickBoxOnTable(benchmark::State& state) {
   const PolicyCallback policy = circle_policy(robot);
   robot.set_timing_enabled(true);
   long ticks = 0;
+  const double cpu0 = thread_cpu_s();
   for (auto _ : state) {
     robot.run_ticks(1000, policy);
     ticks += 1000;
   }
-  report(state, robot, ticks);
+  report(state, robot, ticks, thread_cpu_s() - cpu0);
 }
 BENCHMARK(BM_TickBoxOnTable)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond);
 

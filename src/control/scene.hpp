@@ -19,8 +19,12 @@ inline constexpr BodyId kGround = -1;
 inline constexpr BodyId kHand = -2;
 
 struct ContactMaterialSpec {
-  double stiffness_pa = 1e6;  ///< Hunt–Crossley plane-strain modulus (Pa); Simbody combines two
-  double dissipation_s_per_m = 1.0;  ///< Hunt–Crossley dissipation (s/m)
+  /// Hunt–Crossley plane-strain modulus (Pa; Simbody combines the two surfaces'). A brick's
+  /// vertex contacts are stiff: 1e5 keeps a 1 kg box on a table stable at one 1 ms step (0.05 mm
+  /// sinking), 1e6 needs 2 substeps, 1e7 needs 4. A 1 cm sphere pressed with 18 N sinks 15 mm
+  /// at 1e5 and about 1 mm at 1e7 (stable at one step on the arm): choose it per shape.
+  double stiffness_pa = 1e5;
+  double dissipation_s_per_m = 0.5;  ///< Hunt–Crossley dissipation (s/m)
   double static_friction = 0.5;
   double dynamic_friction = 0.4;
   double viscous_friction = 0.0;  ///< s/m

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <utility>
 
 #include "common/errors.hpp"
@@ -19,6 +20,10 @@ void SimbodyPandaOptions::validate() const {
   require(substeps >= 1 && substeps <= 1000, "simbody panda: substeps must be in [1, 1000], got ",
           substeps);
   require(q_initial_rad.allFinite(), "simbody panda: q_initial_rad must be finite");
+  require(divergence_joint_speed_rad_per_s > 0.0 && divergence_body_speed > 0.0,
+          "simbody panda: divergence_joint_speed_rad_per_s and divergence_body_speed must be > 0, "
+          "got ",
+          divergence_joint_speed_rad_per_s, " and ", divergence_body_speed);
   require((stop_stiffness_nm_per_rad.array() > 0.0).all(),
           "simbody panda: stop_stiffness_nm_per_rad must be > 0");
   require(stop_dissipation_s_per_rad >= 0.0,
@@ -179,6 +184,29 @@ void SimbodyPanda::Impl::refresh_state() {
   s.V_WE = nominal.J_WE() * s.qd_rad_per_s;
 }
 
+void SimbodyPanda::Impl::check_divergence() const {
+  const SimTK::Vector& u = state.getU();
+  double joint_speed = 0.0;
+  double body_speed = 0.0;
+  bool finite = robot_state.q_rad.allFinite();
+  for (int i = 0; i < u.size(); ++i) {
+    finite = finite && std::isfinite(u[i]);
+    double& speed = i < kNumJoints ? joint_speed : body_speed;  // the arm's u come first
+    speed = std::max(speed, std::abs(u[i]));
+  }
+  if (finite && joint_speed <= options.divergence_joint_speed_rad_per_s &&
+      body_speed <= options.divergence_body_speed) {
+    return;
+  }
+  const std::string what = !finite ? std::string("non-finite state")
+                           : joint_speed > options.divergence_joint_speed_rad_per_s
+                               ? ::ilosa::detail::concat("a joint speed of ", joint_speed, " rad/s")
+                               : ::ilosa::detail::concat("a scene body speed of ", body_speed);
+  throw NumericalError(::ilosa::detail::concat(
+      "simbody panda: the simulation diverged at t = ", robot_state.time_s, " s (", what,
+      "); raise options.substeps or soften the contact (stiffness_pa)"));
+}
+
 void SimbodyPanda::Impl::tick(const PolicyCallback& policy) {
   if (policy && ticks % options.policy_decimation == 0) policy(robot_state, owner);
   const Clock::time_point t0 = timing_enabled ? Clock::now() : Clock::time_point{};
@@ -219,11 +247,7 @@ void SimbodyPanda::Impl::tick(const PolicyCallback& policy) {
 
   const Clock::time_point t3 = timing_enabled ? Clock::now() : Clock::time_point{};
   refresh_state();
-  if (!robot_state.q_rad.allFinite() || !robot_state.qd_rad_per_s.allFinite()) {
-    throw NumericalError(::ilosa::detail::concat(
-        "simbody panda: the simulation diverged at t = ", robot_state.time_s,
-        " s (non-finite joint state)"));
-  }
+  check_divergence();
   if (timing_enabled) {
     const Clock::time_point t4 = Clock::now();
     timing.model_s += std::chrono::duration<double>(t1 - t0).count() +

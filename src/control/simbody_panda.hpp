@@ -34,8 +34,16 @@ struct SimbodyPandaOptions {
   double control_period_s = 0.001;
   /// The policy runs every `policy_decimation` control ticks (10 → 100 Hz).
   int policy_decimation = 10;
-  /// Dynamics substeps per control tick; raise it for stiff contact (the torque is held).
+  /// Dynamics substeps per control tick; raise it for stiff contact or light bodies (the torque
+  /// is held). Explicit stepping is stable while ω·h < 2 for every contact (ω = √(k/m)).
   int substeps = 1;
+  /// Speeds above these mean the explicit step went unstable (too stiff a contact for
+  /// `substeps`): run() throws ilosa::NumericalError instead of going on. A heuristic guard, not
+  /// a proof of stability (an unstable brick contact at 1e7 Pa launches a box at ~17 m/s).
+  /// Joints in rad/s (a passive arm tumbling without stops reaches 80); scene bodies per
+  /// generalized speed, m/s or rad/s (task objects move below 5; a 1 m fall ends at 4.4 m/s).
+  double divergence_joint_speed_rad_per_s = 200.0;
+  double divergence_body_speed = 10.0;
   /// Initial joint positions (rad).
   Vector7d q_initial_rad = panda_parameters().q_start_rad;
   bool gravity = true;
@@ -61,7 +69,7 @@ struct SimbodyPandaOptions {
   void validate() const;
 };
 
-/// Cost split of the control ticks run so far (wall-clock, steady clock).
+/// Cost split of the control ticks run so far (steady clock, so inflated on a loaded machine).
 struct TickTiming {
   long ticks = 0;
   double model_s = 0.0;       ///< model update (FK, J, M, C, g) and state filling

@@ -24,9 +24,7 @@ BodySpec box_spec(const Eigen::Vector3d& p_W, double half) {
 }
 
 TEST(SimbodyScene, ABoxSettlesOnATable) {
-  SimbodyPandaOptions options;
-  options.substeps = 4;
-  SimbodyPanda robot(options);
+  SimbodyPanda robot;  // default contact material at one 1 ms step
   const double table_z = 0.2;
   const double half = 0.05;
   robot.add_half_space(Eigen::Vector3d(0, 0, table_z), Eigen::Vector3d::UnitZ(),
@@ -64,12 +62,14 @@ TEST(SimbodyScene, AHandSphereRestsOnATableTheAttractorIsBelow) {
   SimbodyPanda robot;
   const double radius = 0.01;
   const double table_z = 0.45;
+  ContactMaterialSpec rubber;
+  rubber.stiffness_pa = 1e7;
   ContactShape sphere;
   sphere.kind = ShapeKind::kSphere;
   sphere.size_m.x() = radius;
+  sphere.material = rubber;
   robot.add_hand_shape(sphere);
-  robot.add_half_space(Eigen::Vector3d(0, 0, table_z), Eigen::Vector3d::UnitZ(),
-                       ContactMaterialSpec{});
+  robot.add_half_space(Eigen::Vector3d(0, 0, table_z), Eigen::Vector3d::UnitZ(), rubber);
   ImpedanceCommand command = robot.command();
   command.p_WD.z() = table_z - 0.02;
   robot.set_command(command);
@@ -77,8 +77,27 @@ TEST(SimbodyScene, AHandSphereRestsOnATableTheAttractorIsBelow) {
   const double z = robot.state().p_WE_m.z();
   std::printf("hand sphere on table: TCP at %.4f m, surface contact at %.4f m\n", z,
               table_z + radius);
-  EXPECT_NEAR(z, table_z + radius, 5e-3);
+  EXPECT_NEAR(z, table_z + radius, 2e-3);
   EXPECT_LT(robot.state().V_WE.norm(), 1e-2);
+}
+
+TEST(SimbodyScene, TooStiffAContactForTheStepIsReportedNotSimulated) {
+  auto run = [](int substeps) {
+    SimbodyPandaOptions options;
+    options.substeps = substeps;
+    SimbodyPanda robot(options);
+    ContactMaterialSpec stiff;
+    stiff.stiffness_pa = 1e7;
+    robot.add_half_space(Eigen::Vector3d(0, 0, 0.2), Eigen::Vector3d::UnitZ(), stiff);
+    BodySpec box = box_spec(Eigen::Vector3d(0.6, 0.4, 0.261), 0.05);
+    box.shapes[0].material = stiff;
+    const BodyId id = robot.add_body(box);
+    robot.run(1.5);
+    return robot.body(id).X_WB.translation().z();
+  };
+  EXPECT_THAT([&] { run(1); }, ::testing::ThrowsMessage<NumericalError>(
+                                   ::testing::HasSubstr("raise options.substeps")));
+  EXPECT_NEAR(run(4), 0.25, 1e-3);
 }
 
 TEST(SimbodyScene, IsFrozenOnceTheSimulationStarts) {

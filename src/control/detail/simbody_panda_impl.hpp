@@ -110,6 +110,7 @@ class SimbodyPanda::Impl {
   void tick(const PolicyCallback& policy);
   void step_dynamics(double h);
   void refresh_state();
+  void check_divergence() const;
   void reset_controller();
   void require_scene_open(const char* what) const;
   void ensure_contact();
