@@ -3,12 +3,13 @@
 //   ilosa gp-train --data demo.csv --inputs x,y,z --outputs dx,dy,dz --kernel ilosa
 //                  [--bounds rbf.length_scale=0.01:1 ...] --optimizer nlopt-lbfgs
 //                  --restarts 20 --seed 0 [--threads 2] [--jitter 1e-10]
+//                  [--regressor sparse-vfe --inducing 256]
 //
 // Output keys (other tools parse them; extend, never rename): lml, theta (name → value),
 // kernel (spec with the fitted values), seconds, evaluations, status, plus message,
 // failed_evaluations, cached_evaluations, n, regressor, train_rmse, optimizer, restarts, seed,
-// threads, peak_memory_bytes. Bad input → message on stderr, exit code 2; no usable optimum → the
-// JSON, exit code 1.
+// threads, peak_memory_bytes, and for a sparse regressor inducing (M). Bad input → message on
+// stderr, exit code 2; no usable optimum → the JSON, exit code 1.
 #include <cmath>
 #include <iostream>
 #include <thread>
@@ -22,6 +23,7 @@
 #include "common/errors.hpp"
 #include "gp/dense_cholesky.hpp"
 #include "gp/exact_gp.hpp"
+#include "gp/regressor_registry.hpp"
 #include "gp/training.hpp"
 #include "ilosa/command_registry.hpp"
 #include "kernels/kernel_registry.hpp"
@@ -37,6 +39,8 @@ struct GpTrainArguments {
   std::uint64_t seed = 0;
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   double jitter = 1e-10;
+  std::string regressor = "exact";
+  long inducing = 256;
 };
 
 /// "group=lower:upper" → the kernel's set_bounds; an unknown group is an error.
@@ -88,6 +92,9 @@ int run_gp_train(const GpTrainArguments& args) {
   options.seed = args.seed;
   options.threads = args.threads;
   options.jitter.initial_jitter = args.jitter;
+  options.regressor = args.regressor;
+  require(args.inducing >= 1, "--inducing must be >= 1, got ", args.inducing);
+  options.sparse.inducing = args.inducing;
   // One BLAS thread always: the starts run in parallel instead, and a multi-threaded BLAS sums in
   // a thread-count-dependent order, which would make θ depend on --threads.
   gp::set_blas_threads(1);
@@ -108,17 +115,21 @@ int run_gp_train(const GpTrainArguments& args) {
   out["failed_evaluations"] = result.failed_evaluations;
   out["cached_evaluations"] = result.cached_evaluations;
   out["n"] = X.rows();
-  out["regressor"] = "exact";
+  out["regressor"] = args.regressor;
+  if (result.inducing_inputs.size() > 0) out["inducing"] = result.inducing_inputs.rows();
   out["optimizer"] = args.optimizer;
   out["restarts"] = args.restarts;
   out["seed"] = args.seed;
   out["threads"] = args.threads;
   if (result.kernel) {
     // How well the trained GP's posterior mean reproduces the training targets.
-    gp::ExactGp fitted;
-    fitted.fit(*result.kernel, X, Y);
+    gp::RegressorOptions regressor_options;
+    regressor_options.sparse.jitter = options.jitter;
+    regressor_options.sparse.inducing_inputs = result.inducing_inputs;
+    const auto fitted = gp::make_regressor(args.regressor, regressor_options);
+    fitted->fit(*result.kernel, X, Y);
     gp::BatchPrediction prediction;
-    fitted.predict(X, prediction, false);
+    fitted->predict(X, prediction, false);
     out["train_rmse"] =
         std::sqrt((prediction.mean - Y).squaredNorm() / static_cast<double>(Y.size()));
   }
@@ -145,6 +156,10 @@ void add_gp_train(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--every", args->every, "use every k-th row of the file")->capture_default_str();
   cmd->add_option("--jitter", args->jitter, "diagonal jitter of the factorisation")
+      ->capture_default_str();
+  cmd->add_option("--regressor", args->regressor, "exact or sparse-vfe (the training objective)")
+      ->capture_default_str();
+  cmd->add_option("--inducing", args->inducing, "inducing inputs M of a sparse regressor")
       ->capture_default_str();
   cmd->callback([args] {
     const int code = run_gp_train(*args);

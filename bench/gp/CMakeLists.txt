@@ -1,1 +1,2 @@
 ilosa_add_benchmark(gp_bench SOURCES gp_bench.cpp DEPS ilosa::gp BLAS::BLAS)
+ilosa_add_benchmark(sparse_bench SOURCES sparse_bench.cpp DEPS ilosa::gp)

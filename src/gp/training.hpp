@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 
 #include "gp/dense_cholesky.hpp"
+#include "gp/sparse_vfe.hpp"
 #include "hyperopt/multistart.hpp"
 #include "hyperopt/optimizer_options.hpp"
 #include "hyperopt/status.hpp"
@@ -34,6 +35,12 @@ struct TrainingOptions {
   int threads = 1;
   /// The diagonal jitter of the factorisations (ILoSA: 1e-10).
   JitterOptions jitter;
+  /// The objective: "exact" (the log marginal likelihood) or "sparse-vfe" (Titsias's bound,
+  /// gp/sparse_vfe.hpp, with the inducing inputs chosen once from the initial kernel and then
+  /// held fixed, so that the objective is a smooth function of θ).
+  std::string regressor = "exact";
+  /// Options of "sparse-vfe" (its jitter is taken from `jitter` above).
+  SparseVfeOptions sparse;
   void validate() const;
 };
 
@@ -47,6 +54,9 @@ struct TrainingResult {
   int cached_evaluations = 0;          ///< of which answered from the multi-start's shared cache
   double seconds = 0;                  ///< wall time
   hyperopt::MultiStartSummary starts;  ///< every start's summary
+  /// "sparse-vfe": the M × D inducing inputs the bound was trained with (fit with the same ones
+  /// through SparseVfeOptions::inducing_inputs); empty for "exact".
+  Eigen::MatrixXd inducing_inputs;
   bool usable() const { return kernel != nullptr && hyperopt::is_usable(status); }
 };
 

@@ -1,0 +1,29 @@
+#pragma once
+// Regressors by name, for configs and the CLI ("exact", "sparse-vfe"). The table lives in
+// regressor_registry.cpp (one line per regressor).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gp/exact_gp.hpp"
+#include "gp/regressor.hpp"
+#include "gp/sparse_vfe.hpp"
+
+namespace ilosa::gp {
+
+/// The options of every registered regressor; each reads its own part.
+struct RegressorOptions {
+  ExactGpOptions exact;
+  SparseVfeOptions sparse;
+  void validate() const;
+};
+
+/// Builds the named regressor, unfitted. Throws InvalidInput listing the known names for an
+/// unknown one, and naming the field for invalid options.
+std::unique_ptr<Regressor> make_regressor(const std::string& name,
+                                          const RegressorOptions& options = {});
+
+/// The known names, sorted.
+std::vector<std::string> regressor_names();
+
+}  // namespace ilosa::gp

@@ -1,0 +1,351 @@
+#include "gp/sparse_vfe.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Cholesky>
+
+#include "common/errors.hpp"
+#include "gp/exact_gp.hpp"
+#include "gp/sparse_inducing.hpp"
+
+namespace ilosa::gp {
+namespace {
+
+/// ∂k(x,x)/∂ log θ (the latent prior variance) and ∂σ²/∂ log θ (the white noise), exactly, from
+/// the gram of two samples at the same input: its diagonal carries k(x,x) + σ², its off-diagonal
+/// k(x,x) alone (white noise is by sample index).
+void prior_and_noise_gradients(const kernels::Kernel& kernel,
+                               const Eigen::Ref<const Eigen::RowVectorXd>& z,
+                               Eigen::VectorXd& d_prior, Eigen::VectorXd& d_noise) {
+  Eigen::MatrixXd twice(2, z.size());
+  twice.row(0) = z;
+  twice.row(1) = z;
+  Eigen::Matrix2d diagonal = Eigen::Matrix2d::Zero(), off = Eigen::Matrix2d::Zero();
+  diagonal(0, 0) = 1;
+  off(0, 1) = off(1, 0) = 0.5;
+  const int p = kernel.num_hyperparameters();
+  Eigen::VectorXd with_noise(p);
+  d_prior.resize(p);
+  kernel.contract_gram_gradients(twice, diagonal, with_noise);
+  kernel.contract_gram_gradients(twice, off, d_prior);
+  d_noise = with_noise - d_prior;
+}
+
+}  // namespace
+
+void SparseVfeOptions::validate() const {
+  jitter.validate();
+  if (inducing_inputs.size() == 0) {
+    require(inducing >= 1, "sparse-vfe: inducing must be at least 1, got ", inducing);
+    const auto names = inducing_selection_names();
+    require(std::find(names.begin(), names.end(), selection) != names.end(),
+            "sparse-vfe: unknown selection '", selection, "'; known: greedy-variance, subsample");
+  } else {
+    require(inducing_inputs.allFinite(), "sparse-vfe: inducing_inputs must be finite");
+  }
+  require(chunk_rows >= 1, "sparse-vfe: chunk_rows must be at least 1, got ", chunk_rows);
+}
+
+SparseVfe::SparseVfe(SparseVfeOptions options) : options_(std::move(options)) {
+  options_.validate();
+}
+
+SparseVfe::SparseVfe(const SparseVfe& other)
+    : Regressor(),
+      options_(other.options_),
+      kernel_(other.kernel_ ? other.kernel_->clone() : nullptr),
+      report_(other.report_),
+      n_(other.n_),
+      X_(other.X_),
+      Y_(other.Y_),
+      Z_(other.Z_),
+      L_(other.L_),
+      noise_(other.noise_),
+      AAt_(other.AAt_),
+      B_inverse_(other.B_inverse_),
+      log_det_B_(other.log_det_B_),
+      w_(other.w_),
+      y_squared_(other.y_squared_),
+      trace_AAt_(other.trace_AAt_),
+      beta_(other.beta_),
+      C_(other.C_),
+      k_(other.k_),
+      v_(other.v_),
+      u_(other.u_),
+      dk_dx_(other.dk_dx_) {}
+
+std::unique_ptr<Regressor> SparseVfe::clone() const {
+  return std::unique_ptr<Regressor>(new SparseVfe(*this));
+}
+
+const kernels::Kernel& SparseVfe::kernel() const {
+  require(kernel_ != nullptr, "sparse-vfe: used before fit()");
+  return *kernel_;
+}
+
+void SparseVfe::ensure_capacity(Eigen::Index n) {
+  const Eigen::Index capacity = X_.rows();
+  if (n <= capacity) return;
+  const Eigen::Index grown = std::max<Eigen::Index>({n, 2 * capacity, 16});
+  auto grow_rows = [&](Eigen::MatrixXd& m) {
+    Eigen::MatrixXd bigger(grown, m.cols());
+    bigger.topRows(n_) = m.topRows(n_);
+    m.swap(bigger);
+  };
+  grow_rows(X_);
+  grow_rows(Y_);
+}
+
+void SparseVfe::fit(const kernels::Kernel& kernel, const Eigen::Ref<const Eigen::MatrixXd>& X,
+                    const Eigen::Ref<const Eigen::MatrixXd>& Y) {
+  validate_training_data(X, Y);
+  auto fitted = kernel.clone();
+  fitted->bind_input_dimension(static_cast<int>(X.cols()));
+  require(fitted->noise_variance() > 0, "sparse-vfe: the kernel '", fitted->to_string(),
+          "' has no white noise (noise variance ", fitted->noise_variance(),
+          "); a sparse GP needs one (add '+white')");
+  if (options_.inducing_inputs.size() > 0) {
+    require(options_.inducing_inputs.cols() == X.cols(), "sparse-vfe: inducing_inputs have ",
+            options_.inducing_inputs.cols(), " columns, the data ", X.cols());
+    Z_ = options_.inducing_inputs;
+  } else {
+    Z_ = gather_rows(X, select_inducing_indices(options_.selection, *fitted, X, options_.inducing));
+  }
+  kernel_ = std::move(fitted);
+  noise_ = kernel_->noise_variance();
+  const Eigen::Index m = Z_.rows();
+  Eigen::MatrixXd Kuu;
+  kernel_->cross(Z_, Z_, Kuu);
+  report_ = factorize_with_jitter(Kuu, options_.jitter, L_);
+  L_.triangularView<Eigen::StrictlyUpper>().setZero();
+
+  n_ = 0;
+  X_.resize(0, X.cols());
+  Y_.resize(0, Y.cols());
+  ensure_capacity(X.rows());
+  X_.topRows(X.rows()) = X;
+  Y_.topRows(Y.rows()) = Y;
+  n_ = X.rows();
+
+  const double sigma = std::sqrt(noise_);
+  AAt_.setZero(m, m);
+  w_.setZero(m, Y.cols());
+  Eigen::MatrixXd Kfu, A;
+  for (Eigen::Index start = 0; start < n_; start += options_.chunk_rows) {
+    const Eigen::Index rows = std::min(options_.chunk_rows, n_ - start);
+    kernel_->cross(X.middleRows(start, rows), Z_, Kfu);
+    A = Kfu.transpose() / sigma;
+    L_.triangularView<Eigen::Lower>().solveInPlace(A);
+    AAt_.selfadjointView<Eigen::Lower>().rankUpdate(A);
+    w_.noalias() += A * Y.middleRows(start, rows) / sigma;
+  }
+  AAt_.triangularView<Eigen::StrictlyUpper>() = AAt_.transpose();
+  trace_AAt_ = AAt_.trace();
+  y_squared_ = Y.squaredNorm();
+  Eigen::MatrixXd LB = AAt_ + Eigen::MatrixXd::Identity(m, m);
+  if (!cholesky_in_place(LB.data(), static_cast<int>(m), static_cast<int>(m)))
+    throw NumericalError("sparse-vfe: I + A Aᵀ is not positive definite (non-finite kernel?)");
+  LB.triangularView<Eigen::StrictlyUpper>().setZero();
+  log_det_B_ = log_determinant_from_cholesky(LB);
+  inverse_from_cholesky_in_place(LB.data(), static_cast<int>(m), static_cast<int>(m));
+  LB.triangularView<Eigen::StrictlyUpper>() = LB.transpose();
+  B_inverse_ = LB;
+  k_.resize(m);
+  v_.resize(m);
+  u_.resize(m);
+  dk_dx_.resize(m, X.cols());
+  update_predictor();
+}
+
+void SparseVfe::update_predictor() {
+  const Eigen::Index m = Z_.rows();
+  beta_.noalias() = B_inverse_ * w_;
+  L_.triangularView<Eigen::Lower>().transpose().solveInPlace(beta_);
+  // C = L⁻ᵀ (I − B⁻¹) L⁻¹, symmetric.
+  Eigen::MatrixXd T = Eigen::MatrixXd::Identity(m, m) - B_inverse_;
+  L_.triangularView<Eigen::Lower>().transpose().solveInPlace(T);
+  C_ = T.transpose();
+  L_.triangularView<Eigen::Lower>().transpose().solveInPlace(C_);
+  T = 0.5 * (C_ + C_.transpose());
+  C_.swap(T);
+}
+
+Eigen::MatrixXd SparseVfe::cross_times(const Eigen::Ref<const Eigen::MatrixXd>& R) const {
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(Z_.rows(), R.cols());
+  Eigen::MatrixXd Kfu;
+  for (Eigen::Index start = 0; start < n_; start += options_.chunk_rows) {
+    const Eigen::Index rows = std::min(options_.chunk_rows, n_ - start);
+    kernel_->cross(X_.middleRows(start, rows), Z_, Kfu);
+    out.noalias() += Kfu.transpose() * R.middleRows(start, rows);
+  }
+  return out;
+}
+
+void SparseVfe::predict_point(const Eigen::Ref<const Eigen::VectorXd>& x,
+                              PointPrediction& out) const {
+  ILOSA_DEMAND(kernel_ != nullptr && x.size() == X_.cols());
+  ILOSA_DEMAND(out.mean.size() == Y_.cols() && out.variance_gradient.size() == X_.cols());
+  const Eigen::Index m = Z_.rows();
+  Eigen::Ref<Eigen::MatrixXd> dk_dx(dk_dx_);
+  kernel_->cross_point(x, Z_, k_, &dk_dx);
+  out.mean.noalias() = beta_.transpose() * k_;
+  symmetric_matrix_vector(C_.data(), static_cast<int>(m), static_cast<int>(m), k_.data(),
+                          v_.data());
+  out.latent_variance = std::max(0.0, kernel_->prior_variance() - k_.dot(v_));
+  out.noisy_variance = out.latent_variance + noise_;
+  out.variance_gradient.noalias() = -2.0 * dk_dx_.transpose() * v_;
+}
+
+void SparseVfe::predict(const Eigen::Ref<const Eigen::MatrixXd>& X_star, BatchPrediction& out,
+                        bool with_variance_gradient) const {
+  ILOSA_DEMAND(kernel_ != nullptr);
+  require(X_star.cols() == X_.cols(), "predict: test inputs have ", X_star.cols(),
+          " columns, the GP was fitted on ", X_.cols());
+  const Eigen::Index count = X_star.rows();
+  Eigen::MatrixXd K_star;
+  kernel_->cross(X_star, Z_, K_star);  // count × M
+  out.mean.noalias() = K_star * beta_;
+  Eigen::MatrixXd V;
+  V.noalias() = K_star * C_;
+  const Eigen::VectorXd explained = (K_star.array() * V.array()).rowwise().sum();
+  out.latent_variance = (kernel_->prior_variance() - explained.array()).max(0.0).matrix();
+  out.noisy_variance = out.latent_variance.array() + noise_;
+  if (!with_variance_gradient) {
+    out.variance_gradient.resize(0, 0);
+    return;
+  }
+  out.variance_gradient.resize(count, X_.cols());
+  Eigen::VectorXd k(Z_.rows());
+  Eigen::MatrixXd dk_dx(Z_.rows(), X_.cols());
+  Eigen::Ref<Eigen::MatrixXd> dk_ref(dk_dx);
+  for (Eigen::Index i = 0; i < count; ++i) {
+    kernel_->cross_point(X_star.row(i).transpose(), Z_, k, &dk_ref);
+    out.variance_gradient.row(i).noalias() = -2.0 * (dk_dx.transpose() * V.row(i).transpose());
+  }
+}
+
+double SparseVfe::log_marginal_likelihood() const {
+  ILOSA_DEMAND(kernel_ != nullptr);
+  const double n = static_cast<double>(n_), p = static_cast<double>(Y_.cols());
+  const double explained = (w_.array() * (B_inverse_ * w_).array()).sum();
+  return -0.5 * n * p * std::log(2.0 * M_PI * noise_) - 0.5 * p * log_det_B_ -
+         0.5 * y_squared_ / noise_ + 0.5 * explained -
+         0.5 * p / noise_ * (n * kernel_->prior_variance() - noise_ * trace_AAt_);
+}
+
+Eigen::VectorXd SparseVfe::log_marginal_likelihood_gradient() const {
+  ILOSA_DEMAND(kernel_ != nullptr);
+  const Eigen::Index m = Z_.rows(), num = kernel_->num_hyperparameters();
+  const double n = static_cast<double>(n_), p = static_cast<double>(Y_.cols());
+  Eigen::VectorXd d_prior, d_noise;
+  prior_and_noise_gradients(*kernel_, Z_.row(0), d_prior, d_noise);
+
+  // α = (Y − K_fu β)/σ², and V α = K_uu⁻¹ K_uf α.
+  Eigen::MatrixXd alpha(n_, Y_.cols());
+  Eigen::MatrixXd Kfu;
+  Eigen::MatrixXd V_alpha = Eigen::MatrixXd::Zero(m, Y_.cols());
+  for (Eigen::Index start = 0; start < n_; start += options_.chunk_rows) {
+    const Eigen::Index rows = std::min(options_.chunk_rows, n_ - start);
+    kernel_->cross(X_.middleRows(start, rows), Z_, Kfu);
+    auto a = alpha.middleRows(start, rows);
+    a = Y_.middleRows(start, rows);
+    a.noalias() -= Kfu * beta_;
+    a /= noise_;
+    V_alpha.noalias() += Kfu.transpose() * a;
+  }
+  L_.triangularView<Eigen::Lower>().solveInPlace(V_alpha);
+  L_.triangularView<Eigen::Lower>().transpose().solveInPlace(V_alpha);
+
+  // W_uu = −½ (Vα)(Vα)ᵀ + (P/2)(C − L⁻ᵀ A Aᵀ L⁻¹); its gram contraction also carries
+  // tr(W_uu) ∂σ², which K_uu (a cross matrix) does not have.
+  Eigen::MatrixXd whitened = AAt_;
+  L_.triangularView<Eigen::Lower>().transpose().solveInPlace(whitened);
+  Eigen::MatrixXd VVt = whitened.transpose();
+  L_.triangularView<Eigen::Lower>().transpose().solveInPlace(VVt);
+  Eigen::MatrixXd W_uu = 0.5 * p * (C_ - 0.5 * (VVt + VVt.transpose()));
+  W_uu.noalias() -= 0.5 * V_alpha * V_alpha.transpose();
+  Eigen::VectorXd gradient(num), part(num);
+  kernel_->contract_gram_gradients(Z_, W_uu, gradient);
+  gradient -= W_uu.trace() * d_noise;
+
+  // W_uf = (Vα) αᵀ + (P/σ²) C K_uf, contracted chunk by chunk through the gram of [Z; X_b]
+  // with W_uf/2 in its two off-diagonal blocks.
+  // The stacked gram costs (M + b)² evaluations for M·b useful ones: least overhead at b = M.
+  const Eigen::Index chunk = std::min(options_.chunk_rows, m);
+  Eigen::MatrixXd S, W_S, W_uf;
+  for (Eigen::Index start = 0; start < n_; start += chunk) {
+    const Eigen::Index rows = std::min(chunk, n_ - start);
+    kernel_->cross(X_.middleRows(start, rows), Z_, Kfu);
+    W_uf.noalias() = V_alpha * alpha.middleRows(start, rows).transpose();
+    W_uf.noalias() += (p / noise_) * C_ * Kfu.transpose();
+    S.resize(m + rows, Z_.cols());
+    S.topRows(m) = Z_;
+    S.bottomRows(rows) = X_.middleRows(start, rows);
+    W_S.setZero(m + rows, m + rows);
+    W_S.topRightCorner(m, rows) = 0.5 * W_uf;
+    W_S.bottomLeftCorner(rows, m) = 0.5 * W_uf.transpose();
+    kernel_->contract_gram_gradients(S, W_S, part);
+    gradient += part;
+  }
+
+  const double trace_T = static_cast<double>(m) - B_inverse_.trace();
+  const double trace_R = alpha.squaredNorm() - p * (n - trace_T) / noise_;
+  const double residual_trace = n * kernel_->prior_variance() - noise_ * trace_AAt_;
+  const double noise_coefficient = 0.5 * trace_R + 0.5 * p * residual_trace / (noise_ * noise_);
+  gradient += noise_coefficient * d_noise - 0.5 * p * n / noise_ * d_prior;
+  return gradient;
+}
+
+void SparseVfe::append(const Eigen::Ref<const Eigen::VectorXd>& x,
+                       const Eigen::Ref<const Eigen::VectorXd>& y) {
+  ILOSA_DEMAND(kernel_ != nullptr);
+  require(x.size() == X_.cols(), "append: x has ", x.size(), " entries, the GP has ", X_.cols(),
+          " input dimensions");
+  require(y.size() == Y_.cols(), "append: y has ", y.size(), " entries, the GP has ", Y_.cols(),
+          " outputs");
+  require(x.allFinite() && y.allFinite(), "append: x and y must be finite");
+  ensure_capacity(n_ + 1);
+  X_.row(n_) = x.transpose();
+  Y_.row(n_) = y.transpose();
+  ++n_;
+  const double sigma = std::sqrt(noise_);
+  // a = L⁻¹ k_u / σ is the new column of A.
+  kernel_->cross_point(x, Z_, k_, nullptr);
+  k_ /= sigma;
+  L_.triangularView<Eigen::Lower>().solveInPlace(k_);
+  const auto& a = k_;
+  AAt_.noalias() += a * a.transpose();
+  trace_AAt_ += a.squaredNorm();
+  // Sherman–Morrison: (B + a aᵀ)⁻¹ = B⁻¹ − u uᵀ / s, u = B⁻¹ a, s = 1 + aᵀ u ≥ 1.
+  u_.noalias() = B_inverse_ * a;
+  const double s = 1.0 + a.dot(u_);
+  // With w' = w + a yᵀ/σ and B'⁻¹a = u/s: B'⁻¹w' = B⁻¹w + (u/s)(yᵀ/σ − uᵀw), so β = L⁻ᵀB⁻¹w
+  // changes by g (yᵀ/σ − uᵀw)/s with g = L⁻ᵀ u.
+  const Eigen::RowVectorXd beta_step = (y.transpose() / sigma - u_.transpose() * w_) / s;
+  w_.noalias() += a * y.transpose() / sigma;
+  y_squared_ += y.squaredNorm();
+  B_inverse_.noalias() -= (u_ / s) * u_.transpose();
+  log_det_B_ += std::log(s);
+  // C = L⁻ᵀ (I − B⁻¹) L⁻¹ grows by g gᵀ / s.
+  L_.triangularView<Eigen::Lower>().transpose().solveInPlace(u_);
+  C_.noalias() += (u_ / s) * u_.transpose();
+  beta_.noalias() += u_ * beta_step;
+}
+
+void SparseVfe::add_to_targets(const Eigen::Ref<const Eigen::MatrixXd>& dY) {
+  ILOSA_DEMAND(kernel_ != nullptr);
+  require(dY.rows() == n_ && dY.cols() == Y_.cols(), "add_to_targets: dY is ", dY.rows(), " x ",
+          dY.cols(), ", the targets are ", n_, " x ", Y_.cols());
+  require(dY.allFinite(), "add_to_targets: dY must be finite");
+  // w = L⁻¹ K_uf Y / σ² is linear in Y.
+  Eigen::MatrixXd dw = cross_times(dY) / noise_;
+  L_.triangularView<Eigen::Lower>().solveInPlace(dw);
+  w_ += dw;
+  Y_.topRows(n_) += dY;
+  y_squared_ = Y_.topRows(n_).squaredNorm();
+  beta_.noalias() = B_inverse_ * w_;
+  L_.triangularView<Eigen::Lower>().transpose().solveInPlace(beta_);
+}
+
+}  // namespace ilosa::gp

@@ -1,0 +1,110 @@
+#pragma once
+// Titsias's variational sparse GP ("sparse-vfe"): M inducing inputs Z summarise the N samples.
+//
+//   Q = K_fu K_uu⁻¹ K_uf,   σ² = the kernel's white noise (must be > 0)
+//   bound F = log N(Y | 0, Q + σ² I) − P/(2σ²) tr(K_ff − Q)        (≤ the exact log p(Y))
+//   μ(x) = k_uᵀ β,          β = Σ⁻¹ K_uf Y / σ²,   Σ = K_uu + K_uf K_fu / σ²
+//   Σ(x) = k(x,x) − k_uᵀ C k_u,   C = K_uu⁻¹ − Σ⁻¹,   ∇Σ(x) = −2 (∂k_u/∂x)ᵀ C k_u
+//
+// Numerically stable whitened form (as in GPflow's SGPR): K_uu + jitter = L Lᵀ,
+// A = L⁻¹ K_uf / σ, B = I + A Aᵀ (eigenvalues ≥ 1, so B⁻¹ is stored explicitly and safely),
+// w = A Y / σ, and F = −NP/2 log 2πσ² − P/2 log det B − ‖Y‖²/(2σ²) + ½ tr(wᵀ B⁻¹ w)
+// − P/(2σ²)(N k(x,x) − σ² tr A Aᵀ). The data enter only through A Aᵀ, w, ‖Y‖² and N, so an
+// append is a rank-one update of them (Sherman–Morrison on B⁻¹, O(M²)) and a target correction
+// is one pass K_uf dY (O(N M)); nothing is refitted from scratch. A control step costs one
+// k_u (M kernel values and gradients) and one symmetric M × M product: O(M²).
+//
+// The gradient of F with respect to log θ is exact (docs/sparse-gp.md derives it): weights
+// W_uf = (K_uu⁻¹K_uf α) αᵀ + (P/σ²) C K_uf and W_uu = −½ (K_uu⁻¹K_uf α)(…)ᵀ + (P/2)(C − L⁻ᵀAAᵀL⁻¹)
+// with α = (Y − K_fu β)/σ², contracted with ∂K_uf and ∂K_uu through Kernel::contract_gram_gradients
+// on [Z; X-chunk] in chunks, plus the noise and prior-variance terms. The inducing inputs are
+// fixed (no gradient with respect to Z).
+//
+//   SparseVfe gp({.inducing = 256});
+//   gp.fit(*kernels::make_kernel("ilosa"), X, Y);   // Z chosen by options.selection
+#include <memory>
+#include <string>
+
+#include "gp/dense_cholesky.hpp"
+#include "gp/regressor.hpp"
+
+namespace ilosa::gp {
+
+struct SparseVfeOptions {
+  /// M, the number of inducing inputs chosen from the data (capped at N).
+  Eigen::Index inducing = 256;
+  /// How they are chosen: "subsample" (evenly along the demonstrations) or "greedy-variance"
+  /// (gp/sparse_inducing.hpp).
+  std::string selection = "subsample";
+  /// If non-empty (M × D), these inducing inputs are used and `inducing`/`selection` ignored.
+  Eigen::MatrixXd inducing_inputs;
+  /// Jitter ladder of the K_uu factorisation.
+  JitterOptions jitter;
+  /// Rows of X processed at once by fit and the gradient (bounds the scratch memory to
+  /// O(chunk · M)); the gradient's stacked-gram pass uses min(chunk_rows, M).
+  Eigen::Index chunk_rows = 1024;
+  void validate() const;
+};
+
+class SparseVfe final : public Regressor {
+ public:
+  explicit SparseVfe(SparseVfeOptions options = {});
+  std::string name() const override { return "sparse-vfe"; }
+  std::unique_ptr<Regressor> clone() const override;
+
+  void fit(const kernels::Kernel& kernel, const Eigen::Ref<const Eigen::MatrixXd>& X,
+           const Eigen::Ref<const Eigen::MatrixXd>& Y) override;
+  void predict(const Eigen::Ref<const Eigen::MatrixXd>& X_star, BatchPrediction& out,
+               bool with_variance_gradient) const override;
+  void predict_point(const Eigen::Ref<const Eigen::VectorXd>& x,
+                     PointPrediction& out) const override;
+  /// The variational bound F (≤ the exact log marginal likelihood; equal when Z = X).
+  double log_marginal_likelihood() const override;
+  /// ∂F/∂ log θ, in the order of kernel().log_hyperparameters().
+  Eigen::VectorXd log_marginal_likelihood_gradient() const override;
+  void append(const Eigen::Ref<const Eigen::VectorXd>& x,
+              const Eigen::Ref<const Eigen::VectorXd>& y) override;
+  void add_to_targets(const Eigen::Ref<const Eigen::MatrixXd>& dY) override;
+
+  Eigen::Index size() const override { return n_; }
+  Eigen::Index input_dimension() const override { return X_.cols(); }
+  Eigen::Index output_dimension() const override { return Y_.cols(); }
+  const kernels::Kernel& kernel() const override;
+  Eigen::MatrixXd inputs() const override { return X_.topRows(n_); }
+  Eigen::MatrixXd targets() const override { return Y_.topRows(n_); }
+
+  /// The M × D inducing inputs in use.
+  const Eigen::MatrixXd& inducing_inputs() const { return Z_; }
+  /// What the jitter ladder did when factorising K_uu.
+  const FactorizationReport& factorization_report() const { return report_; }
+
+ private:
+  SparseVfe(const SparseVfe& other);
+  void ensure_capacity(Eigen::Index n);
+  /// K_uf · M_ (M × P) for an N × P right-hand side, in chunks.
+  Eigen::MatrixXd cross_times(const Eigen::Ref<const Eigen::MatrixXd>& R) const;
+  /// β and C from L, B⁻¹ and w.
+  void update_predictor();
+
+  SparseVfeOptions options_;
+  std::unique_ptr<kernels::Kernel> kernel_;
+  FactorizationReport report_;
+  Eigen::Index n_ = 0;
+  Eigen::MatrixXd X_, Y_;      // data with spare rows for appends
+  Eigen::MatrixXd Z_;          // M × D
+  Eigen::MatrixXd L_;          // lower Cholesky factor of K_uu + jitter
+  double noise_ = 0;           // σ²
+  Eigen::MatrixXd AAt_;        // A Aᵀ
+  Eigen::MatrixXd B_inverse_;  // (I + A Aᵀ)⁻¹, full symmetric
+  double log_det_B_ = 0;
+  Eigen::MatrixXd w_;     // A Y / σ, M × P
+  double y_squared_ = 0;  // ‖Y‖²_F
+  double trace_AAt_ = 0;
+  Eigen::MatrixXd beta_;  // M × P
+  Eigen::MatrixXd C_;     // K_uu⁻¹ − Σ⁻¹, full symmetric
+  // Workspace of predict_point and append.
+  mutable Eigen::VectorXd k_, v_, u_;
+  mutable Eigen::MatrixXd dk_dx_;
+};
+
+}  // namespace ilosa::gp

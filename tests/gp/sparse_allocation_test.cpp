@@ -1,0 +1,55 @@
+// SparseVfe::predict_point() runs inside the 1 kHz control loop: once sized, it must not touch
+// the heap. Counts calls to malloc by interposing it in this executable (as
+// predict_point_allocation_test.cpp does for the exact GP); skipped under AddressSanitizer.
+#include <atomic>
+#include <cstdlib>
+
+#include <gtest/gtest.h>
+
+#include "gp/sparse_vfe.hpp"
+#include "kernels/kernel_registry.hpp"
+
+#if defined(__SANITIZE_ADDRESS__)
+#define ILOSA_UNDER_ASAN 1
+#else
+#define ILOSA_UNDER_ASAN 0
+#endif
+
+namespace {
+std::atomic<long> malloc_calls{0};
+}
+
+#if !ILOSA_UNDER_ASAN
+extern "C" void* __libc_malloc(std::size_t size);
+extern "C" void* malloc(std::size_t size) {
+  malloc_calls.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(size);
+}
+#endif
+
+namespace ilosa::gp {
+namespace {
+
+TEST(SparseVfePredictPoint, AllocatesNothingInSteadyState) {
+  if (ILOSA_UNDER_ASAN) GTEST_SKIP() << "malloc is AddressSanitizer's in this build";
+  Eigen::MatrixXd X = Eigen::MatrixXd::Random(300, 3) * 0.3;
+  Eigen::MatrixXd Y = Eigen::MatrixXd::Random(300, 3) * 0.01;
+  for (const std::string spec : {"ilosa", "const*matern32(ard)+white"}) {
+    SparseVfeOptions options;
+    options.inducing = 40;
+    SparseVfe gp(options);
+    gp.fit(*kernels::make_kernel(spec), X, Y);
+    auto p = gp.make_point_prediction();
+    const Eigen::Vector3d x(0.1, -0.05, 0.02);
+    gp.predict_point(x, p);  // first call sizes the kernels' scratch
+    const long before = malloc_calls.load();
+    for (int i = 0; i < 100; ++i) gp.predict_point(x, p);
+    EXPECT_EQ(malloc_calls.load() - before, 0) << spec;
+    // The counter works: a fit allocates.
+    gp.fit(*kernels::make_kernel(spec), X, Y);
+    EXPECT_GT(malloc_calls.load() - before, 0);
+  }
+}
+
+}  // namespace
+}  // namespace ilosa::gp
