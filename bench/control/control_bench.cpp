@@ -124,17 +124,20 @@ void BM_TickBoxOnTable(benchmark::State& state) {
 }
 BENCHMARK(BM_TickBoxOnTable)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond);
 
+// Arg 0: FK, J, C q̇, g (what a tick needs); 1: and the mass matrix (computed on first use).
 void BM_PandaModelUpdate(benchmark::State& state) {
   PandaModel model;
   Vector7d q = panda_parameters().q_start_rad;
   const Vector7d qd = Vector7d::Constant(0.1);
+  const bool with_mass_matrix = state.range(0) != 0;
   for (auto _ : state) {
     q[0] += 1e-9;
     model.update(q, qd);
-    benchmark::DoNotOptimize(model.mass_matrix().data());
+    benchmark::DoNotOptimize(model.gravity().data());
+    if (with_mass_matrix) benchmark::DoNotOptimize(model.mass_matrix().data());
   }
 }
-BENCHMARK(BM_PandaModelUpdate);
+BENCHMARK(BM_PandaModelUpdate)->Arg(0)->Arg(1);
 
 void BM_ControllerCompute(benchmark::State& state) {
   CartesianImpedanceOptions options;

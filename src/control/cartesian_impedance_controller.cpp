@@ -109,9 +109,10 @@ const ControllerOutput& CartesianImpedanceController::compute(const RobotModel& 
   ControllerOutput& out = output_;
   const Jacobian& J = model.J_WE();
   const Eigen::Isometry3d& X_WE = model.X_WE();
-  const bool finite = q.allFinite() && qd.allFinite() && J.allFinite() &&
-                      X_WE.matrix().allFinite() && model.coriolis().allFinite() &&
-                      model.gravity().allFinite() && model.mass_matrix().allFinite();
+  const bool finite =
+      q.allFinite() && qd.allFinite() && J.allFinite() && X_WE.matrix().allFinite() &&
+      model.coriolis().allFinite() && model.gravity().allFinite() &&
+      (options_.damping != DampingMode::kCriticalInertia || model.mass_matrix().allFinite());
   if (!finite) {
     // Nothing sensible can be computed: hold the last torque (bounded by construction).
     out.status = ControllerStatus::kNonFiniteInput;

@@ -150,8 +150,27 @@ void PandaModel::update(const Vector7d& q, const Vector7d& qd) {
   compute_kinematics(q, kin_);
   X_WE_ = kin_.X_WE;
   J_WE_ = jacobian_of(kin_);
-  mass_and_gravity(kin_, M_, gravity_);
   coriolis_ = rnea(kin_, qd, Vector7d::Zero(), false);
+  // g_j = g · [z_j × (Σ_{i≥j} m_i c_i − M_j p_j)]_z, M_j the mass beyond joint j: O(n).
+  Eigen::Vector3d moment_sum = Eigen::Vector3d::Zero();
+  double mass_sum = 0.0;
+  for (int j = kNumJoints - 1; j >= 0; --j) {
+    moment_sum += bodies_[j].mass_kg * kin_.p_Wc[j];
+    mass_sum += bodies_[j].mass_kg;
+    const Eigen::Vector3d z = kin_.X_Wi[j].linear().col(2);
+    gravity_[j] =
+        params_.gravity_m_per_s2 * z.cross(moment_sum - mass_sum * kin_.X_Wi[j].translation()).z();
+  }
+  M_valid_ = false;
+}
+
+const Matrix7d& PandaModel::mass_matrix() const {
+  if (!M_valid_) {
+    Vector7d g;
+    mass_and_gravity(kin_, M_, g);
+    M_valid_ = true;
+  }
+  return M_;
 }
 
 const Eigen::Isometry3d& PandaModel::X_W_link(int i) const {

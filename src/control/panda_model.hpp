@@ -25,7 +25,8 @@ class PandaModel final : public RobotModel {
   void update(const Vector7d& q, const Vector7d& qd) override;
   const Eigen::Isometry3d& X_WE() const override { return X_WE_; }
   const Jacobian& J_WE() const override { return J_WE_; }
-  const Matrix7d& mass_matrix() const override { return M_; }
+  /// Computed on first use after update() (only the Λ-critical damping needs it per tick).
+  const Matrix7d& mass_matrix() const override;
   const Vector7d& coriolis() const override { return coriolis_; }
   const Vector7d& gravity() const override { return gravity_; }
 
@@ -68,7 +69,8 @@ class PandaModel final : public RobotModel {
   Kinematics kin_;
   Eigen::Isometry3d X_WE_ = Eigen::Isometry3d::Identity();
   Jacobian J_WE_ = Jacobian::Zero();
-  Matrix7d M_ = Matrix7d::Identity();
+  mutable Matrix7d M_ = Matrix7d::Identity();
+  mutable bool M_valid_ = false;
   Vector7d coriolis_ = Vector7d::Zero();
   Vector7d gravity_ = Vector7d::Zero();
 };

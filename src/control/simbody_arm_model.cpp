@@ -40,17 +40,19 @@ void ActuationForce::calcForce(const SimTK::State& state,
                                SimTK::Vector_<SimTK::Vec3>& /*particle_forces*/,
                                SimTK::Vector& mobility_forces) const {
   const PandaParameters& p = *inputs_.params;
+  const SimTK::Vector& u = state.getU();
   for (int i = 0; i < kNumJoints; ++i) {
+    const int k = inputs_.u_index[i];
     double tau = inputs_.tau_motor_nm[i];
     if (inputs_.friction) {
       // Gaz et al.: τ_f is the effort the motor spends; friction acts as −τ_f(q̇).
-      const double qd = joints_[i].getOneU(state, SimTK::MobilizerUIndex(0));
+      const double qd = u[k];
       const double phi1 = p.friction_phi1_nm[i];
       const double phi2 = p.friction_phi2_s_per_rad[i];
       const double phi3 = p.friction_phi3_rad_per_s[i];
       tau -= phi1 / (1.0 + std::exp(-phi2 * (qd + phi3))) - phi1 / (1.0 + std::exp(-phi2 * phi3));
     }
-    joints_[i].applyOneMobilityForce(state, SimTK::MobilizerUIndex(0), tau, mobility_forces);
+    mobility_forces[k] += tau;
   }
   const Vector6d& F = inputs_.F_ext_W;
   if (F.squaredNorm() > 0.0) {

@@ -114,7 +114,12 @@ void SimbodyPanda::Impl::ensure_initialized() {
   for (int i = 0; i < kNumJoints; ++i) {
     joints[i].setOneQ(state, SimTK::MobilizerQIndex(0), robot_state.q_rad[i]);
     joints[i].setOneU(state, SimTK::MobilizerUIndex(0), robot_state.qd_rad_per_s[i]);
+    q_index[i] = joints[i].getFirstQIndex(state);
+    u_index[i] = joints[i].getFirstUIndex(state);
   }
+  // The arm was built first: its q and u lead the state (check_divergence relies on it).
+  for (int i = 0; i < kNumJoints; ++i) ILOSA_DEMAND(u_index[i] == i);
+  actuation.u_index = u_index;
   identity_kinematics = true;
   for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
     if (!scene.free[b]) continue;
@@ -173,8 +178,8 @@ void SimbodyPanda::Impl::refresh_state() {
     const SimTK::Vector& q = state.getQ();
     const SimTK::Vector& u = state.getU();
     for (int i = 0; i < kNumJoints; ++i) {
-      s.q_rad[i] = q[joints[i].getFirstQIndex(state)];
-      s.qd_rad_per_s[i] = u[joints[i].getFirstUIndex(state)];
+      s.q_rad[i] = q[q_index[i]];
+      s.qd_rad_per_s[i] = u[u_index[i]];
     }
   }
   s.time_s = static_cast<double>(ticks) * options.control_period_s;

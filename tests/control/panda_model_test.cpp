@@ -136,6 +136,33 @@ TEST(PandaModel, InverseDynamicsIsMassMatrixCoriolisAndGravity) {
   }
 }
 
+TEST(PandaModel, GravityTorqueIsTheGradientOfThePotentialEnergy) {
+  PandaModel model;
+  auto potential = [&model](const Vector7d& q) {
+    model.update(q, Vector7d::Zero());
+    double V = 0.0;
+    for (int i = 0; i < 7; ++i) {
+      const BodyInertia& body = i < 6 ? panda_parameters().links[i] : model.link7_with_hand();
+      V += body.mass_kg * 9.81 * (model.X_W_link(i + 1) * body.p_com_m).z();
+    }
+    return V;
+  };
+  std::mt19937_64 rng(29);
+  const double h = 1e-6;
+  for (int k = 0; k < 5; ++k) {
+    const Vector7d q = testing::random_configuration(rng);
+    Vector7d dV;
+    for (int j = 0; j < 7; ++j) {
+      Vector7d qp = q, qm = q;
+      qp[j] += h;
+      qm[j] -= h;
+      dV[j] = (potential(qp) - potential(qm)) / (2 * h);
+    }
+    model.update(q, Vector7d::Zero());
+    EXPECT_TRUE(MatricesNear(model.gravity(), dV, 1e-7)) << "k = " << k;
+  }
+}
+
 TEST(PandaModel, AgreesWithSimbodysDynamicsOfTheSameArm) {
   SimbodyPandaOptions options;
   options.joint_stops = false;

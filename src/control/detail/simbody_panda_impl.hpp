@@ -18,6 +18,8 @@ struct ActuationInputs {
   Vector6d F_ext_W = Vector6d::Zero();
   bool friction = false;
   const PandaParameters* params = nullptr;
+  /// The arm's entries in the state's u (set once the topology is realized).
+  std::array<int, kNumJoints> u_index{};
 };
 
 /// Motor torques, Gaz friction and the external TCP wrench as one Simbody force element.
@@ -134,7 +136,9 @@ class SimbodyPanda::Impl {
 
   SimTK::State state;
   bool initialized = false;
-  bool identity_kinematics = true;  // q̇ = u (pins only, no quaternions)
+  bool identity_kinematics = true;        // q̇ = u (pins only, no quaternions)
+  std::array<int, kNumJoints> q_index{};  // the arm's entries in the state's q
+  std::array<int, kNumJoints> u_index{};
   SimTK::Vector udot, qdot, zdot;
   std::unique_ptr<detail::SimbodyArmModel> arm_model;
 
