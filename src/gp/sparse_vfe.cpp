@@ -234,51 +234,66 @@ double SparseVfe::log_marginal_likelihood() const {
          0.5 * p / noise_ * (n * kernel_->prior_variance() - noise_ * trace_AAt_);
 }
 
+SparseVfe::GradientWeights SparseVfe::gradient_weights() const {
+  const Eigen::Index m = Z_.rows();
+  const double p = static_cast<double>(Y_.cols());
+  GradientWeights g;
+  // α = (Y − K_fu β)/σ², and V α = K_uu⁻¹ K_uf α.
+  g.alpha.resize(n_, Y_.cols());
+  g.V_alpha.setZero(m, Y_.cols());
+  Eigen::MatrixXd Kfu;
+  for (Eigen::Index start = 0; start < n_; start += options_.chunk_rows) {
+    const Eigen::Index rows = std::min(options_.chunk_rows, n_ - start);
+    kernel_->cross(X_.middleRows(start, rows), Z_, Kfu);
+    auto a = g.alpha.middleRows(start, rows);
+    a = Y_.middleRows(start, rows);
+    a.noalias() -= Kfu * beta_;
+    a /= noise_;
+    g.V_alpha.noalias() += Kfu.transpose() * a;
+  }
+  L_.triangularView<Eigen::Lower>().solveInPlace(g.V_alpha);
+  L_.triangularView<Eigen::Lower>().transpose().solveInPlace(g.V_alpha);
+  // W_uu = −½ (Vα)(Vα)ᵀ + (P/2)(C − L⁻ᵀ A Aᵀ L⁻¹).
+  Eigen::MatrixXd whitened = AAt_;
+  L_.triangularView<Eigen::Lower>().transpose().solveInPlace(whitened);
+  Eigen::MatrixXd VVt = whitened.transpose();
+  L_.triangularView<Eigen::Lower>().transpose().solveInPlace(VVt);
+  g.W_uu = 0.5 * p * (C_ - 0.5 * (VVt + VVt.transpose()));
+  g.W_uu.noalias() -= 0.5 * g.V_alpha * g.V_alpha.transpose();
+  return g;
+}
+
+void SparseVfe::cross_weights(const GradientWeights& g, Eigen::Index start, Eigen::Index rows,
+                              const Eigen::MatrixXd& Kfu, Eigen::MatrixXd& W_uf) const {
+  // W_uf = (Vα) αᵀ + (P/σ²) C K_uf.
+  const double p = static_cast<double>(Y_.cols());
+  W_uf.noalias() = g.V_alpha * g.alpha.middleRows(start, rows).transpose();
+  W_uf.noalias() += (p / noise_) * C_ * Kfu.transpose();
+}
+
 Eigen::VectorXd SparseVfe::log_marginal_likelihood_gradient() const {
   ILOSA_DEMAND(kernel_ != nullptr);
   const Eigen::Index m = Z_.rows(), num = kernel_->num_hyperparameters();
   const double n = static_cast<double>(n_), p = static_cast<double>(Y_.cols());
   Eigen::VectorXd d_prior, d_noise;
   prior_and_noise_gradients(*kernel_, Z_.row(0), d_prior, d_noise);
+  const GradientWeights g = gradient_weights();
 
-  // α = (Y − K_fu β)/σ², and V α = K_uu⁻¹ K_uf α.
-  Eigen::MatrixXd alpha(n_, Y_.cols());
-  Eigen::MatrixXd Kfu;
-  Eigen::MatrixXd V_alpha = Eigen::MatrixXd::Zero(m, Y_.cols());
-  for (Eigen::Index start = 0; start < n_; start += options_.chunk_rows) {
-    const Eigen::Index rows = std::min(options_.chunk_rows, n_ - start);
-    kernel_->cross(X_.middleRows(start, rows), Z_, Kfu);
-    auto a = alpha.middleRows(start, rows);
-    a = Y_.middleRows(start, rows);
-    a.noalias() -= Kfu * beta_;
-    a /= noise_;
-    V_alpha.noalias() += Kfu.transpose() * a;
-  }
-  L_.triangularView<Eigen::Lower>().solveInPlace(V_alpha);
-  L_.triangularView<Eigen::Lower>().transpose().solveInPlace(V_alpha);
-
-  // W_uu = −½ (Vα)(Vα)ᵀ + (P/2)(C − L⁻ᵀ A Aᵀ L⁻¹); its gram contraction also carries
-  // tr(W_uu) ∂σ², which K_uu (a cross matrix) does not have.
-  Eigen::MatrixXd whitened = AAt_;
-  L_.triangularView<Eigen::Lower>().transpose().solveInPlace(whitened);
-  Eigen::MatrixXd VVt = whitened.transpose();
-  L_.triangularView<Eigen::Lower>().transpose().solveInPlace(VVt);
-  Eigen::MatrixXd W_uu = 0.5 * p * (C_ - 0.5 * (VVt + VVt.transpose()));
-  W_uu.noalias() -= 0.5 * V_alpha * V_alpha.transpose();
+  // The gram contraction of W_uu also carries tr(W_uu) ∂σ², which K_uu (a cross matrix) does
+  // not have.
   Eigen::VectorXd gradient(num), part(num);
-  kernel_->contract_gram_gradients(Z_, W_uu, gradient);
-  gradient -= W_uu.trace() * d_noise;
+  kernel_->contract_gram_gradients(Z_, g.W_uu, gradient);
+  gradient -= g.W_uu.trace() * d_noise;
 
-  // W_uf = (Vα) αᵀ + (P/σ²) C K_uf, contracted chunk by chunk through the gram of [Z; X_b]
-  // with W_uf/2 in its two off-diagonal blocks.
-  // The stacked gram costs (M + b)² evaluations for M·b useful ones: least overhead at b = M.
+  // W_uf is contracted chunk by chunk through the gram of [Z; X_b] with W_uf/2 in its two
+  // off-diagonal blocks. The stacked gram costs (M + b)² evaluations for M·b useful ones: least
+  // overhead at b = M.
   const Eigen::Index chunk = std::min(options_.chunk_rows, m);
-  Eigen::MatrixXd S, W_S, W_uf;
+  Eigen::MatrixXd Kfu, S, W_S, W_uf;
   for (Eigen::Index start = 0; start < n_; start += chunk) {
     const Eigen::Index rows = std::min(chunk, n_ - start);
     kernel_->cross(X_.middleRows(start, rows), Z_, Kfu);
-    W_uf.noalias() = V_alpha * alpha.middleRows(start, rows).transpose();
-    W_uf.noalias() += (p / noise_) * C_ * Kfu.transpose();
+    cross_weights(g, start, rows, Kfu, W_uf);
     S.resize(m + rows, Z_.cols());
     S.topRows(m) = Z_;
     S.bottomRows(rows) = X_.middleRows(start, rows);
@@ -290,10 +305,41 @@ Eigen::VectorXd SparseVfe::log_marginal_likelihood_gradient() const {
   }
 
   const double trace_T = static_cast<double>(m) - B_inverse_.trace();
-  const double trace_R = alpha.squaredNorm() - p * (n - trace_T) / noise_;
+  const double trace_R = g.alpha.squaredNorm() - p * (n - trace_T) / noise_;
   const double residual_trace = n * kernel_->prior_variance() - noise_ * trace_AAt_;
   const double noise_coefficient = 0.5 * trace_R + 0.5 * p * residual_trace / (noise_ * noise_);
   gradient += noise_coefficient * d_noise - 0.5 * p * n / noise_ * d_prior;
+  return gradient;
+}
+
+Eigen::MatrixXd SparseVfe::inducing_inputs_gradient() const {
+  ILOSA_DEMAND(kernel_ != nullptr);
+  const Eigen::Index m = Z_.rows(), d = Z_.cols();
+  const GradientWeights g = gradient_weights();
+  // ∂F/∂z_u = Σ_f W_uf[u, f] ∂k(z_u, x_f)/∂z_u + 2 Σ_v W_uu[u, v] ∂k(z_u, z_v)/∂z_u (W_uu is
+  // symmetric; the v = u term vanishes for a stationary kernel).
+  Eigen::MatrixXd gradient(m, d);
+  Eigen::VectorXd k(m);
+  Eigen::MatrixXd dk(m, d);
+  for (Eigen::Index u = 0; u < m; ++u) {
+    Eigen::Ref<Eigen::MatrixXd> dk_ref(dk);
+    kernel_->cross_point(Z_.row(u).transpose(), Z_, k, &dk_ref);
+    gradient.row(u).noalias() = 2.0 * g.W_uu.row(u) * dk;
+  }
+  Eigen::MatrixXd Kfu, W_uf, dk_f;
+  Eigen::VectorXd k_f;
+  for (Eigen::Index start = 0; start < n_; start += options_.chunk_rows) {
+    const Eigen::Index rows = std::min(options_.chunk_rows, n_ - start);
+    kernel_->cross(X_.middleRows(start, rows), Z_, Kfu);
+    cross_weights(g, start, rows, Kfu, W_uf);
+    k_f.resize(rows);
+    dk_f.resize(rows, d);
+    Eigen::Ref<Eigen::MatrixXd> dk_ref(dk_f);
+    for (Eigen::Index u = 0; u < m; ++u) {
+      kernel_->cross_point(Z_.row(u).transpose(), X_.middleRows(start, rows), k_f, &dk_ref);
+      gradient.row(u).noalias() += W_uf.row(u) * dk_f;
+    }
+  }
   return gradient;
 }
 

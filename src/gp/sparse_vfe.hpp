@@ -17,8 +17,8 @@
 // The gradient of F with respect to log θ is exact (docs/sparse-gp.md derives it): weights
 // W_uf = (K_uu⁻¹K_uf α) αᵀ + (P/σ²) C K_uf and W_uu = −½ (K_uu⁻¹K_uf α)(…)ᵀ + (P/2)(C − L⁻ᵀAAᵀL⁻¹)
 // with α = (Y − K_fu β)/σ², contracted with ∂K_uf and ∂K_uu through Kernel::contract_gram_gradients
-// on [Z; X-chunk] in chunks, plus the noise and prior-variance terms. The inducing inputs are
-// fixed (no gradient with respect to Z).
+// on [Z; X-chunk] in chunks, plus the noise and prior-variance terms. ∂F/∂Z
+// (inducing_inputs_gradient) contracts the same weights with the input gradients ∂k(z_u, ·)/∂z_u.
 //
 //   SparseVfe gp({.inducing = 256});
 //   gp.fit(*kernels::make_kernel("ilosa"), X, Y);   // Z chosen by options.selection
@@ -62,6 +62,9 @@ class SparseVfe final : public Regressor {
   double log_marginal_likelihood() const override;
   /// ∂F/∂ log θ, in the order of kernel().log_hyperparameters().
   Eigen::VectorXd log_marginal_likelihood_gradient() const override;
+  /// ∂F/∂Z (M × D), the bound's gradient with respect to the inducing inputs (stationary
+  /// kernels). The trainer keeps Z fixed; this is for callers that optimise Z themselves.
+  Eigen::MatrixXd inducing_inputs_gradient() const;
   void append(const Eigen::Ref<const Eigen::VectorXd>& x,
               const Eigen::Ref<const Eigen::VectorXd>& y) override;
   void add_to_targets(const Eigen::Ref<const Eigen::MatrixXd>& dY) override;
@@ -85,6 +88,14 @@ class SparseVfe final : public Regressor {
   Eigen::MatrixXd cross_times(const Eigen::Ref<const Eigen::MatrixXd>& R) const;
   /// β and C from L, B⁻¹ and w.
   void update_predictor();
+  /// The shared parts of both gradients: α (N × P), V α = K_uu⁻¹ K_uf α (M × P) and W_uu.
+  struct GradientWeights {
+    Eigen::MatrixXd alpha, V_alpha, W_uu;
+  };
+  GradientWeights gradient_weights() const;
+  /// W_uf for the rows [start, start + rows) of X, given their K_fu block.
+  void cross_weights(const GradientWeights& g, Eigen::Index start, Eigen::Index rows,
+                     const Eigen::MatrixXd& Kfu, Eigen::MatrixXd& W_uf) const;
 
   SparseVfeOptions options_;
   std::unique_ptr<kernels::Kernel> kernel_;

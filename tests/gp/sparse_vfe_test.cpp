@@ -152,6 +152,34 @@ INSTANTIATE_TEST_SUITE_P(
         "const(bounds=[0.01,1])*matern52(ard,bounds=[0.05,1])+white(noise=0.01,bounds=[1e-3,0.1])",
         "wendland(ard,length_scale=1,bounds=[0.3,2])+white(noise=0.01,bounds=[1e-3,0.1])"));
 
+TEST(SparseVfe, InducingInputGradientMatchesCentralDifferences) {
+  const Data d = demonstration(60, 18);
+  const auto kernel = kernels::make_kernel(kKernel);
+  kernel->bind_input_dimension(3);
+  SparseVfeOptions options;
+  options.chunk_rows = 25;
+  options.inducing_inputs =
+      gather_rows(d.X, select_inducing_indices("subsample", *kernel, d.X, 8)).array() + 0.01;
+  SparseVfe vfe(options);
+  vfe.fit(*kernel, d.X, d.Y);
+  const Eigen::MatrixXd analytic = vfe.inducing_inputs_gradient();
+  Eigen::MatrixXd numeric(analytic.rows(), analytic.cols());
+  const double h = 1e-6;
+  for (Eigen::Index i = 0; i < numeric.rows(); ++i)
+    for (Eigen::Index j = 0; j < numeric.cols(); ++j) {
+      SparseVfeOptions plus = options, minus = options;
+      plus.inducing_inputs(i, j) += h;
+      minus.inducing_inputs(i, j) -= h;
+      SparseVfe a(plus), b(minus);
+      a.fit(*kernel, d.X, d.Y);
+      b.fit(*kernel, d.X, d.Y);
+      numeric(i, j) = (a.log_marginal_likelihood() - b.log_marginal_likelihood()) / (2 * h);
+    }
+  // Round-off of the difference: |F| ~ 1e2, 1e-16·1e2/1e-6 ~ 1e-8, well inside the tolerance.
+  EXPECT_TRUE(ilosa::testing::MatricesNear(analytic, numeric, 1e-4, 1e-5));
+  EXPECT_GT(analytic.cwiseAbs().maxCoeff(), 1.0);  // a non-trivial gradient
+}
+
 TEST(SparseVfe, VarianceGradientMatchesCentralDifferences) {
   const Data d = demonstration(80, 6);
   SparseVfeOptions options;
