@@ -44,6 +44,7 @@ ExactGp::ExactGp(const ExactGp& other)
       log_determinant_(other.log_determinant_),
       k_(other.k_),
       v_(other.v_),
+      z_(other.z_),
       dk_dx_(other.dk_dx_) {}
 
 std::unique_ptr<Regressor> ExactGp::clone() const {
@@ -70,8 +71,9 @@ void ExactGp::ensure_capacity(Eigen::Index n) {
   Eigen::MatrixXd inverse(grown, grown);
   inverse.topLeftCorner(n_, n_) = K_inverse_.topLeftCorner(n_, n_);
   K_inverse_.swap(inverse);
-  k_.resize(grown);
-  v_.resize(grown);
+  k_.conservativeResize(grown);
+  v_.conservativeResize(grown);
+  z_.resize(grown);
   dk_dx_.resize(grown, X_.cols());
 }
 
@@ -209,6 +211,33 @@ void ExactGp::add_to_targets(const Eigen::Ref<const Eigen::MatrixXd>& dY) {
   Y_.topRows(n_) += dY;
   alpha_.topRows(n_).noalias() +=
       K_inverse_.topLeftCorner(n_, n_).selfadjointView<Eigen::Lower>() * dY;
+}
+
+void ExactGp::add_rank_one_to_targets(const Eigen::Ref<const Eigen::VectorXd>& w,
+                                      const Eigen::Ref<const Eigen::VectorXd>& e) {
+  ILOSA_DEMAND(kernel_ != nullptr);
+  require(w.size() == n_ && e.size() == Y_.cols(), "add_rank_one_to_targets: w has ", w.size(),
+          " entries and e ", e.size(), ", the GP has ", n_, " samples and ", Y_.cols(), " outputs");
+  require(w.allFinite() && e.allFinite(), "add_rank_one_to_targets: w and e must be finite");
+  auto z = z_.head(n_);
+  symmetric_matrix_vector(K_inverse_.data(), static_cast<int>(n_),
+                          static_cast<int>(K_inverse_.outerStride()), w.data(), z.data());
+  Y_.topRows(n_).noalias() += w * e.transpose();
+  alpha_.topRows(n_).noalias() += z * e.transpose();
+}
+
+void ExactGp::add_to_target_row(Eigen::Index i, const Eigen::Ref<const Eigen::VectorXd>& dy) {
+  ILOSA_DEMAND(kernel_ != nullptr);
+  require(i >= 0 && i < n_ && dy.size() == Y_.cols(), "add_to_target_row: row ", i, " of ", n_,
+          " with ", dy.size(), " values for ", Y_.cols(), " outputs");
+  require(dy.allFinite(), "add_to_target_row: dy must be finite");
+  // Column i of the symmetric K⁻¹ from its lower triangle: row i left of the diagonal, then
+  // column i from the diagonal down.
+  auto z = z_.head(n_);
+  z.head(i) = K_inverse_.row(i).head(i).transpose();
+  z.tail(n_ - i) = K_inverse_.col(i).segment(i, n_ - i);
+  Y_.row(i) += dy.transpose();
+  alpha_.topRows(n_).noalias() += z * dy.transpose();
 }
 
 PointPrediction Regressor::make_point_prediction() const {

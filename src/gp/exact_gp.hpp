@@ -57,6 +57,18 @@ class ExactGp final : public Regressor {
   Eigen::MatrixXd inputs() const override { return X_.topRows(n_); }
   Eigen::MatrixXd targets() const override { return Y_.topRows(n_); }
 
+  /// Y += w eᵀ (w: N, e: P) in O(N²): α += (K⁻¹w) eᵀ with one symmetric matrix-vector
+  /// product. Both of ILoSA's correction rules change the targets this way.
+  void add_rank_one_to_targets(const Eigen::Ref<const Eigen::VectorXd>& w,
+                               const Eigen::Ref<const Eigen::VectorXd>& e);
+  /// Y.row(i) += dy (P) in O(N P): α += K⁻¹[:, i] dy.
+  void add_to_target_row(Eigen::Index i, const Eigen::Ref<const Eigen::VectorXd>& dy);
+  /// k* and K⁻¹k* of the last predict_point(): valid until the next call that changes the GP
+  /// or predicts again (they live in the prediction workspace). The pseudo-inverse update rule
+  /// needs K⁻¹k*, which the step computed anyway.
+  Eigen::Ref<const Eigen::VectorXd> last_cross_covariance() const { return k_.head(n_); }
+  Eigen::Ref<const Eigen::VectorXd> last_weights() const { return v_.head(n_); }
+
   /// What the jitter ladder did at the last (re)factorisation.
   const FactorizationReport& factorization_report() const { return report_; }
   /// How many appends fell back to a full refactorisation.
@@ -80,6 +92,7 @@ class ExactGp final : public Regressor {
   double log_determinant_ = 0;
   // Workspace of predict_point and append.
   mutable Eigen::VectorXd k_, v_;
+  Eigen::VectorXd z_;  // workspace of the target updates
   mutable Eigen::MatrixXd dk_dx_;
 };
 

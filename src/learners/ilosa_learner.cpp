@@ -107,13 +107,15 @@ HyperparameterTrainingSummary IlosaLearner::train(const TrainingSet& data) {
 void IlosaLearner::fit_policy(const kernels::Kernel& kernel) {
   policy_gp_.fit(kernel, positions_.topRows(n_), Y_.topRows(n_));
   kernel_ = policy_gp_.kernel().clone();
-  if (rule_->needs_posterior_weights())
-    weights_.compute(*kernel_, positions_.topRows(n_), policy_gp_.factorization_report().jitter);
   prediction_ = policy_gp_.make_point_prediction();
   const Eigen::Index capacity = std::max(positions_.rows(), n_);
   k_star_.resize(capacity);
   a_.resize(capacity);
+  w_.resize(capacity);
   dY_.resize(capacity, kOutputs);
+  unclipped_.resize(capacity, kOutputs);
+  clipped_rows_.reserve(static_cast<std::size_t>(capacity));
+  extra_row_.resize(kOutputs);
   new_target_.resize(kOutputs);
   have_prediction_ = false;
 }
@@ -252,10 +254,12 @@ void IlosaLearner::add_point(const Eigen::Vector3d& x, const Eigen::Ref<const Ei
     gripper_.swap(gripper);
     k_star_.resize(capacity);
     a_.resize(capacity);
+    w_.resize(capacity);
     dY_.resize(capacity, kOutputs);
+    unclipped_.resize(capacity, kOutputs);
+    clipped_rows_.reserve(static_cast<std::size_t>(capacity));
   }
   policy_gp_.append(x, y);
-  if (rule_->needs_posterior_weights()) weights_.append(positions_.topRows(n_), x);
   positions_.row(n_) = x.transpose();
   Y_.row(n_) = y.transpose();
   // A new point keeps the orientation and gripper width of the sample it was most like.
@@ -268,17 +272,41 @@ void IlosaLearner::change_targets(const Eigen::Ref<const Eigen::VectorXd>& epsil
   const double prior = policy_gp_.kernel().prior_variance() + policy_gp_.observation_noise();
   auto k = k_star_.head(n_);
   auto a = a_.head(n_);
-  if (rule_->needs_posterior_weights()) weights_.weights(k, a);
+  // A(ξ, x)ᵀ = (K + σn² I)⁻¹k*: the policy GP computed it in the step at x (predict_at).
+  if (rule_->needs_posterior_weights()) a = policy_gp_.last_weights();
   const CorrectionContext context{k, a, prior};
   auto dY = dY_.topRows(n_);
-  rule_->target_change(context, epsilon, dY);
+  auto w = w_.head(n_);
+  const bool rank_one = rule_->target_direction(context, w);
+  if (rank_one) {
+    dY.noalias() = w * epsilon.transpose();
+  } else {
+    rule_->target_change(context, epsilon, dY);
+  }
   // Clip the updated targets to the output limits; dY becomes the change actually made.
   auto Y = Y_.topRows(n_);
-  dY += Y;
+  auto unclipped = unclipped_.topRows(n_);
+  unclipped = Y + dY;
+  dY = unclipped;
   clip_targets(dY);
+  // Rows that clipping changed need more than the rank-one change.
+  clipped_rows_.clear();
+  for (Eigen::Index j = 0; j < n_; ++j) {
+    if (dY.row(j) != unclipped.row(j)) clipped_rows_.push_back(j);
+  }
   dY -= Y;
   Y += dY;
-  policy_gp_.add_to_targets(dY);
+  const auto clipped = static_cast<Eigen::Index>(clipped_rows_.size());
+  if (!rank_one || clipped > n_ / 8) {
+    policy_gp_.add_to_targets(dY);  // a general change, or one that clipping made so
+    return;
+  }
+  // α += K⁻¹w εᵀ (one matrix-vector product), then each clipped row with one column of K⁻¹.
+  policy_gp_.add_rank_one_to_targets(w, epsilon);
+  for (const Eigen::Index j : clipped_rows_) {
+    extra_row_ = dY.row(j).transpose() - w(j) * epsilon;
+    policy_gp_.add_to_target_row(j, extra_row_);
+  }
 }
 
 Eigen::Vector4d IlosaLearner::sample_orientation(Eigen::Index i) const {

@@ -15,6 +15,7 @@
 // command() then correct() at the same x reuse one prediction, as the control loop does.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -140,7 +141,6 @@ class IlosaLearner {
   Eigen::VectorXd gripper_;
   gp::ExactGp policy_gp_;
   std::unique_ptr<kernels::Kernel> kernel_;  // the policy kernel, for k* (own scratch)
-  PosteriorWeights weights_;                 // only for rules that need A(ξ, x)
 
   std::unique_ptr<gp::ExactGp> nullspace_gp_;
   Eigen::MatrixXd nullspace_positions_, nullspace_joints_;
@@ -152,8 +152,10 @@ class IlosaLearner {
   gp::PointPrediction prediction_, nullspace_prediction_;
   Eigen::Vector3d predicted_distance_, predicted_increment_, unshaped_stiffness_;
   Eigen::Index nearest_ = 0;
-  Eigen::VectorXd k_star_, a_;
-  Eigen::MatrixXd dY_;
+  Eigen::VectorXd k_star_, a_, w_;
+  Eigen::MatrixXd dY_, unclipped_;
+  Eigen::VectorXd extra_row_;
+  std::vector<Eigen::Index> clipped_rows_;
   Eigen::VectorXd new_target_;
 };
 

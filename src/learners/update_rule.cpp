@@ -15,12 +15,26 @@ class PseudoInverseRule final : public UpdateRule {
   explicit PseudoInverseRule(bool clip) : clip_(clip) {}
   std::string name() const override { return "pseudo-inverse"; }
   bool needs_posterior_weights() const override { return true; }
+  bool target_direction(const CorrectionContext& context,
+                        Eigen::Ref<Eigen::VectorXd> w) const override {
+    const auto& a = context.posterior_weights;
+    const double squared_norm = a.squaredNorm();
+    if (!(squared_norm > 0)) {  // the pseudo-inverse of a zero row is zero
+      w.setZero();
+      return true;
+    }
+    for (Eigen::Index j = 0; j < a.size(); ++j) {
+      const double a_plus = a(j) / squared_norm;
+      w(j) = clip_ ? std::min(1.0, std::max(-1.0, a_plus)) : a_plus;
+    }
+    return true;
+  }
   void target_change(const CorrectionContext& context,
                      const Eigen::Ref<const Eigen::VectorXd>& epsilon,
                      Eigen::Ref<Eigen::MatrixXd> dY) const override {
     const auto& a = context.posterior_weights;
     const double squared_norm = a.squaredNorm();
-    if (!(squared_norm > 0)) {  // the pseudo-inverse of a zero row is zero
+    if (!(squared_norm > 0)) {
       dY.setZero();
       return;
     }
@@ -39,6 +53,11 @@ class PseudoInverseRule final : public UpdateRule {
 class KernelScaledRule final : public UpdateRule {
  public:
   std::string name() const override { return "kernel-scaled"; }
+  bool target_direction(const CorrectionContext& context,
+                        Eigen::Ref<Eigen::VectorXd> w) const override {
+    w = context.cross_covariance / context.prior_variance;
+    return true;
+  }
   void target_change(const CorrectionContext& context,
                      const Eigen::Ref<const Eigen::VectorXd>& epsilon,
                      Eigen::Ref<Eigen::MatrixXd> dY) const override {

@@ -40,6 +40,13 @@ class UpdateRule {
   virtual bool always_adds_points() const { return false; }
   /// Whether target_change() reads context.posterior_weights (costs an O(N²) product).
   virtual bool needs_posterior_weights() const { return false; }
+  /// ILoSA's rules change the targets by a rank-one matrix dY = w εᵀ. Such a rule writes w (N)
+  /// and returns true, which lets the GP update α with one matrix-vector product instead of a
+  /// matrix product; a rule of another form returns false and only target_change() is used.
+  virtual bool target_direction(const CorrectionContext& /*context*/,
+                                Eigen::Ref<Eigen::VectorXd> /*w*/) const {
+    return false;
+  }
   /// The target change dY (N × P) for the output correction ε (P) at x. Allocates nothing.
   virtual void target_change(const CorrectionContext& context,
                              const Eigen::Ref<const Eigen::VectorXd>& epsilon,

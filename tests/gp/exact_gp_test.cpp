@@ -1,6 +1,8 @@
 // The exact GP: appends and target changes against refits, the jitter ladder, bad input.
 #include <random>
 
+#include <Eigen/Cholesky>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -89,6 +91,44 @@ TEST(ExactGp, AddToTargetsEqualsRefit) {
   refit.fit(*kernel, all.X, all.Y + dY);
   expect_same_predictions(changed, refit, 1e-9);
   EXPECT_TRUE(ilosa::testing::MatricesNear(changed.targets(), all.Y + dY, 1e-15));
+}
+
+TEST(ExactGp, RankOneAndRowTargetChangesEqualRefit) {
+  const Data all = helix(50);
+  auto kernel = kernels::make_kernel("ilosa");
+  ExactGp changed;
+  changed.fit(*kernel, all.X, all.Y);
+  const Eigen::VectorXd w = Eigen::VectorXd::Random(50);
+  const Eigen::Vector2d e(0.02, -0.01), dy(0.3, 0.1);
+  changed.add_rank_one_to_targets(w, e);
+  changed.add_to_target_row(0, dy);
+  changed.add_to_target_row(17, dy);
+  changed.add_to_target_row(49, -dy);
+  Eigen::MatrixXd Y = all.Y + w * e.transpose();
+  Y.row(0) += dy.transpose();
+  Y.row(17) += dy.transpose();
+  Y.row(49) -= dy.transpose();
+  ExactGp refit;
+  refit.fit(*kernel, all.X, Y);
+  expect_same_predictions(changed, refit, 1e-9);
+  EXPECT_TRUE(ilosa::testing::MatricesNear(changed.targets(), Y, 1e-15));
+  EXPECT_THROW(changed.add_to_target_row(50, dy), InvalidInput);
+  EXPECT_THROW(changed.add_rank_one_to_targets(w.head(3), e), InvalidInput);
+}
+
+TEST(ExactGp, LastWeightsAreTheInverseTimesTheCrossCovariance) {
+  const Data all = helix(30);
+  ExactGp gp;
+  gp.fit(*kernels::make_kernel("ilosa"), all.X, all.Y);
+  auto p = gp.make_point_prediction();
+  const Eigen::Vector3d x = all.X.row(5).transpose() + Eigen::Vector3d(0.01, 0, 0);
+  gp.predict_point(x, p);
+  Eigen::MatrixXd K, k;
+  gp.kernel().gram(all.X, K);
+  K.diagonal().array() += gp.factorization_report().jitter;
+  gp.kernel().cross(all.X, x.transpose(), k);
+  EXPECT_TRUE(ilosa::testing::MatricesNear(gp.last_cross_covariance(), k, 1e-15));
+  EXPECT_TRUE(ilosa::testing::MatricesNear(gp.last_weights(), K.ldlt().solve(k), 1e-6, 1e-7));
 }
 
 TEST(ExactGp, JitterLadderIsReportedAndBounded) {
