@@ -1,5 +1,10 @@
 # `cmake --install` yields a package: install into a scratch prefix, then configure, build and
 # run a tiny consumer project that uses find_package(ilosa) and the ilosa:: targets.
+# The consumer is built without sanitizers, so the test runs in normal builds only (it checks
+# the packaging, which the sanitizer build does not change).
+if(ILOSA_SANITIZE)
+  return()
+endif()
 add_test(NAME install_consumer
   COMMAND ${CMAKE_COMMAND}
     -DBUILD_DIR=${PROJECT_BINARY_DIR}

@@ -17,6 +17,9 @@ namespace ilosa::testing {
 /// and round-off ≈ 1e-16/h ≈ 1e-10, so 1e-6 leaves a wide margin while catching any wrong term.
 inline constexpr double kFiniteDifferenceStep = 1e-6;
 inline constexpr double kGradientTolerance = 1e-6;
+/// Two evaluation paths of the same value (bulk and single-point) may round differently, e.g.
+/// where the compiler fuses multiply-adds in one and not the other: 1e-13 relative.
+inline constexpr double kConsistencyTolerance = 1e-13;
 
 inline Eigen::MatrixXd random_inputs(int n, int d, std::mt19937_64& rng, double half_width = 1) {
   std::uniform_real_distribution<double> uniform(-half_width, half_width);
@@ -52,11 +55,13 @@ inline void check_cross_agrees_with_gram(const kernels::Kernel& kernel, const Ei
   Eigen::MatrixXd K_off = K, C_off = C;
   K_off.diagonal().setZero();
   C_off.diagonal().setZero();
-  EXPECT_TRUE(MatricesNear(K_off, C_off, 1e-14)) << kernel.to_string();
+  EXPECT_TRUE(MatricesNear(K_off, C_off, 1e-14, kConsistencyTolerance)) << kernel.to_string();
   EXPECT_NEAR(K(0, 0) - C(0, 0), kernel.noise_variance(), 1e-12) << kernel.to_string();
   EXPECT_NEAR(C(0, 0), kernel.prior_variance(), 1e-12) << kernel.to_string();
-  EXPECT_TRUE(MatricesNear(kernel.gram_diagonal(X), K.diagonal(), 1e-14)) << kernel.to_string();
-  EXPECT_NEAR(kernel.value(X.row(0).transpose(), X.row(1).transpose()), K(0, 1), 1e-15)
+  EXPECT_TRUE(MatricesNear(kernel.gram_diagonal(X), K.diagonal(), 1e-14, kConsistencyTolerance))
+      << kernel.to_string();
+  EXPECT_NEAR(kernel.value(X.row(0).transpose(), X.row(1).transpose()), K(0, 1),
+              1e-15 + kConsistencyTolerance * std::abs(K(0, 1)))
       << kernel.to_string();
 }
 
@@ -67,12 +72,12 @@ inline void check_cross_point_agrees_with_cross(const kernels::Kernel& kernel,
   kernel.cross(x.transpose(), X, C);
   Eigen::VectorXd k(X.rows());
   kernel.cross_point(x, X, k, nullptr);
-  EXPECT_TRUE(MatricesNear(k, C.transpose(), 1e-14)) << kernel.to_string();
+  EXPECT_TRUE(MatricesNear(k, C.transpose(), 1e-14, kConsistencyTolerance)) << kernel.to_string();
   Eigen::MatrixXd G(X.rows(), X.cols());
   Eigen::Ref<Eigen::MatrixXd> G_ref(G);
   Eigen::VectorXd k2(X.rows());
   kernel.cross_point(x, X, k2, &G_ref);
-  EXPECT_TRUE(MatricesNear(k2, C.transpose(), 1e-14)) << kernel.to_string();
+  EXPECT_TRUE(MatricesNear(k2, C.transpose(), 1e-14, kConsistencyTolerance)) << kernel.to_string();
 }
 
 inline void check_hyperparameter_gradients(kernels::Kernel& kernel, const Eigen::MatrixXd& X) {
