@@ -9,23 +9,7 @@
 #include "gp/exact_gp.hpp"
 #include "kernels/kernel_registry.hpp"
 
-#if defined(__SANITIZE_ADDRESS__)
-#define ILOSA_UNDER_ASAN 1
-#else
-#define ILOSA_UNDER_ASAN 0
-#endif
-
-namespace {
-std::atomic<long> malloc_calls{0};
-}
-
-#if !ILOSA_UNDER_ASAN
-extern "C" void* __libc_malloc(std::size_t size);
-extern "C" void* malloc(std::size_t size) {
-  malloc_calls.fetch_add(1, std::memory_order_relaxed);
-  return __libc_malloc(size);
-}
-#endif
+#include "test_support/malloc_counter.hpp"
 
 namespace ilosa::gp {
 namespace {
