@@ -137,19 +137,24 @@ void DistanceKernel::cross(const Eigen::Ref<const Eigen::MatrixXd>& A,
   profile(flat, flat, nullptr);
 }
 
+void DistanceKernel::gram_profile(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::MatrixXd& r2,
+                                  Eigen::MatrixXd& k, Eigen::MatrixXd& dk_dr2) const {
+  check_dimension(X.cols(), "the input matrix");
+  squared_distances(X, X, r2);
+  k.resize(X.rows(), X.rows());
+  dk_dr2.resize(X.rows(), X.rows());
+  Eigen::Map<const Eigen::ArrayXd> r2_flat(r2.data(), r2.size());
+  Eigen::Map<Eigen::ArrayXd> k_flat(k.data(), k.size());
+  Eigen::Map<Eigen::ArrayXd> dk_flat(dk_dr2.data(), dk_dr2.size());
+  Eigen::Ref<Eigen::ArrayXd> dk_ref(dk_flat);
+  profile(r2_flat, k_flat, &dk_ref);
+}
+
 void DistanceKernel::gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& X,
                                     std::vector<Eigen::MatrixXd>& dK) const {
-  check_dimension(X.cols(), "the input matrix");
   const Eigen::Index n = X.rows();
-  Eigen::MatrixXd r2, k(n, n), dk_dr2(n, n);
-  squared_distances(X, X, r2);
-  {
-    Eigen::Map<const Eigen::ArrayXd> r2_flat(r2.data(), r2.size());
-    Eigen::Map<Eigen::ArrayXd> k_flat(k.data(), k.size());
-    Eigen::Map<Eigen::ArrayXd> dk_flat(dk_dr2.data(), dk_dr2.size());
-    Eigen::Ref<Eigen::ArrayXd> dk_ref(dk_flat);
-    profile(r2_flat, k_flat, &dk_ref);
-  }
+  Eigen::MatrixXd r2, k, dk_dr2;
+  gram_profile(X, r2, k, dk_dr2);
   dK.resize(static_cast<std::size_t>(num_hyperparameters()));
   if (ard_) {
     for (Eigen::Index d = 0; d < X.cols(); ++d) {
@@ -178,17 +183,9 @@ void DistanceKernel::gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& X,
 void DistanceKernel::contract_gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& X,
                                              const Eigen::Ref<const Eigen::MatrixXd>& W,
                                              Eigen::Ref<Eigen::VectorXd> out) const {
-  check_dimension(X.cols(), "the input matrix");
   const Eigen::Index n = X.rows();
-  Eigen::MatrixXd r2, k(n, n), dk_dr2(n, n);
-  squared_distances(X, X, r2);
-  {
-    Eigen::Map<const Eigen::ArrayXd> r2_flat(r2.data(), r2.size());
-    Eigen::Map<Eigen::ArrayXd> k_flat(k.data(), k.size());
-    Eigen::Map<Eigen::ArrayXd> dk_flat(dk_dr2.data(), dk_dr2.size());
-    Eigen::Ref<Eigen::ArrayXd> dk_ref(dk_flat);
-    profile(r2_flat, k_flat, &dk_ref);
-  }
+  Eigen::MatrixXd r2, k, dk_dr2;
+  gram_profile(X, r2, k, dk_dr2);
   // ∂K/∂ log ℓ_d = −2 f'(r²) Δ_d²/ℓ_d²: fold W ∘ f' once, then one pass per dimension.
   dk_dr2.array() *= -2.0 * W.array();
   if (ard_) {

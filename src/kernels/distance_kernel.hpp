@@ -78,6 +78,9 @@ class DistanceKernel : public Kernel {
   void squared_distances(const Eigen::Ref<const Eigen::MatrixXd>& A,
                          const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::MatrixXd& r2) const;
   void check_dimension(Eigen::Index columns, const char* what) const;
+  /// r², f(r²) and f'(r²) over all pairs of rows of X: what both gradient paths start from.
+  void gram_profile(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::MatrixXd& r2,
+                    Eigen::MatrixXd& k, Eigen::MatrixXd& dk_dr2) const;
 
   std::string name_;
   bool ard_ = false;
