@@ -1,0 +1,11 @@
+# The paper's tasks in simulation and the scripted teacher. Knows the robot (ilosa::control),
+# not the learner: the experiment runner converts recordings and inputs for it.
+ilosa_add_library(tasks
+  SOURCES
+    task.cpp
+    task_parameters.cpp
+    task_registry.cpp
+    start_pose.cpp
+    teacher_profile.cpp
+    teacher.cpp
+  PUBLIC_DEPS ilosa::control ilosa::common Eigen3::Eigen)

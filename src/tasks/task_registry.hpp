@@ -1,0 +1,25 @@
+#pragma once
+// Tasks by name, as experiment configs and the command line name them. The table lives in
+// task_registry.cpp (a static library drops self-registering objects nobody references, so the
+// table names each task's factory, as the regressor registry does); each task's factory is
+// declared in its own header. Adding a task: its header declares
+// `std::unique_ptr<Task> make_<name>_task(const ParameterMap&)`, one line in the table, its
+// sources in src/tasks/CMakeLists.txt.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tasks/task.hpp"
+
+namespace ilosa::tasks {
+
+/// Throws ilosa::InvalidInput for an unknown name (listing the known ones) or bad parameters.
+std::unique_ptr<Task> make_task(const std::string& name, const ParameterMap& parameters = {});
+
+/// The registered names, sorted.
+std::vector<std::string> task_names();
+
+/// The parameter specs of a task (for documentation and `--help`); throws like make_task.
+std::vector<ParameterSpec> task_parameter_specs(const std::string& name);
+
+}  // namespace ilosa::tasks

@@ -1,0 +1,229 @@
+#include "tasks/teacher.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <utility>
+
+#include "common/errors.hpp"
+#include "control/external_forces.hpp"
+
+namespace ilosa::tasks {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+/// Below this TCP speed the person sees the robot as stopped (m/s).
+constexpr double kStallSpeedMps = 0.01;
+/// How long the demonstration goes on after the path's end, so the hand settles (s).
+constexpr double kDemonstrationHoldS = 1.0;
+
+/// The person's wrist holding the tool's orientation while dragging the arm: a rotational
+/// spring-damper about the intended orientation (the hand force itself is control::TeacherHand).
+class HandGrip final : public control::TcpWrenchSource {
+ public:
+  explicit HandGrip(const Eigen::Quaterniond& Q_WE) : Q_WE_(Q_WE.normalized()) {}
+  control::Vector6d wrench(const control::RobotState& state) override {
+    Eigen::Quaterniond error = Q_WE_ * state.Q_WE.inverse();
+    if (error.w() < 0.0) error.coeffs() = -error.coeffs();  // the short way round
+    const Eigen::AngleAxisd axis_angle(error);
+    control::Vector6d F = control::Vector6d::Zero();
+    F.tail<3>() = kStiffnessNmPerRad * axis_angle.angle() * axis_angle.axis() -
+                  kDampingNmsPerRad * state.V_WE.tail<3>();
+    return F;
+  }
+
+ private:
+  static constexpr double kStiffnessNmPerRad = 5.0;
+  static constexpr double kDampingNmsPerRad = 0.5;
+  Eigen::Quaterniond Q_WE_;
+};
+
+/// A smooth deviation of the person's hand from the intended path: two sinusoids per axis with
+/// random frequency (0.15–0.6 Hz) and phase, zero at the start and the end of the motion.
+class Wobble {
+ public:
+  Wobble(SeededRandom& random, double amplitude_m, double duration_s)
+      : amplitude_m_(amplitude_m), duration_s_(duration_s) {
+    for (int k = 0; k < 2; ++k) {
+      for (int axis = 0; axis < 3; ++axis) {
+        frequency_hz_[k][axis] = random.uniform(0.15, 0.6);
+        phase_rad_[k][axis] = random.uniform(0.0, 2.0 * kPi);
+      }
+    }
+  }
+  Eigen::Vector3d at(double t_s) const {
+    if (duration_s_ <= 0.0 || amplitude_m_ == 0.0) return Eigen::Vector3d::Zero();
+    const double tau = std::clamp(t_s, 0.0, duration_s_);
+    const double envelope = std::sin(kPi * tau / duration_s_);
+    Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 2; ++k) {
+      for (int axis = 0; axis < 3; ++axis) {
+        offset[axis] +=
+            0.5 * std::sin(2.0 * kPi * frequency_hz_[k][axis] * tau + phase_rad_[k][axis]);
+      }
+    }
+    return amplitude_m_ * envelope * offset;
+  }
+
+ private:
+  double amplitude_m_;
+  double duration_s_;
+  double frequency_hz_[2][3] = {};
+  double phase_rad_[2][3] = {};
+};
+
+}  // namespace
+
+ScriptedTeacher::ScriptedTeacher(const Task& task, TeacherProfile profile, std::uint64_t seed)
+    : task_(task),
+      profile_(std::move(profile)),
+      seed_(seed),
+      intent_(task.intent(0)),
+      random_(SeededRandom::derived(seed, 0)) {
+  profile_.validate();
+  intent_.validate(task_.name());
+}
+
+DemonstrationRecording ScriptedTeacher::demonstrate(control::SimbodyPanda& robot, int index) {
+  require(index >= 0, "teacher: demonstration index must be >= 0, got ", index);
+  const TaskIntent intent = task_.intent(index);
+  intent.validate(task_.name());
+  const control::RobotState& start = robot.state();
+  const double start_offset_m = (start.p_WE_m - intent.path.front().p_WE_m).norm();
+  require(start_offset_m < 0.02, "teacher: the robot is ", start_offset_m,
+          " m from the start of task '", task_.name(),
+          "'s path; call task.reset(robot) before demonstrate()");
+
+  const double t0 = start.time_s;
+  const double scale = profile_.demo_time_scale;
+  const double motion_s = intent.duration_s() * scale;
+  SeededRandom random = SeededRandom::derived(seed_, 1, static_cast<std::uint64_t>(index));
+  const Wobble wobble(random, profile_.path_wobble_m, motion_s);
+  control::TeacherHand::Target target = [intent, wobble, t0, scale](double t_s) {
+    const double tau = t_s - t0;
+    return Eigen::Vector3d(intent.position_at(tau / scale) + wobble.at(tau));
+  };
+  control::TeacherHand::Options hand;
+  hand.stiffness_n_per_m = profile_.hand_stiffness_n_per_m;
+  hand.damping_ns_per_m = profile_.hand_damping_ns_per_m;
+  hand.max_force_n = profile_.max_hand_force_n;
+
+  robot.set_gripper_width(intent.gripper_width_m);
+  robot.set_mode(control::ControlMode::kKinesthetic);
+  robot.add_tcp_wrench_source(std::make_shared<control::TeacherHand>(std::move(target), hand));
+  robot.add_tcp_wrench_source(std::make_shared<HandGrip>(intent.Q_WE));
+
+  const int decimation =
+      std::max(1, static_cast<int>(std::lround(kRecordingPeriodS / robot.policy_period_s())));
+  std::vector<control::RobotState> samples;
+  long calls = 0;
+  robot.run(motion_s + kDemonstrationHoldS, [&](const control::RobotState& state, control::Robot&) {
+    if (calls++ % decimation == 0) samples.push_back(state);
+  });
+  robot.clear_tcp_wrench_sources();
+  robot.set_mode(control::ControlMode::kImpedance);
+  control::ImpedanceCommand hold;
+  hold.p_WD = robot.state().p_WE_m;
+  hold.Q_WD = robot.state().Q_WE;
+  robot.set_command(hold);
+
+  const Eigen::Index n = static_cast<Eigen::Index>(samples.size());
+  DemonstrationRecording out;
+  out.time_s.resize(n);
+  out.positions_m.resize(n, 3);
+  out.orientations.resize(n, 4);
+  out.gripper_width_m.resize(n);
+  out.joints_rad.resize(n, control::kNumJoints);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const control::RobotState& s = samples[static_cast<std::size_t>(i)];
+    out.time_s(i) = s.time_s - t0;
+    out.positions_m.row(i) = s.p_WE_m.transpose();
+    out.orientations.row(i) << s.Q_WE.w(), s.Q_WE.x(), s.Q_WE.y(), s.Q_WE.z();
+    out.gripper_width_m(i) = s.gripper_width_m;
+    out.joints_rad.row(i) = s.q_rad.transpose();
+  }
+  return out;
+}
+
+void ScriptedTeacher::begin_episode() {
+  pending_.clear();
+  current_ = TeleopInput{};
+  path_time_s_ = 0.0;
+  stall_since_s_ = -1.0;
+  goal_was_in_reach_ = false;
+}
+
+TeleopInput ScriptedTeacher::perceive(const control::RobotState& state,
+                                      const TaskProgress& progress) {
+  TeleopInput in;
+  const Eigen::Vector3d& p = state.p_WE_m;
+  const double speed = state.V_WE.head<3>().norm();
+  const Eigen::Vector3d& path_end = intent_.path.back().p_WE_m;
+
+  // Where on the intended path the robot is: the whole path for a single motion; around the
+  // progress so far for a periodic one (its loops overlap in space).
+  PathPoint closest;
+  if (intent_.loops == 1) {
+    closest = intent_.closest_point(p);
+  } else {
+    const double loop_s = intent_.duration_s() / intent_.loops;
+    closest = intent_.closest_point(p, path_time_s_ - 0.2 * loop_s, path_time_s_ + 0.6 * loop_s);
+  }
+  path_time_s_ = closest.time_s;
+
+  const bool at_end = (p - path_end).norm() < 0.5 * intent_.goal_tolerance_m;
+  const bool finished = progress.success || at_end;
+
+  // Off the path: push back towards it.
+  const Eigen::Vector3d deviation = closest.p_W_m - p;
+  if (deviation.norm() > profile_.deviation_tolerance_m) in.u = profile_.gain_per_m * deviation;
+
+  // Stalled before the end: push on, along the force the task needs where it needs one.
+  if (speed < kStallSpeedMps && !finished) {
+    if (stall_since_s_ < 0.0) stall_since_s_ = state.time_s;
+  } else if (speed > 2.0 * kStallSpeedMps || finished) {
+    stall_since_s_ = -1.0;
+  }
+  if (stall_since_s_ >= 0.0 && state.time_s - stall_since_s_ >= profile_.patience_s) {
+    Eigen::Vector3d direction = Eigen::Vector3d::Zero();
+    if (const ForceRegion* region = intent_.force_region_at(p)) {
+      direction = region->direction_W;
+    } else {
+      const Eigen::Vector3d ahead = intent_.position_at(closest.time_s + 0.5) - p;
+      if (ahead.norm() > 1e-6) direction = ahead.normalized();
+    }
+    in.u += profile_.push_input * direction;
+  }
+
+  if (!in.u.isZero()) {
+    for (int axis = 0; axis < 3; ++axis)
+      in.u[axis] += profile_.input_noise * random_.standard_normal();
+    in.u = in.u.cwiseMax(-1.0).cwiseMin(1.0);
+    for (int axis = 0; axis < 3; ++axis) {
+      if (std::abs(in.u[axis]) < profile_.dead_band) in.u[axis] = 0.0;
+    }
+  }
+
+  // The goal button: once, when the robot comes to rest at the end of the path.
+  const bool in_reach = at_end && speed < 2.0 * kStallSpeedMps;
+  in.goal_pressed = in_reach && !goal_was_in_reach_;
+  goal_was_in_reach_ = in_reach;
+  return in;
+}
+
+TeleopInput ScriptedTeacher::feedback(const control::RobotState& state,
+                                      const TaskProgress& progress) {
+  pending_.push_back({state.time_s + profile_.reaction_delay_s, perceive(state, progress)});
+  bool goal_pressed = false;
+  // What the person decided reaction_delay_s ago reaches the device now.
+  while (!pending_.empty() && pending_.front().act_time_s <= state.time_s + 1e-9) {
+    current_ = pending_.front().input;
+    goal_pressed = goal_pressed || current_.goal_pressed;
+    pending_.pop_front();
+  }
+  TeleopInput out = current_;
+  out.goal_pressed = goal_pressed;
+  return out;
+}
+
+}  // namespace ilosa::tasks

@@ -1,0 +1,101 @@
+#pragma once
+// The scripted teacher: a seeded stand-in for the person of the ILoSA experiments. It knows the
+// task's intent (TaskIntent) and acts only through what a person has: a hand that drags the
+// compliant robot (kinesthetic demonstration, recorded at 10 Hz) and a SpaceNavigator-like 3-D
+// input u ∈ [−1, 1]³ with a goal button, subject to its profile's reaction delay, noise,
+// dead-band and patience. Deterministic: the same task, profile and seed give the same
+// recordings and inputs.
+//
+//   ScriptedTeacher teacher(*task, teacher_profile("expert"), seed);
+//   task->reset(robot);
+//   DemonstrationRecording demo = teacher.demonstrate(robot, 0);
+//   task->reset(robot);
+//   teacher.begin_episode();
+//   robot.run(T, [&](const RobotState& s, Robot&) {
+//     task->observe(s, robot);
+//     TeleopInput in = teacher.feedback(s, task->progress());   // every policy tick
+//     … learner.correct(s.p_WE_m, in.u, in.goal_pressed) …
+//   });
+#include <cstdint>
+#include <deque>
+
+#include <Eigen/Core>
+
+#include "control/robot.hpp"
+#include "control/simbody_panda.hpp"
+#include "tasks/seeded_random.hpp"
+#include "tasks/task.hpp"
+#include "tasks/teacher_profile.hpp"
+
+namespace ilosa::tasks {
+
+/// A kinesthetic demonstration as the robot recorded it, at 10 Hz from its start (the layout of
+/// learners::Demonstration, which the runner converts it to).
+struct DemonstrationRecording {
+  Eigen::VectorXd time_s;           ///< T, from 0
+  Eigen::MatrixXd positions_m;      ///< T × 3, TCP in W
+  Eigen::MatrixXd orientations;     ///< T × 4, TCP quaternion (w, x, y, z)
+  Eigen::VectorXd gripper_width_m;  ///< T
+  Eigen::MatrixXd joints_rad;       ///< T × 7
+  double duration_s() const { return time_s.size() > 0 ? time_s(time_s.size() - 1) : 0.0; }
+};
+
+/// One reading of the input device.
+struct TeleopInput {
+  Eigen::Vector3d u = Eigen::Vector3d::Zero();  ///< in [−1, 1]³, zero inside the dead-band
+  bool goal_pressed = false;
+  bool active() const { return goal_pressed || !u.isZero(); }
+};
+
+class ScriptedTeacher {
+ public:
+  static constexpr double kRecordingPeriodS = 0.1;  ///< 10 Hz, as the paper records
+
+  /// Keeps a reference to the task (it must outlive the teacher); validates the profile.
+  ScriptedTeacher(const Task& task, TeacherProfile profile, std::uint64_t seed);
+  ScriptedTeacher(const ScriptedTeacher&) = delete;
+  ScriptedTeacher& operator=(const ScriptedTeacher&) = delete;
+
+  /// Kinesthetic demonstration `index` (the task's intent(index), plus the person's own wobble):
+  /// the robot in ControlMode::kKinesthetic, the TCP dragged by a control::TeacherHand towards
+  /// the moving target and its orientation held by the hand, recorded at 10 Hz until the path
+  /// ends and the hand has settled. Call task.reset(robot) first (the robot must be within
+  /// 2 cm of the path's start, else ilosa::InvalidInput). It clears the robot's TCP wrench
+  /// sources at the end and leaves the robot in impedance mode holding its final pose.
+  DemonstrationRecording demonstrate(control::SimbodyPanda& robot, int index);
+
+  /// Starts a corrective episode: empties the delay line and the stall timer, progress along
+  /// the intended path back to its start (the random stream goes on).
+  void begin_episode();
+  /// The input at this policy tick (call it every tick with increasing time). The person sees
+  /// the state now and acts reaction_delay_s later: deviation from the intended path beyond the
+  /// tolerance is pushed back (u = gain · deviation); a robot stalled away from the goal for
+  /// longer than patience_s is pushed along the intended direction (inside a force region, along
+  /// the force the task needs: the plug that does not come out is pulled); noise is added while
+  /// acting, then the dead-band. The goal button is pressed once when the robot arrives at rest
+  /// within half the goal tolerance.
+  TeleopInput feedback(const control::RobotState& state, const TaskProgress& progress);
+
+  const TeacherProfile& profile() const { return profile_; }
+  std::uint64_t seed() const { return seed_; }
+
+ private:
+  struct Pending {
+    double act_time_s;
+    TeleopInput input;
+  };
+  TeleopInput perceive(const control::RobotState& state, const TaskProgress& progress);
+
+  const Task& task_;
+  TeacherProfile profile_;
+  std::uint64_t seed_;
+  TaskIntent intent_;  // intent(0): the path corrections refer to
+  SeededRandom random_;
+  std::deque<Pending> pending_;
+  TeleopInput current_;
+  double path_time_s_ = 0.0;
+  double stall_since_s_ = -1.0;
+  bool goal_was_in_reach_ = false;
+};
+
+}  // namespace ilosa::tasks

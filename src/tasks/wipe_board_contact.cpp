@@ -1,0 +1,101 @@
+#include "tasks/wipe_board_contact.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ilosa::tasks {
+namespace {
+
+/// Velocity of a point rigidly attached to the TCP.
+Eigen::Vector3d point_velocity(const control::BodyKinematics& tcp, const Eigen::Vector3d& p_W) {
+  const Eigen::Vector3d v = tcp.V_WB.head<3>();
+  const Eigen::Vector3d w = tcp.V_WB.tail<3>();
+  return v + w.cross(p_W - tcp.X_WB.translation());
+}
+
+}  // namespace
+
+Eigen::Vector3d pad_center(const SpongeBoardContact& contact, const Eigen::Isometry3d& X_WE) {
+  return X_WE.translation() + contact.pad_offset_m * X_WE.linear().col(2);
+}
+
+PadContact evaluate_pad_contact(const SpongeBoardContact& contact,
+                                const control::BodyKinematics& tcp) {
+  PadContact out;
+  out.p_W_pad = pad_center(contact, tcp.X_WB);
+  out.p_W_contact = Eigen::Vector3d(out.p_W_pad.x(), out.p_W_pad.y(), contact.surface_z_m);
+  const Eigen::Vector2d offset = out.p_W_pad.head<2>() - contact.board_center_xy_m;
+  const bool over_board = std::abs(offset.x()) <= contact.board_half_size_m.x() &&
+                          std::abs(offset.y()) <= contact.board_half_size_m.y();
+  const double penetration = contact.surface_z_m - out.p_W_pad.z();
+  if (!over_board || penetration <= 0.0) return out;
+  const Eigen::Vector3d v = point_velocity(tcp, out.p_W_pad);
+  // Spring-damper in the compression; the damper may not make the board pull the pad.
+  const double f_n =
+      std::max(0.0, contact.stiffness_n_per_m * penetration - contact.damping_ns_per_m * v.z());
+  const Eigen::Vector3d v_t(v.x(), v.y(), 0.0);
+  const double v_s = contact.slip_speed_m_per_s;
+  const Eigen::Vector3d f_t =
+      -contact.friction_coefficient * f_n * v_t / std::sqrt(v_t.squaredNorm() + v_s * v_s);
+  out.in_contact = f_n > 0.0;
+  out.normal_force_n = f_n;
+  out.penetration_m = penetration;
+  out.f_W = f_t + Eigen::Vector3d(0.0, 0.0, f_n);
+  return out;
+}
+
+ObstacleContact evaluate_obstacle_contact(const HandObstacleContact& contact,
+                                          const control::BodyKinematics& tcp) {
+  ObstacleContact out;
+  out.p_W_hand = tcp.X_WB * contact.hand_offset_E_m;
+  const Eigen::Vector3d& c = out.p_W_hand;
+  const Eigen::Vector3d closest = c.cwiseMax(contact.box_min_W_m).cwiseMin(contact.box_max_W_m);
+  Eigen::Vector3d n_W;  // outward normal of the box at the contact
+  double penetration = 0.0;
+  const double distance = (c - closest).norm();
+  if (distance > 1e-12) {
+    n_W = (c - closest) / distance;
+    penetration = contact.hand_radius_m - distance;
+  } else {
+    // The centre is inside the box: out through the nearest face.
+    double best = 1e300;
+    for (int axis = 0; axis < 3; ++axis) {
+      const double to_min = c[axis] - contact.box_min_W_m[axis];
+      const double to_max = contact.box_max_W_m[axis] - c[axis];
+      if (to_min < best) {
+        best = to_min;
+        n_W = -Eigen::Vector3d::Unit(axis);
+      }
+      if (to_max < best) {
+        best = to_max;
+        n_W = Eigen::Vector3d::Unit(axis);
+      }
+    }
+    penetration = contact.hand_radius_m + best;
+  }
+  if (penetration <= 0.0) return out;
+  const double approach_speed = -point_velocity(tcp, c).dot(n_W);
+  const double f = std::max(
+      0.0, contact.stiffness_n_per_m * penetration + contact.damping_ns_per_m * approach_speed);
+  out.in_contact = f > 0.0;
+  out.penetration_m = penetration;
+  out.force_n = f;
+  out.f_W = f * n_W;
+  return out;
+}
+
+control::SceneForce make_pad_contact_force(const SpongeBoardContact& contact) {
+  return [contact](control::ForceContext& context) {
+    const PadContact c = evaluate_pad_contact(contact, context.body(control::kHand));
+    if (c.in_contact) context.apply_force(control::kHand, c.p_W_contact, c.f_W);
+  };
+}
+
+control::SceneForce make_obstacle_force(const HandObstacleContact& contact) {
+  return [contact](control::ForceContext& context) {
+    const ObstacleContact c = evaluate_obstacle_contact(contact, context.body(control::kHand));
+    if (c.in_contact) context.apply_force(control::kHand, c.p_W_hand, c.f_W);
+  };
+}
+
+}  // namespace ilosa::tasks

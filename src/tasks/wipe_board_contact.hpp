@@ -1,0 +1,78 @@
+#pragma once
+// The contact physics of the wipe-board task, as pure functions of the TCP's kinematics so that
+// the scene force and the task's bookkeeping evaluate the very same law:
+//  * a flat sponge pad held by the gripper, pressed on a horizontal board: a penalty contact
+//    (linear spring-damper in the sponge's compression, never pulling) with regularised Coulomb
+//    friction at the pad's centre;
+//  * an optional fixed obstacle (an axis-aligned box above the board, e.g. a shelf) against a
+//    sphere that stands for the gripper and wrist: a penalty contact, so a hit has a force.
+// Simbody's own compliant contact would not tell the task the normal force per wiped spot (its
+// forces are not reported through the scene API), hence custom scene forces.
+#include "control/scene.hpp"
+#include "control/types.hpp"
+
+namespace ilosa::tasks {
+
+/// A horizontal board (its surface at z = surface_z_m, the solid below) and a sponge pad on the
+/// TCP. The pad's face is a disc of pad_radius_m centred pad_offset_m beyond the TCP along the
+/// TCP's z axis (the approach axis, pointing down at the start pose).
+struct SpongeBoardContact {
+  Eigen::Vector2d board_center_xy_m = Eigen::Vector2d(0.45, 0.0);
+  Eigen::Vector2d board_half_size_m = Eigen::Vector2d(0.2, 0.15);  ///< beyond it, no board
+  double surface_z_m = 0.25;
+  double pad_offset_m = 0.02;
+  double pad_radius_m = 0.025;
+  /// Sponge compression: a kitchen sponge is about 5 kN/m; with the arm's 600 N/m in series a
+  /// 3 cm deep attractor presses with ~16 N.
+  double stiffness_n_per_m = 5000.0;
+  double damping_ns_per_m = 100.0;    ///< about half of critical for the arm's ~2 kg at the TCP
+  double friction_coefficient = 0.3;  ///< sponge on a whiteboard
+  /// Coulomb friction is regularised as μ f_n v_t / √(|v_t|² + v_s²): below v_s the pad slips
+  /// slowly instead of sticking. μ f_n / v_s is a damping the explicit 1 ms step must resolve.
+  double slip_speed_m_per_s = 0.01;
+};
+
+/// One evaluation of the pad–board contact.
+struct PadContact {
+  bool in_contact = false;
+  double normal_force_n = 0.0;                            ///< ≥ 0, along +z on the pad
+  double penetration_m = 0.0;                             ///< sponge compression (> 0 in contact)
+  Eigen::Vector3d p_W_pad = Eigen::Vector3d::Zero();      ///< pad centre
+  Eigen::Vector3d p_W_contact = Eigen::Vector3d::Zero();  ///< pad centre projected on the board
+  Eigen::Vector3d f_W = Eigen::Vector3d::Zero();  ///< force of the board on the pad (N, in W)
+};
+
+/// Pad centre of a TCP pose.
+Eigen::Vector3d pad_center(const SpongeBoardContact& contact, const Eigen::Isometry3d& X_WE);
+
+/// The contact law at one TCP pose and velocity (V_WE = [v; ω] in W).
+PadContact evaluate_pad_contact(const SpongeBoardContact& contact,
+                                const control::BodyKinematics& tcp);
+
+/// A fixed box [min, max] (m, in W) and the gripper/wrist sphere: centre at `hand_offset_E_m`
+/// in the TCP frame (above the TCP: negative z), radius `hand_radius_m`.
+struct HandObstacleContact {
+  Eigen::Vector3d box_min_W_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d box_max_W_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d hand_offset_E_m = Eigen::Vector3d(0.0, 0.0, -0.06);
+  double hand_radius_m = 0.04;
+  double stiffness_n_per_m = 20000.0;
+  double damping_ns_per_m = 100.0;
+};
+
+struct ObstacleContact {
+  bool in_contact = false;
+  double penetration_m = 0.0;
+  double force_n = 0.0;                                ///< magnitude of the normal force
+  Eigen::Vector3d p_W_hand = Eigen::Vector3d::Zero();  ///< hand sphere centre
+  Eigen::Vector3d f_W = Eigen::Vector3d::Zero();       ///< force on the hand at p_W_hand
+};
+
+ObstacleContact evaluate_obstacle_contact(const HandObstacleContact& contact,
+                                          const control::BodyKinematics& tcp);
+
+/// Scene forces applying these laws to the hand (kHand), for SimbodyPanda::add_scene_force.
+control::SceneForce make_pad_contact_force(const SpongeBoardContact& contact);
+control::SceneForce make_obstacle_force(const HandObstacleContact& contact);
+
+}  // namespace ilosa::tasks
