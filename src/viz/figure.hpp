@@ -85,6 +85,7 @@ struct ColorbarLayout {
 /// Data extent of a layer, used when a range is not given.
 struct DataBox {
   Range x, y;
+  bool pad = true;  ///< fitted ranges get a 5 % margin (false: images that fill the plot)
 };
 
 /// Options of one panel; every field may be changed until the figure is rendered.
