@@ -12,6 +12,14 @@ void dpotrs_(const char* uplo, const int* n, const int* nrhs, const double* a, c
              double* b, const int* ldb, int* info);
 void openblas_set_num_threads(int threads);
 char* openblas_get_config(void);
+void dgemm_(const char* transa, const char* transb, const int* m, const int* n, const int* k,
+            const double* alpha, const double* a, const int* lda, const double* b, const int* ldb,
+            const double* beta, double* c, const int* ldc);
+void dtrsm_(const char* side, const char* uplo, const char* transa, const char* diag, const int* m,
+            const int* n, const double* alpha, const double* a, const int* lda, double* b,
+            const int* ldb);
+void dsyrk_(const char* uplo, const char* trans, const int* n, const int* k, const double* alpha,
+            const double* a, const int* lda, const double* beta, double* c, const int* ldc);
 void dsymv_(const char* uplo, const int* n, const double* alpha, const double* a, const int* lda,
             const double* x, const int* incx, const double* beta, double* y, const int* incy);
 }
@@ -90,6 +98,39 @@ void symmetric_matrix_vector(const double* A, int n, int lda, const double* x, d
   const double one = 1.0, zero = 0.0;
   const int inc = 1;
   dsymv_("L", &n, &one, A, &lda, x, &inc, &zero, y, &inc);
+}
+
+void multiply_transposed(double alpha, const Eigen::Ref<const Eigen::MatrixXd>& A,
+                         const Eigen::Ref<const Eigen::MatrixXd>& B, double beta,
+                         Eigen::Ref<Eigen::MatrixXd> C) {
+  ILOSA_DEMAND(A.cols() == B.cols() && C.rows() == A.rows() && C.cols() == B.rows());
+  const int m = static_cast<int>(A.rows()), n = static_cast<int>(B.rows());
+  const int k = static_cast<int>(A.cols());
+  if (m == 0 || n == 0) return;
+  const int lda = static_cast<int>(std::max<Eigen::Index>(1, A.outerStride()));
+  const int ldb = static_cast<int>(std::max<Eigen::Index>(1, B.outerStride()));
+  const int ldc = static_cast<int>(std::max<Eigen::Index>(1, C.outerStride()));
+  dgemm_("N", "T", &m, &n, &k, &alpha, A.data(), &lda, B.data(), &ldb, &beta, C.data(), &ldc);
+}
+
+void lower_triangular_solve_in_place(const Eigen::Ref<const Eigen::MatrixXd>& L,
+                                     Eigen::Ref<Eigen::MatrixXd> B) {
+  ILOSA_DEMAND(L.rows() == L.cols() && B.rows() == L.rows());
+  const int m = static_cast<int>(B.rows()), n = static_cast<int>(B.cols());
+  if (m == 0 || n == 0) return;
+  const double one = 1.0;
+  const int lda = static_cast<int>(L.outerStride()), ldb = static_cast<int>(B.outerStride());
+  dtrsm_("L", "L", "N", "N", &m, &n, &one, L.data(), &lda, B.data(), &ldb);
+}
+
+void symmetric_rank_update(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                           Eigen::Ref<Eigen::MatrixXd> C) {
+  ILOSA_DEMAND(C.rows() == C.cols() && C.rows() == A.rows());
+  const int n = static_cast<int>(A.rows()), k = static_cast<int>(A.cols());
+  if (n == 0 || k == 0) return;
+  const double one = 1.0;
+  const int lda = static_cast<int>(A.outerStride()), ldc = static_cast<int>(C.outerStride());
+  dsyrk_("L", "N", &n, &k, &one, A.data(), &lda, &one, C.data(), &ldc);
 }
 
 }  // namespace ilosa::gp

@@ -55,4 +55,17 @@ std::string blas_description();
 /// y = A x for the symmetric A whose lower triangle is stored (n × n, leading dimension lda).
 void symmetric_matrix_vector(const double* A, int n, int lda, const double* x, double* y);
 
+/// C = alpha A Bᵀ + beta C through BLAS dgemm (about 1.5× Eigen's own product on this machine
+/// for the M × M by M × chunk products of the sparse GPs).
+void multiply_transposed(double alpha, const Eigen::Ref<const Eigen::MatrixXd>& A,
+                         const Eigen::Ref<const Eigen::MatrixXd>& B, double beta,
+                         Eigen::Ref<Eigen::MatrixXd> C);
+
+/// B := L⁻¹ B for the lower triangle of L, through BLAS dtrsm.
+void lower_triangular_solve_in_place(const Eigen::Ref<const Eigen::MatrixXd>& L,
+                                     Eigen::Ref<Eigen::MatrixXd> B);
+/// Lower triangle of C += A Aᵀ, through BLAS dsyrk (the strict upper triangle is untouched).
+void symmetric_rank_update(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                           Eigen::Ref<Eigen::MatrixXd> C);
+
 }  // namespace ilosa::gp

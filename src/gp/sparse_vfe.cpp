@@ -136,8 +136,8 @@ void SparseVfe::fit(const kernels::Kernel& kernel, const Eigen::Ref<const Eigen:
     const Eigen::Index rows = std::min(options_.chunk_rows, n_ - start);
     kernel_->cross(X.middleRows(start, rows), Z_, Kfu);
     A = Kfu.transpose() / sigma;
-    L_.triangularView<Eigen::Lower>().solveInPlace(A);
-    AAt_.selfadjointView<Eigen::Lower>().rankUpdate(A);
+    lower_triangular_solve_in_place(L_, A);  // BLAS: the O(M² · rows) parts of the fit
+    symmetric_rank_update(A, AAt_);
     w_.noalias() += A * Y.middleRows(start, rows) / sigma;
   }
   AAt_.triangularView<Eigen::StrictlyUpper>() = AAt_.transpose();
@@ -235,24 +235,11 @@ double SparseVfe::log_marginal_likelihood() const {
 }
 
 SparseVfe::GradientWeights SparseVfe::gradient_weights() const {
-  const Eigen::Index m = Z_.rows();
   const double p = static_cast<double>(Y_.cols());
   GradientWeights g;
-  // α = (Y − K_fu β)/σ², and V α = K_uu⁻¹ K_uf α.
-  g.alpha.resize(n_, Y_.cols());
-  g.V_alpha.setZero(m, Y_.cols());
-  Eigen::MatrixXd Kfu;
-  for (Eigen::Index start = 0; start < n_; start += options_.chunk_rows) {
-    const Eigen::Index rows = std::min(options_.chunk_rows, n_ - start);
-    kernel_->cross(X_.middleRows(start, rows), Z_, Kfu);
-    auto a = g.alpha.middleRows(start, rows);
-    a = Y_.middleRows(start, rows);
-    a.noalias() -= Kfu * beta_;
-    a /= noise_;
-    g.V_alpha.noalias() += Kfu.transpose() * a;
-  }
-  L_.triangularView<Eigen::Lower>().solveInPlace(g.V_alpha);
-  L_.triangularView<Eigen::Lower>().transpose().solveInPlace(g.V_alpha);
+  // K_uf α = K_uf Y/σ² − K_uf K_fu β/σ² = L (w − AAᵀ Lᵀβ) and Lᵀβ = B⁻¹w, so
+  // K_uu⁻¹ K_uf α = L⁻ᵀ (w − (B − I) B⁻¹ w) = L⁻ᵀ B⁻¹ w = β: no pass over the data.
+  g.V_alpha = beta_;
   // W_uu = −½ (Vα)(Vα)ᵀ + (P/2)(C − L⁻ᵀ A Aᵀ L⁻¹).
   Eigen::MatrixXd whitened = AAt_;
   L_.triangularView<Eigen::Lower>().transpose().solveInPlace(whitened);
@@ -264,11 +251,16 @@ SparseVfe::GradientWeights SparseVfe::gradient_weights() const {
 }
 
 void SparseVfe::cross_weights(const GradientWeights& g, Eigen::Index start, Eigen::Index rows,
-                              const Eigen::MatrixXd& Kfu, Eigen::MatrixXd& W_uf) const {
-  // W_uf = (Vα) αᵀ + (P/σ²) C K_uf.
+                              const Eigen::MatrixXd& Kfu, Eigen::MatrixXd& alpha,
+                              Eigen::MatrixXd& W_uf) const {
   const double p = static_cast<double>(Y_.cols());
-  W_uf.noalias() = g.V_alpha * g.alpha.middleRows(start, rows).transpose();
-  W_uf.noalias() += (p / noise_) * C_ * Kfu.transpose();
+  alpha = Y_.middleRows(start, rows);
+  alpha.noalias() -= Kfu * beta_;
+  alpha /= noise_;
+  W_uf.resize(Z_.rows(), rows);
+  W_uf.noalias() = g.V_alpha * alpha.transpose();
+  // The one O(M² · rows) product of the gradient: through BLAS.
+  multiply_transposed(p / noise_, C_, Kfu, 1.0, W_uf);
 }
 
 Eigen::VectorXd SparseVfe::log_marginal_likelihood_gradient() const {
@@ -285,27 +277,20 @@ Eigen::VectorXd SparseVfe::log_marginal_likelihood_gradient() const {
   kernel_->contract_gram_gradients(Z_, g.W_uu, gradient);
   gradient -= g.W_uu.trace() * d_noise;
 
-  // W_uf is contracted chunk by chunk through the gram of [Z; X_b] with W_uf/2 in its two
-  // off-diagonal blocks. The stacked gram costs (M + b)² evaluations for M·b useful ones: least
-  // overhead at b = M.
-  const Eigen::Index chunk = std::min(options_.chunk_rows, m);
-  Eigen::MatrixXd Kfu, S, W_S, W_uf;
-  for (Eigen::Index start = 0; start < n_; start += chunk) {
-    const Eigen::Index rows = std::min(chunk, n_ - start);
+  // W_uf is contracted chunk by chunk with ∂K_uf: one pass over the M·b pairs of each chunk.
+  Eigen::MatrixXd Kfu, alpha, W_uf;
+  double alpha_squared = 0;
+  for (Eigen::Index start = 0; start < n_; start += options_.chunk_rows) {
+    const Eigen::Index rows = std::min(options_.chunk_rows, n_ - start);
     kernel_->cross(X_.middleRows(start, rows), Z_, Kfu);
-    cross_weights(g, start, rows, Kfu, W_uf);
-    S.resize(m + rows, Z_.cols());
-    S.topRows(m) = Z_;
-    S.bottomRows(rows) = X_.middleRows(start, rows);
-    W_S.setZero(m + rows, m + rows);
-    W_S.topRightCorner(m, rows) = 0.5 * W_uf;
-    W_S.bottomLeftCorner(rows, m) = 0.5 * W_uf.transpose();
-    kernel_->contract_gram_gradients(S, W_S, part);
+    cross_weights(g, start, rows, Kfu, alpha, W_uf);
+    alpha_squared += alpha.squaredNorm();
+    kernel_->contract_cross_gradients(Z_, X_.middleRows(start, rows), W_uf, part);
     gradient += part;
   }
 
   const double trace_T = static_cast<double>(m) - B_inverse_.trace();
-  const double trace_R = g.alpha.squaredNorm() - p * (n - trace_T) / noise_;
+  const double trace_R = alpha_squared - p * (n - trace_T) / noise_;
   const double residual_trace = n * kernel_->prior_variance() - noise_ * trace_AAt_;
   const double noise_coefficient = 0.5 * trace_R + 0.5 * p * residual_trace / (noise_ * noise_);
   gradient += noise_coefficient * d_noise - 0.5 * p * n / noise_ * d_prior;
@@ -326,12 +311,12 @@ Eigen::MatrixXd SparseVfe::inducing_inputs_gradient() const {
     kernel_->cross_point(Z_.row(u).transpose(), Z_, k, &dk_ref);
     gradient.row(u).noalias() = 2.0 * g.W_uu.row(u) * dk;
   }
-  Eigen::MatrixXd Kfu, W_uf, dk_f;
+  Eigen::MatrixXd Kfu, alpha, W_uf, dk_f;
   Eigen::VectorXd k_f;
   for (Eigen::Index start = 0; start < n_; start += options_.chunk_rows) {
     const Eigen::Index rows = std::min(options_.chunk_rows, n_ - start);
     kernel_->cross(X_.middleRows(start, rows), Z_, Kfu);
-    cross_weights(g, start, rows, Kfu, W_uf);
+    cross_weights(g, start, rows, Kfu, alpha, W_uf);
     k_f.resize(rows);
     dk_f.resize(rows, d);
     Eigen::Ref<Eigen::MatrixXd> dk_ref(dk_f);

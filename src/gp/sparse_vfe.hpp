@@ -16,9 +16,10 @@
 //
 // The gradient of F with respect to log θ is exact (docs/sparse-gp.md derives it): weights
 // W_uf = (K_uu⁻¹K_uf α) αᵀ + (P/σ²) C K_uf and W_uu = −½ (K_uu⁻¹K_uf α)(…)ᵀ + (P/2)(C − L⁻ᵀAAᵀL⁻¹)
-// with α = (Y − K_fu β)/σ², contracted with ∂K_uf and ∂K_uu through Kernel::contract_gram_gradients
-// on [Z; X-chunk] in chunks, plus the noise and prior-variance terms. ∂F/∂Z
-// (inducing_inputs_gradient) contracts the same weights with the input gradients ∂k(z_u, ·)/∂z_u.
+// with α = (Y − K_fu β)/σ², contracted with ∂K_uf through Kernel::contract_cross_gradients chunk
+// by chunk and with ∂K_uu through contract_gram_gradients, plus the noise and prior-variance terms.
+// ∂F/∂Z (inducing_inputs_gradient) contracts the same weights with the input gradients ∂k(z_u,
+// ·)/∂z_u.
 //
 //   SparseVfe gp({.inducing = 256});
 //   gp.fit(*kernels::make_kernel("ilosa"), X, Y);   // Z chosen by options.selection
@@ -41,7 +42,7 @@ struct SparseVfeOptions {
   /// Jitter ladder of the K_uu factorisation.
   JitterOptions jitter;
   /// Rows of X processed at once by fit and the gradient (bounds the scratch memory to
-  /// O(chunk · M)); the gradient's stacked-gram pass uses min(chunk_rows, M).
+  /// O(chunk · M)).
   Eigen::Index chunk_rows = 1024;
   void validate() const;
 };
@@ -88,14 +89,17 @@ class SparseVfe final : public Regressor {
   Eigen::MatrixXd cross_times(const Eigen::Ref<const Eigen::MatrixXd>& R) const;
   /// β and C from L, B⁻¹ and w.
   void update_predictor();
-  /// The shared parts of both gradients: α (N × P), V α = K_uu⁻¹ K_uf α (M × P) and W_uu.
+  /// The shared parts of both gradients: V α = K_uu⁻¹ K_uf α, which equals β (docs/sparse-gp.md),
+  /// and W_uu.
   struct GradientWeights {
-    Eigen::MatrixXd alpha, V_alpha, W_uu;
+    Eigen::MatrixXd V_alpha, W_uu;
   };
   GradientWeights gradient_weights() const;
-  /// W_uf for the rows [start, start + rows) of X, given their K_fu block.
+  /// For the rows [start, start + rows) of X, given their K_fu block: α = (Y − K_fu β)/σ² and
+  /// W_uf = (Vα) αᵀ + (P/σ²) C K_uf.
   void cross_weights(const GradientWeights& g, Eigen::Index start, Eigen::Index rows,
-                     const Eigen::MatrixXd& Kfu, Eigen::MatrixXd& W_uf) const;
+                     const Eigen::MatrixXd& Kfu, Eigen::MatrixXd& alpha,
+                     Eigen::MatrixXd& W_uf) const;
 
   SparseVfeOptions options_;
   std::unique_ptr<kernels::Kernel> kernel_;

@@ -105,6 +105,15 @@ void SumKernel::contract_gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>&
   right_->contract_gram_gradients(X, W, out.tail(right_->num_hyperparameters()));
 }
 
+void SumKernel::contract_cross_gradients(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                         const Eigen::Ref<const Eigen::MatrixXd>& B,
+                                         const Eigen::Ref<const Eigen::MatrixXd>& W,
+                                         Eigen::Ref<Eigen::VectorXd> out) const {
+  const int n_left = left_->num_hyperparameters();
+  left_->contract_cross_gradients(A, B, W, out.head(n_left));
+  right_->contract_cross_gradients(A, B, W, out.tail(right_->num_hyperparameters()));
+}
+
 void SumKernel::cross(const Eigen::Ref<const Eigen::MatrixXd>& A,
                       const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::MatrixXd& K) const {
   Eigen::MatrixXd other;
@@ -183,6 +192,21 @@ void ProductKernel::contract_gram_gradients(const Eigen::Ref<const Eigen::Matrix
   left_->gram(X, weighted);
   weighted.array() *= W.array();
   right_->contract_gram_gradients(X, weighted, out.tail(right_->num_hyperparameters()));
+}
+
+void ProductKernel::contract_cross_gradients(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                             const Eigen::Ref<const Eigen::MatrixXd>& B,
+                                             const Eigen::Ref<const Eigen::MatrixXd>& W,
+                                             Eigen::Ref<Eigen::VectorXd> out) const {
+  // As for the gram: each side contracts against W weighted by the other side's cross matrix.
+  const int n_left = left_->num_hyperparameters();
+  Eigen::MatrixXd weighted;
+  right_->cross(A, B, weighted);
+  weighted.array() *= W.array();
+  left_->contract_cross_gradients(A, B, weighted, out.head(n_left));
+  left_->cross(A, B, weighted);
+  weighted.array() *= W.array();
+  right_->contract_cross_gradients(A, B, weighted, out.tail(right_->num_hyperparameters()));
 }
 
 void ProductKernel::cross(const Eigen::Ref<const Eigen::MatrixXd>& A,

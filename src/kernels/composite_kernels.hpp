@@ -46,6 +46,10 @@ class SumKernel final : public CompositeKernel {
   void contract_gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& X,
                                const Eigen::Ref<const Eigen::MatrixXd>& W,
                                Eigen::Ref<Eigen::VectorXd> out) const override;
+  void contract_cross_gradients(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                const Eigen::Ref<const Eigen::MatrixXd>& B,
+                                const Eigen::Ref<const Eigen::MatrixXd>& W,
+                                Eigen::Ref<Eigen::VectorXd> out) const override;
   void cross(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::MatrixXd>& B,
              Eigen::MatrixXd& K) const override;
   void cross_point(const Eigen::Ref<const Eigen::VectorXd>& x,
@@ -66,6 +70,10 @@ class ProductKernel final : public CompositeKernel {
   void contract_gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& X,
                                const Eigen::Ref<const Eigen::MatrixXd>& W,
                                Eigen::Ref<Eigen::VectorXd> out) const override;
+  void contract_cross_gradients(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                const Eigen::Ref<const Eigen::MatrixXd>& B,
+                                const Eigen::Ref<const Eigen::MatrixXd>& W,
+                                Eigen::Ref<Eigen::VectorXd> out) const override;
   void cross(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::MatrixXd>& B,
              Eigen::MatrixXd& K) const override;
   void cross_point(const Eigen::Ref<const Eigen::VectorXd>& x,

@@ -72,6 +72,13 @@ void ConstantKernel::contract_gram_gradients(const Eigen::Ref<const Eigen::Matri
   out(0) = value_ * W.sum();
 }
 
+void ConstantKernel::contract_cross_gradients(const Eigen::Ref<const Eigen::MatrixXd>& /*A*/,
+                                              const Eigen::Ref<const Eigen::MatrixXd>& /*B*/,
+                                              const Eigen::Ref<const Eigen::MatrixXd>& W,
+                                              Eigen::Ref<Eigen::VectorXd> out) const {
+  out(0) = value_ * W.sum();
+}
+
 void ConstantKernel::cross(const Eigen::Ref<const Eigen::MatrixXd>& A,
                            const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::MatrixXd& K) const {
   K.setConstant(A.rows(), B.rows(), value_);
@@ -107,6 +114,13 @@ void WhiteKernel::contract_gram_gradients(const Eigen::Ref<const Eigen::MatrixXd
                                           const Eigen::Ref<const Eigen::MatrixXd>& W,
                                           Eigen::Ref<Eigen::VectorXd> out) const {
   out(0) = value_ * W.trace();
+}
+
+void WhiteKernel::contract_cross_gradients(const Eigen::Ref<const Eigen::MatrixXd>& /*A*/,
+                                           const Eigen::Ref<const Eigen::MatrixXd>& /*B*/,
+                                           const Eigen::Ref<const Eigen::MatrixXd>& /*W*/,
+                                           Eigen::Ref<Eigen::VectorXd> out) const {
+  out(0) = 0;  // distinct samples never share noise: K(A, B) does not depend on σ²
 }
 
 void WhiteKernel::cross(const Eigen::Ref<const Eigen::MatrixXd>& A,

@@ -46,6 +46,10 @@ class ConstantKernel final : public ScalarKernel {
   void contract_gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& X,
                                const Eigen::Ref<const Eigen::MatrixXd>& W,
                                Eigen::Ref<Eigen::VectorXd> out) const override;
+  void contract_cross_gradients(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                const Eigen::Ref<const Eigen::MatrixXd>& B,
+                                const Eigen::Ref<const Eigen::MatrixXd>& W,
+                                Eigen::Ref<Eigen::VectorXd> out) const override;
   double prior_variance() const override { return value_; }
   double noise_variance() const override { return 0.0; }
 };
@@ -65,6 +69,10 @@ class WhiteKernel final : public ScalarKernel {
   void contract_gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& X,
                                const Eigen::Ref<const Eigen::MatrixXd>& W,
                                Eigen::Ref<Eigen::VectorXd> out) const override;
+  void contract_cross_gradients(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                const Eigen::Ref<const Eigen::MatrixXd>& B,
+                                const Eigen::Ref<const Eigen::MatrixXd>& W,
+                                Eigen::Ref<Eigen::VectorXd> out) const override;
   double prior_variance() const override { return 0.0; }
   double noise_variance() const override { return value_; }
 };

@@ -137,12 +137,14 @@ void DistanceKernel::cross(const Eigen::Ref<const Eigen::MatrixXd>& A,
   profile(flat, flat, nullptr);
 }
 
-void DistanceKernel::gram_profile(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::MatrixXd& r2,
+void DistanceKernel::pair_profile(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                  const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::MatrixXd& r2,
                                   Eigen::MatrixXd& k, Eigen::MatrixXd& dk_dr2) const {
-  check_dimension(X.cols(), "the input matrix");
-  squared_distances(X, X, r2);
-  k.resize(X.rows(), X.rows());
-  dk_dr2.resize(X.rows(), X.rows());
+  check_dimension(A.cols(), "the first input matrix");
+  check_dimension(B.cols(), "the second input matrix");
+  squared_distances(A, B, r2);
+  k.resize(A.rows(), B.rows());
+  dk_dr2.resize(A.rows(), B.rows());
   Eigen::Map<const Eigen::ArrayXd> r2_flat(r2.data(), r2.size());
   Eigen::Map<Eigen::ArrayXd> k_flat(k.data(), k.size());
   Eigen::Map<Eigen::ArrayXd> dk_flat(dk_dr2.data(), dk_dr2.size());
@@ -154,7 +156,7 @@ void DistanceKernel::gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& X,
                                     std::vector<Eigen::MatrixXd>& dK) const {
   const Eigen::Index n = X.rows();
   Eigen::MatrixXd r2, k, dk_dr2;
-  gram_profile(X, r2, k, dk_dr2);
+  pair_profile(X, X, r2, k, dk_dr2);
   dK.resize(static_cast<std::size_t>(num_hyperparameters()));
   if (ard_) {
     for (Eigen::Index d = 0; d < X.cols(); ++d) {
@@ -183,18 +185,37 @@ void DistanceKernel::gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& X,
 void DistanceKernel::contract_gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& X,
                                              const Eigen::Ref<const Eigen::MatrixXd>& W,
                                              Eigen::Ref<Eigen::VectorXd> out) const {
-  const Eigen::Index n = X.rows();
   Eigen::MatrixXd r2, k, dk_dr2;
-  gram_profile(X, r2, k, dk_dr2);
+  pair_profile(X, X, r2, k, dk_dr2);
+  contract_pairs(X, X, W, r2, k, dk_dr2, out);
+}
+
+void DistanceKernel::contract_cross_gradients(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                              const Eigen::Ref<const Eigen::MatrixXd>& B,
+                                              const Eigen::Ref<const Eigen::MatrixXd>& W,
+                                              Eigen::Ref<Eigen::VectorXd> out) const {
+  ILOSA_DEMAND(W.rows() == A.rows() && W.cols() == B.rows());
+  Eigen::MatrixXd r2, k, dk_dr2;
+  pair_profile(A, B, r2, k, dk_dr2);
+  contract_pairs(A, B, W, r2, k, dk_dr2, out);
+}
+
+void DistanceKernel::contract_pairs(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                    const Eigen::Ref<const Eigen::MatrixXd>& B,
+                                    const Eigen::Ref<const Eigen::MatrixXd>& W,
+                                    const Eigen::MatrixXd& r2, const Eigen::MatrixXd& k,
+                                    Eigen::MatrixXd& dk_dr2,
+                                    Eigen::Ref<Eigen::VectorXd> out) const {
   // ∂K/∂ log ℓ_d = −2 f'(r²) Δ_d²/ℓ_d²: fold W ∘ f' once, then one pass per dimension.
   dk_dr2.array() *= -2.0 * W.array();
   if (ard_) {
-    for (Eigen::Index d = 0; d < X.cols(); ++d) {
+    for (Eigen::Index d = 0; d < A.cols(); ++d) {
       const double inv_l = 1.0 / length_scale_(d);
-      const Eigen::ArrayXd x = X.col(d).array() * inv_l;
+      const Eigen::ArrayXd a = A.col(d).array() * inv_l;
+      const Eigen::ArrayXd b = B.col(d).array() * inv_l;
       double sum = 0;
-      for (Eigen::Index j = 0; j < n; ++j)
-        sum += (dk_dr2.col(j).array() * (x - x(j)).square()).sum();
+      for (Eigen::Index j = 0; j < B.rows(); ++j)
+        sum += (dk_dr2.col(j).array() * (a - b(j)).square()).sum();
       out(d) = sum;
     }
   } else {
@@ -205,10 +226,11 @@ void DistanceKernel::contract_gram_gradients(const Eigen::Ref<const Eigen::Matri
   Eigen::Map<const Eigen::ArrayXd> r2_flat(r2.data(), r2.size());
   Eigen::Map<const Eigen::ArrayXd> k_flat(k.data(), k.size());
   Eigen::ArrayXd gradient(r2.size());
+  const Eigen::MatrixXd W_dense = W;  // contiguous, in the layout of r2
   for (int s = 0; s < shapes; ++s) {
     shape_gradient(s, r2_flat, k_flat, gradient);
     out(num_length_scales() + s) =
-        (Eigen::Map<const Eigen::ArrayXd>(W.data(), W.size()) * gradient).sum();
+        (Eigen::Map<const Eigen::ArrayXd>(W_dense.data(), W_dense.size()) * gradient).sum();
   }
 }
 

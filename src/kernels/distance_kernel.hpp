@@ -36,6 +36,10 @@ class DistanceKernel : public Kernel {
   void contract_gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& X,
                                const Eigen::Ref<const Eigen::MatrixXd>& W,
                                Eigen::Ref<Eigen::VectorXd> out) const override;
+  void contract_cross_gradients(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                const Eigen::Ref<const Eigen::MatrixXd>& B,
+                                const Eigen::Ref<const Eigen::MatrixXd>& W,
+                                Eigen::Ref<Eigen::VectorXd> out) const override;
   void cross(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::MatrixXd>& B,
              Eigen::MatrixXd& K) const override;
   void cross_point(const Eigen::Ref<const Eigen::VectorXd>& x,
@@ -78,9 +82,17 @@ class DistanceKernel : public Kernel {
   void squared_distances(const Eigen::Ref<const Eigen::MatrixXd>& A,
                          const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::MatrixXd& r2) const;
   void check_dimension(Eigen::Index columns, const char* what) const;
-  /// r², f(r²) and f'(r²) over all pairs of rows of X: what both gradient paths start from.
-  void gram_profile(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::MatrixXd& r2,
+  /// r², f(r²) and f'(r²) over all pairs (rows of A, rows of B): what every gradient path
+  /// starts from (the gram is A = B = X).
+  void pair_profile(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                    const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::MatrixXd& r2,
                     Eigen::MatrixXd& k, Eigen::MatrixXd& dk_dr2) const;
+  /// Σ W ∘ ∂K(A, B)/∂ log θ from the pair profile (dk_dr2 is overwritten).
+  void contract_pairs(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                      const Eigen::Ref<const Eigen::MatrixXd>& B,
+                      const Eigen::Ref<const Eigen::MatrixXd>& W, const Eigen::MatrixXd& r2,
+                      const Eigen::MatrixXd& k, Eigen::MatrixXd& dk_dr2,
+                      Eigen::Ref<Eigen::VectorXd> out) const;
 
   std::string name_;
   bool ard_ = false;

@@ -80,6 +80,14 @@ class Kernel {
   virtual void contract_gram_gradients(const Eigen::Ref<const Eigen::MatrixXd>& X,
                                        const Eigen::Ref<const Eigen::MatrixXd>& W,
                                        Eigen::Ref<Eigen::VectorXd> out) const;
+  /// out_i = Σ_jk W_jk ∂K(A, B)_jk/∂ log θ_i for every hyper-parameter i (W: |A| × |B|), the
+  /// cross-covariance counterpart of contract_gram_gradients: rows of A and B are distinct
+  /// samples, so white noise never contributes. Costs one pass over the |A|·|B| pairs, without
+  /// materialising ∂K(A, B) (the sparse-GP gradients contract K_uf this way).
+  virtual void contract_cross_gradients(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                        const Eigen::Ref<const Eigen::MatrixXd>& B,
+                                        const Eigen::Ref<const Eigen::MatrixXd>& W,
+                                        Eigen::Ref<Eigen::VectorXd> out) const = 0;
   /// K(A, B), rows of A against rows of B, as distinct samples (no white noise).
   virtual void cross(const Eigen::Ref<const Eigen::MatrixXd>& A,
                      const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::MatrixXd& K) const = 0;

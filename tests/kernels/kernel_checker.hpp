@@ -117,6 +117,44 @@ inline void check_contraction_matches_gradients(const kernels::Kernel& kernel,
   EXPECT_TRUE(MatricesNear(contracted, expected, 1e-12, 1e-10)) << kernel.to_string();
 }
 
+/// contract_cross_gradients(A, B, W) against central differences of Σ W ∘ cross(A, B) in each
+/// log θ (tolerance kGradientTolerance·(1 + |analytic|)). B's first row repeats A's first row:
+/// two distinct samples at one place, so white noise must not enter.
+inline void check_cross_contraction(kernels::Kernel& kernel, const Eigen::MatrixXd& A,
+                                    std::mt19937_64& rng) {
+  Eigen::MatrixXd B = random_inputs(7, static_cast<int>(A.cols()), rng);
+  B.row(0) = A.row(0);
+  Eigen::MatrixXd W(A.rows(), B.rows());
+  std::normal_distribution<double> normal;
+  for (Eigen::Index i = 0; i < W.size(); ++i) W.data()[i] = normal(rng);
+  const int p = kernel.num_hyperparameters();
+  Eigen::VectorXd analytic(p);
+  kernel.contract_cross_gradients(A, B, W, analytic);
+  const Eigen::VectorXd theta = kernel.log_hyperparameters();
+  for (int i = 0; i < p; ++i) {
+    Eigen::VectorXd plus = theta, minus = theta;
+    plus(i) += kFiniteDifferenceStep;
+    minus(i) -= kFiniteDifferenceStep;
+    Eigen::MatrixXd K_plus, K_minus;
+    kernel.set_log_hyperparameters(plus);
+    kernel.cross(A, B, K_plus);
+    kernel.set_log_hyperparameters(minus);
+    kernel.cross(A, B, K_minus);
+    kernel.set_log_hyperparameters(theta);
+    const double numeric =
+        (W.array() * (K_plus - K_minus).array()).sum() / (2 * kFiniteDifferenceStep);
+    EXPECT_NEAR(analytic(i), numeric, kGradientTolerance * (1 + std::abs(analytic(i))))
+        << kernel.to_string() << " parameter "
+        << kernel.hyperparameters()[static_cast<std::size_t>(i)].name;
+  }
+  // A block of a larger matrix (outer stride ≠ rows) gives the same contraction.
+  Eigen::MatrixXd big = Eigen::MatrixXd::Zero(W.rows() + 3, W.cols() + 2);
+  big.topLeftCorner(W.rows(), W.cols()) = W;
+  Eigen::VectorXd from_block(p);
+  kernel.contract_cross_gradients(A, B, big.topLeftCorner(W.rows(), W.cols()), from_block);
+  EXPECT_TRUE(MatricesNear(from_block, analytic, 1e-14, 1e-12)) << kernel.to_string();
+}
+
 inline void check_input_gradient(const kernels::Kernel& kernel, const Eigen::MatrixXd& X,
                                  const Eigen::VectorXd& x) {
   Eigen::MatrixXd G(X.rows(), X.cols());
@@ -150,6 +188,9 @@ inline void check_kernel_contract(kernels::Kernel& kernel, int dimension, std::u
     check_cross_point_agrees_with_cross(kernel, X, x);
     check_hyperparameter_gradients(kernel, X);
     check_contraction_matches_gradients(kernel, X);
+    // Its own stream, so that the draws of the other checks stay as they were.
+    std::mt19937_64 cross_rng(seed + 7919 * static_cast<std::uint64_t>(t + 1));
+    check_cross_contraction(kernel, X, cross_rng);
     check_input_gradient(kernel, X, x);
   }
 }
