@@ -8,4 +8,9 @@ ilosa_add_library(tasks
     start_pose.cpp
     teacher_profile.cpp
     teacher.cpp
+    wipe_board_contact.cpp
+    wipe_board_loops.cpp
+    wipe_board_task.cpp
+    insert_plug_socket.cpp
+    insert_plug_task.cpp
   PUBLIC_DEPS ilosa::control ilosa::common Eigen3::Eigen)

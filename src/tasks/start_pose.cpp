@@ -31,7 +31,10 @@ control::Vector7d joint_configuration_for(const Eigen::Vector3d& p_WE_m,
         J * J.transpose() + lambda * lambda * Eigen::Matrix<double, 6, 6>::Identity();
     const Eigen::Matrix<double, 7, 6> J_pinv =
         J.transpose() * JJt.ldlt().solve(Eigen::Matrix<double, 6, 6>::Identity());
-    const control::Matrix7d N = control::Matrix7d::Identity() - J_pinv * J;
+    // The null-space projector from the exact pseudo-inverse: built from the damped one it leaks
+    // the pull towards the seed into the task space and the error stalls at ~0.1 mm.
+    const Eigen::Matrix<double, 7, 6> J_exact = J.completeOrthogonalDecomposition().pseudoInverse();
+    const control::Matrix7d N = control::Matrix7d::Identity() - J_exact * J;
     control::Vector7d step = J_pinv * e + N * (0.1 * (q_seed - q));
     const double norm = step.norm();
     if (norm > 0.2) step *= 0.2 / norm;  // small steps keep the linearisation valid

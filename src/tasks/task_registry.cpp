@@ -4,6 +4,8 @@
 #include <map>
 
 #include "common/errors.hpp"
+#include "tasks/insert_plug_task.hpp"
+#include "tasks/wipe_board_task.hpp"
 
 namespace ilosa::tasks {
 namespace {
@@ -11,7 +13,10 @@ namespace {
 using Factory = std::function<std::unique_ptr<Task>(const ParameterMap&)>;
 
 const std::map<std::string, Factory>& table() {
-  static const std::map<std::string, Factory> tasks = {};
+  static const std::map<std::string, Factory> tasks = {
+      {"wipe-board", make_wipe_board_task},
+      {"insert-plug", make_insert_plug_task},
+  };
   return tasks;
 }
 

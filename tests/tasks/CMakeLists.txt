@@ -3,7 +3,9 @@
 add_executable(tasks_test
   task_parameters_test.cpp
   task_intent_test.cpp
-  teacher_profile_test.cpp)
+  teacher_profile_test.cpp
+  wipe_board_test.cpp
+  insert_plug_test.cpp)
 target_link_libraries(tasks_test PRIVATE ilosa::tasks ilosa_test_support GTest::gtest_main
   ilosa_compile_options)
 gtest_discover_tests(tasks_test TEST_PREFIX "tasks." WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}

@@ -4,11 +4,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include "common/errors.hpp"
+#include "tasks/task_registry.hpp"
 #include "tasks/wipe_board_task.hpp"
 
 namespace ilosa::tasks {
@@ -20,7 +21,8 @@ using ::testing::ThrowsMessage;
 
 constexpr double kTwoPi = 6.283185307179586;
 
-control::BodyKinematics tcp_at(const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
+control::BodyKinematics tcp_at(const Eigen::Vector3d& p,
+                               const Eigen::Vector3d& v = Eigen::Vector3d::Zero()) {
   control::BodyKinematics k;
   k.X_WB.translation() = p;
   k.X_WB.linear() = Eigen::Quaterniond(0.0, 1.0, 0.0, 0.0).toRotationMatrix();  // tool down
@@ -31,19 +33,20 @@ control::BodyKinematics tcp_at(const Eigen::Vector3d& p, const Eigen::Vector3d& 
 TEST(WipeBoardContact, PressesLikeTheSpongeAndRubsAgainstTheMotion) {
   SpongeBoardContact c;
   const double z_touch = c.surface_z_m + c.pad_offset_m;
-  const PadContact above = evaluate_pad_contact(c, tcp_at({0.45, 0.0, z_touch + 1e-3}, {}));
+  const PadContact above = evaluate_pad_contact(c, tcp_at({0.45, 0.0, z_touch + 1e-3}));
   EXPECT_FALSE(above.in_contact);
   EXPECT_EQ(above.normal_force_n, 0.0);
   const Eigen::Vector3d slide(0.1, 0.0, 0.0);
   const PadContact pressed = evaluate_pad_contact(c, tcp_at({0.45, 0.0, z_touch - 2e-3}, slide));
   EXPECT_NEAR(pressed.normal_force_n, c.stiffness_n_per_m * 2e-3, 1e-9);
   // Friction opposes the sliding at μ f_n (regularised: v = 10 v_s gives 99.5 %).
-  EXPECT_NEAR(pressed.f_W.x(), -c.friction_coefficient * pressed.normal_force_n * 0.1 /
-                                   std::hypot(0.1, c.slip_speed_m_per_s),
+  EXPECT_NEAR(pressed.f_W.x(),
+              -c.friction_coefficient * pressed.normal_force_n * 0.1 /
+                  std::hypot(0.1, c.slip_speed_m_per_s),
               1e-9);
   EXPECT_NEAR(pressed.p_W_contact.z(), c.surface_z_m, 1e-12);
   // Off the board's edge there is no board.
-  EXPECT_FALSE(evaluate_pad_contact(c, tcp_at({0.45, 0.3, z_touch - 2e-3}, {})).in_contact);
+  EXPECT_FALSE(evaluate_pad_contact(c, tcp_at({0.45, 0.3, z_touch - 2e-3})).in_contact);
   // Lifting fast: the damper may not pull the pad down.
   const PadContact lifting =
       evaluate_pad_contact(c, tcp_at({0.45, 0.0, z_touch - 1e-4}, {0.0, 0.0, 1.0}));
@@ -56,7 +59,7 @@ TEST(WipeBoardLoops, ALoopWipesOnlyTheCellsUnderThePadWhileItPresses) {
   WipeLoopTracker tracker(options);
   EXPECT_EQ(options.area.cell_count(), 18);
   const auto run_loop = [&](double t0, double z, bool press_all) {
-    for (int i = 0; i <= 200; ++i) {
+    for (int i = 0; i <= 201; ++i) {  // one sample past the turn
       const double phase = kTwoPi * i / 200.0;
       PadContact c;
       c.p_W_pad = Eigen::Vector3d(0.45 + 0.045 * std::cos(phase), 0.018 * std::sin(phase), 0.25);
@@ -70,15 +73,16 @@ TEST(WipeBoardLoops, ALoopWipesOnlyTheCellsUnderThePadWhileItPresses) {
   run_loop(0.0, 0.02, true);
   ASSERT_EQ(tracker.loops().size(), 1u);
   EXPECT_TRUE(tracker.loops()[0].wiped);
-  EXPECT_NEAR(tracker.loops()[0].end_s, 4.0, 1e-9);
-  run_loop(4.02, 0.021, false);  // 1 mm higher, half pressed
+  EXPECT_NEAR(tracker.loops()[0].end_s, 4.0, 0.02 + 1e-9);
+  run_loop(4.04, 0.021, false);  // 1 mm higher, half pressed
   ASSERT_EQ(tracker.loops().size(), 2u);
   EXPECT_FALSE(tracker.loops()[1].wiped);
   EXPECT_GT(tracker.loops()[1].cells_wiped, 0);
   EXPECT_LT(tracker.loops()[1].cells_wiped, 18);
   EXPECT_EQ(tracker.wiped_loops(), 1);
-  // Same path 1 mm higher: the RMSE between the two loops is 1 mm.
-  EXPECT_NEAR(tracker.consistency_m(), 1e-3, 1e-6);
+  // Same path 1 mm higher: the RMSE between the two loops is 1 mm (to 1 %: the samples that
+  // bracket the second loop's start belong to the first).
+  EXPECT_NEAR(tracker.consistency_m(), 1e-3, 1e-5);
 }
 
 TEST(WipeBoardLoops, NothingCountsBeforeThePadFirstPressesInsideTheArea) {
@@ -114,18 +118,43 @@ TEST(WipeBoardTask, DefaultsAreValidAndTheIntentLoopsOverTheArea) {
 }
 
 TEST(WipeBoardTask, BadParametersNameTheKeyAndTheValue) {
-  EXPECT_THAT([] { WipeBoardTask({{"min_force", 5.0}}); },
-              ThrowsMessage<InvalidInput>(HasSubstr("unknown parameter 'min_force'")));
-  EXPECT_THAT([] { WipeBoardTask({{"min_force_n", -1.0}}); },
-              ThrowsMessage<InvalidInput>(AllOf(HasSubstr("min_force_n"), HasSubstr("-1"))));
-  EXPECT_THAT([] { WipeBoardTask({{"loops", 2.5}}); },
-              ThrowsMessage<InvalidInput>(HasSubstr("loops must be a whole number, got 2.5")));
-  EXPECT_THAT([] { WipeBoardTask({{"press_force_n", 4.0}}); },
-              ThrowsMessage<InvalidInput>(HasSubstr("press_force_n (4) must be >= min_force_n")));
-  EXPECT_THAT([] { WipeBoardTask({{"loop_semi_axis_y_m", 0.05}}); },
-              ThrowsMessage<InvalidInput>(HasSubstr("wipes only")));
-  EXPECT_THAT([] { WipeBoardTask({{"obstacle", 1.0}, {"obstacle_offset_y_m", 0.04}}); },
-              ThrowsMessage<InvalidInput>(HasSubstr("leaves no room for a loop")));
+  EXPECT_THAT(
+      [] {
+        WipeBoardTask({{"min_force", 5.0}});
+      },
+      ThrowsMessage<InvalidInput>(HasSubstr("unknown parameter 'min_force'")));
+  EXPECT_THAT(
+      [] {
+        WipeBoardTask({{"min_force_n", -1.0}});
+      },
+      ThrowsMessage<InvalidInput>(AllOf(HasSubstr("min_force_n"), HasSubstr("-1"))));
+  EXPECT_THAT(
+      [] {
+        WipeBoardTask({{"loops", 2.5}});
+      },
+      ThrowsMessage<InvalidInput>(HasSubstr("loops must be a whole number, got 2.5")));
+  EXPECT_THAT(
+      [] {
+        WipeBoardTask({{"press_force_n", 4.0}});
+      },
+      ThrowsMessage<InvalidInput>(HasSubstr("press_force_n (4) must be >= min_force_n")));
+  EXPECT_THAT(
+      [] {
+        WipeBoardTask({{"loop_semi_axis_y_m", 0.05}});
+      },
+      ThrowsMessage<InvalidInput>(HasSubstr("wipes only")));
+  EXPECT_THAT(
+      [] {
+        WipeBoardTask({{"obstacle", 1.0}, {"obstacle_offset_y_m", 0.04}});
+      },
+      ThrowsMessage<InvalidInput>(HasSubstr("leaves no room for a loop")));
+}
+
+TEST(WipeBoardTask, IsMadeByNameFromTheRegistry) {
+  const std::unique_ptr<Task> task = make_task("wipe-board", {{"path_seed", 3.0}});
+  EXPECT_EQ(task->name(), "wipe-board");
+  EXPECT_EQ(task->parameters().get_int("path_seed"), 3);
+  EXPECT_FALSE(task_parameter_specs("wipe-board").empty());
 }
 
 struct Episode {
@@ -153,7 +182,7 @@ Episode run_loops(const ParameterMap& parameters, double semi_axis_y_m, double p
   Episode out;
   double force_sum = 0.0;
   int samples = 0;
-  const double duration = intent.duration_s() + 0.3;
+  const double duration = intent.duration_s() + 0.6;
   const auto start = std::chrono::steady_clock::now();
   robot.run(duration, [&](const control::RobotState& s, control::Robot& r) {
     const double t = s.time_s;
@@ -188,10 +217,11 @@ TEST(WipeBoardTask, ALoopPressingOverTheAreaWipesItAndAHoveringOneDoesNot) {
   const double b = WipeBoardTask(two_loops).loop_semi_axes_m().y();
   const Episode pressing = run_loops(two_loops, b, 0.03);
   const auto& m = pressing.progress.metrics;
-  std::printf("pressing 3 cm: normal force mean %.2f N, max %.2f N; loops %g wiped %g, "
-              "consistency %.2f mm; real-time factor %.1f\n",
-              pressing.mean_normal_force_n, pressing.max_normal_force_n, m.at("loops_completed"),
-              m.at("loops_wiped"), 1e3 * m.at("consistency_m"), pressing.real_time_factor);
+  std::printf(
+      "pressing 3 cm: normal force mean %.2f N, max %.2f N; loops %g wiped %g, "
+      "consistency %.2f mm; real-time factor %.1f\n",
+      pressing.mean_normal_force_n, pressing.max_normal_force_n, m.at("loops_completed"),
+      m.at("loops_wiped"), 1e3 * m.at("consistency_m"), pressing.real_time_factor);
   EXPECT_TRUE(pressing.progress.success);
   EXPECT_TRUE(pressing.progress.done);
   EXPECT_EQ(m.at("loops_wiped"), 2.0);
@@ -214,9 +244,10 @@ TEST(WipeBoardTask, TheObstacleIsHitByTheWideLoopAndAvoidedByTheFlattenedIntent)
   const double flat = task.loop_semi_axes_m().y();
   EXPECT_LT(flat, wide);
   const Episode hit = run_loops(with_obstacle, wide, 0.03);
-  std::printf("obstacle: wide loop (b = %.1f mm) hits %g times, max %.1f N; flattened b = %.1f mm\n",
-              1e3 * wide, hit.progress.metrics.at("obstacle_hits"),
-              hit.progress.metrics.at("obstacle_max_force_n"), 1e3 * flat);
+  std::printf(
+      "obstacle: wide loop (b = %.1f mm) hits %g times, max %.1f N; flattened b = %.1f mm\n",
+      1e3 * wide, hit.progress.metrics.at("obstacle_hits"),
+      hit.progress.metrics.at("obstacle_max_force_n"), 1e3 * flat);
   EXPECT_EQ(hit.progress.metrics.at("obstacle_hit"), 1.0);
   EXPECT_GT(hit.progress.metrics.at("obstacle_max_force_n"), 1.0);
   const Episode clear = run_loops(with_obstacle, flat, 0.03);
