@@ -8,6 +8,8 @@ ilosa_add_library(tasks
     start_pose.cpp
     teacher_profile.cpp
     teacher.cpp
+    unplug_task.cpp
+    push_box_task.cpp
     wipe_board_contact.cpp
     wipe_board_loops.cpp
     wipe_board_task.cpp

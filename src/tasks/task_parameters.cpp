@@ -1,11 +1,22 @@
 #include "tasks/task_parameters.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <utility>
 
 #include "common/errors.hpp"
 
 namespace ilosa::tasks {
+namespace {
+
+/// A bound as a person wrote it (0.1, not 0.10000000000000001).
+std::string short_number(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+}  // namespace
 
 TaskParameters::TaskParameters(std::string task_name, std::vector<ParameterSpec> specs,
                                const ParameterMap& given)
@@ -29,8 +40,8 @@ TaskParameters::TaskParameters(std::string task_name, std::vector<ParameterSpec>
   for (const ParameterSpec& spec : specs_) {
     const double value = values_.at(spec.key);
     require(std::isfinite(value) && value >= spec.min_value && value <= spec.max_value, "task '",
-            task_name_, "': parameter ", spec.key, " must be in [", spec.min_value, ", ",
-            spec.max_value, "], got ", value, " (", spec.description, ")");
+            task_name_, "': parameter ", spec.key, " must be in [", short_number(spec.min_value),
+            ", ", short_number(spec.max_value), "], got ", value, " (", spec.description, ")");
     require(!spec.integer || value == std::round(value), "task '", task_name_, "': parameter ",
             spec.key, " must be a whole number, got ", value);
   }

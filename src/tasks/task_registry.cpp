@@ -5,6 +5,8 @@
 
 #include "common/errors.hpp"
 #include "tasks/insert_plug_task.hpp"
+#include "tasks/push_box_task.hpp"
+#include "tasks/unplug_task.hpp"
 #include "tasks/wipe_board_task.hpp"
 
 namespace ilosa::tasks {
@@ -14,6 +16,8 @@ using Factory = std::function<std::unique_ptr<Task>(const ParameterMap&)>;
 
 const std::map<std::string, Factory>& table() {
   static const std::map<std::string, Factory> tasks = {
+      {"push-box", make_push_box_task},
+      {"unplug", make_unplug_task},
       {"wipe-board", make_wipe_board_task},
       {"insert-plug", make_insert_plug_task},
   };

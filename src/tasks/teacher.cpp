@@ -16,6 +16,10 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kStallSpeedMps = 0.01;
 /// How long the demonstration goes on after the path's end, so the hand settles (s).
 constexpr double kDemonstrationHoldS = 1.0;
+/// The hand's target waits while the TCP lags it by more than this (m).
+constexpr double kMaxHandLeadM = 0.05;
+/// Where force is needed, the hand pushes this much beyond the force the intent states.
+constexpr double kForceMargin = 1.25;
 
 /// The person's wrist holding the tool's orientation while dragging the arm: a rotational
 /// spring-damper about the intended orientation (the hand force itself is control::TeacherHand).
@@ -99,9 +103,19 @@ DemonstrationRecording ScriptedTeacher::demonstrate(control::SimbodyPanda& robot
   const double motion_s = intent.duration_s() * scale;
   SeededRandom random = SeededRandom::derived(seed_, 1, static_cast<std::uint64_t>(index));
   const Wobble wobble(random, profile_.path_wobble_m, motion_s);
-  control::TeacherHand::Target target = [intent, wobble, t0, scale](double t_s) {
-    const double tau = t_s - t0;
-    return Eigen::Vector3d(intent.position_at(tau / scale) + wobble.at(tau));
+  // The person's plan, updated at the policy rate: how far along the path the hand is (it
+  // waits while the robot lags, as a person dragging a stuck plug does) and the extra push
+  // where the intent says the task needs force (the hand pulls past the detent's release force).
+  struct HandPlan {
+    double tau_s = 0.0;
+    Eigen::Vector3d push_offset_m = Eigen::Vector3d::Zero();
+  };
+  auto plan = std::make_shared<HandPlan>();
+  auto nominal = [intent, wobble, scale](double tau_s) {
+    return Eigen::Vector3d(intent.position_at(tau_s / scale) + wobble.at(tau_s));
+  };
+  control::TeacherHand::Target target = [plan, nominal](double /*time_s*/) {
+    return Eigen::Vector3d(nominal(plan->tau_s) + plan->push_offset_m);
   };
   control::TeacherHand::Options hand;
   hand.stiffness_n_per_m = profile_.hand_stiffness_n_per_m;
@@ -113,13 +127,27 @@ DemonstrationRecording ScriptedTeacher::demonstrate(control::SimbodyPanda& robot
   robot.add_tcp_wrench_source(std::make_shared<control::TeacherHand>(std::move(target), hand));
   robot.add_tcp_wrench_source(std::make_shared<HandGrip>(intent.Q_WE));
 
-  const int decimation =
-      std::max(1, static_cast<int>(std::lround(kRecordingPeriodS / robot.policy_period_s())));
+  const double policy_s = robot.policy_period_s();
+  const int decimation = std::max(1, static_cast<int>(std::lround(kRecordingPeriodS / policy_s)));
   std::vector<control::RobotState> samples;
   long calls = 0;
-  robot.run(motion_s + kDemonstrationHoldS, [&](const control::RobotState& state, control::Robot&) {
+  auto step = [&](const control::RobotState& state, control::Robot&) {
     if (calls++ % decimation == 0) samples.push_back(state);
-  });
+    if ((state.p_WE_m - nominal(plan->tau_s)).norm() < kMaxHandLeadM) {
+      plan->tau_s = std::min(plan->tau_s + policy_s, motion_s);
+    }
+    const ForceRegion* region = intent.force_region_at(state.p_WE_m);
+    plan->push_offset_m = region != nullptr
+                              ? Eigen::Vector3d(region->direction_W * kForceMargin *
+                                                region->force_n / profile_.hand_stiffness_n_per_m)
+                              : Eigen::Vector3d::Zero();
+  };
+  // A person gives up on a motion that does not follow (the recording then shows it).
+  const double give_up_s = std::max(3.0 * motion_s, motion_s + 10.0);
+  while (plan->tau_s < motion_s && robot.state().time_s - t0 < give_up_s) {
+    robot.run(policy_s, step);
+  }
+  robot.run(kDemonstrationHoldS, step);
   robot.clear_tcp_wrench_sources();
   robot.set_mode(control::ControlMode::kImpedance);
   control::ImpedanceCommand hold;

@@ -59,9 +59,12 @@ class ScriptedTeacher {
   /// Kinesthetic demonstration `index` (the task's intent(index), plus the person's own wobble):
   /// the robot in ControlMode::kKinesthetic, the TCP dragged by a control::TeacherHand towards
   /// the moving target and its orientation held by the hand, recorded at 10 Hz until the path
-  /// ends and the hand has settled. Call task.reset(robot) first (the robot must be within
-  /// 2 cm of the path's start, else ilosa::InvalidInput). It clears the robot's TCP wrench
-  /// sources at the end and leaves the robot in impedance mode holding its final pose.
+  /// ends and the hand has settled (1 s). The target waits while the TCP lags it by more than
+  /// 5 cm, and inside a force region the hand pushes 1.25 × the stated force along it (so a
+  /// stuck plug is pulled until it gives); after max(3 T, T + 10 s) the person gives up. Call
+  /// task.reset(robot) first (the robot must be within 2 cm of the path's start, else
+  /// ilosa::InvalidInput). It clears the robot's TCP wrench sources at the end and leaves the robot
+  /// in impedance mode holding its final pose.
   DemonstrationRecording demonstrate(control::SimbodyPanda& robot, int index);
 
   /// Starts a corrective episode: empties the delay line and the stall timer, progress along

@@ -1,6 +1,7 @@
 #include "tasks/teacher_profile.hpp"
 
 #include <cmath>
+#include <sstream>
 
 #include "common/errors.hpp"
 #include "tasks/seeded_random.hpp"

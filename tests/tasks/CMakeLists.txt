@@ -4,6 +4,9 @@ add_executable(tasks_test
   task_parameters_test.cpp
   task_intent_test.cpp
   teacher_profile_test.cpp
+  unplug_task_test.cpp
+  push_box_task_test.cpp
+  teacher_test.cpp
   wipe_board_test.cpp
   insert_plug_test.cpp)
 target_link_libraries(tasks_test PRIVATE ilosa::tasks ilosa_test_support GTest::gtest_main

@@ -1,0 +1,113 @@
+// The push-box task on scripted impedance motions: a push along the line to the goal brings the
+// box there, a short push does not, and the contact-loss variant takes the box away mid-push.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "common/errors.hpp"
+#include "tasks/task_registry.hpp"
+
+namespace ilosa::tasks {
+namespace {
+
+using control::ImpedanceCommand;
+using control::RobotState;
+using control::SimbodyPanda;
+
+struct Scene {
+  explicit Scene(const ParameterMap& parameters = {})
+      : task(make_task("push-box", parameters)), robot(task->robot_options()) {
+    task->build_scene(robot);
+    task->reset(robot);
+  }
+  /// The attractor moves linearly from the start to `p_WD` over `move_s`, then holds.
+  void drive(const Eigen::Vector3d& p_WD, double K, double move_s, double total_s) {
+    ImpedanceCommand command = robot.command();
+    const Eigen::Vector3d from = command.p_WD;
+    command.stiffness.head<3>().setConstant(K);
+    const double t0 = robot.state().time_s;
+    robot.run(total_s, [&](const RobotState& state, control::Robot& r) {
+      const double s = std::min(1.0, (state.time_s - t0) / move_s);
+      command.p_WD = from + s * (p_WD - from);
+      r.set_command(command);
+      task->observe(state, robot);
+    });
+  }
+  Eigen::Vector3d path_end() const { return task->intent(0).path.back().p_WE_m; }
+  std::unique_ptr<Task> task;
+  SimbodyPanda robot;
+};
+
+TEST(PushBoxTask, TheBoxRestsOnTheTableUntouched) {
+  Scene scene;
+  scene.drive(scene.task->intent(0).path.front().p_WE_m, 600, 0.1, 0.5);
+  const TaskProgress p = scene.task->progress();
+  EXPECT_LT(p.metrics.at("box_travel_m"), 1e-3);
+  EXPECT_LT(p.metrics.at("box_tilt_rad"), 1e-3);
+  EXPECT_EQ(p.contact_force_W_n.norm(), 0.0);
+  EXPECT_FALSE(p.success);
+  EXPECT_NEAR(p.goal_error_m, 0.25, 1e-3);
+}
+
+TEST(PushBoxTask, PushingAlongTheLineBringsTheBoxToTheGoal) {
+  Scene scene;
+  // 1 cm beyond the path's end: the attractor leads the TCP against the box's friction.
+  scene.drive(scene.path_end() + Eigen::Vector3d(0, 0.01, 0), 1000, 4.0, 5.0);
+  const TaskProgress p = scene.task->progress();
+  std::printf("pushed: box at (%.4f, %.4f), goal error %.4f m, tilt %.3f rad\n",
+              p.metrics.at("box_x_m"), p.metrics.at("box_y_m"), p.goal_error_m,
+              p.metrics.at("box_tilt_rad"));
+  EXPECT_TRUE(p.success);
+  EXPECT_LT(p.goal_error_m, 0.02);
+  EXPECT_LT(p.metrics.at("box_tilt_rad"), 0.05);
+}
+
+TEST(PushBoxTask, AShortPushLeavesTheBoxShortOfTheGoal) {
+  Scene scene;
+  scene.drive(scene.path_end() - Eigen::Vector3d(0, 0.12, 0), 1000, 3.0, 4.0);
+  const TaskProgress p = scene.task->progress();
+  EXPECT_GT(p.metrics.at("box_travel_m"), 0.05);  // it moved, not far enough
+  EXPECT_FALSE(p.success);
+  EXPECT_GT(p.goal_error_m, 0.08);
+}
+
+TEST(PushBoxTask, RemovingTheBoxMidPushIsAContactLoss) {
+  Scene scene({{"remove_box_at_s", 2.0}});
+  // An attractor far beyond the end (clipped 5 cm ahead): resistance gone, the TCP speeds on.
+  scene.drive(scene.path_end() + Eigen::Vector3d(0, 0.3, 0), 1000, 4.0, 2.05);
+  TaskProgress p = scene.task->progress();
+  EXPECT_EQ(p.metrics.at("box_removed"), 1.0);
+  scene.drive(scene.path_end() + Eigen::Vector3d(0, 0.3, 0), 1000, 0.01, 1.5);
+  p = scene.task->progress();
+  std::printf("contact loss: peak speed after %.3f m/s, overshoot %.3f m\n",
+              p.metrics.at("peak_speed_after_contact_loss_mps"), p.metrics.at("overshoot_m"));
+  EXPECT_EQ(p.contact_force_W_n.norm(), 0.0);
+  EXPECT_GT(p.metrics.at("peak_speed_after_contact_loss_mps"), 0.1);
+  EXPECT_GT(p.metrics.at("overshoot_m"), 0.1);
+  EXPECT_FALSE(p.success);  // ran on past the end
+
+  Scene careful({{"remove_box_at_s", 2.0}});  // stops at the end: success
+  careful.drive(careful.path_end(), 1000, 4.0, 5.5);
+  EXPECT_TRUE(careful.task->progress().success);
+  careful.task->reset(careful.robot);  // the box is back
+  EXPECT_EQ(careful.task->progress().metrics.at("box_removed"), 0.0);
+  EXPECT_LT(careful.task->progress().metrics.at("box_travel_m"), 1e-9);
+}
+
+TEST(PushBoxTask, BadParametersAreRejectedWithTheirValues) {
+  EXPECT_THAT(
+      [] {
+        make_task("push-box", {{"box_mass_kg", 0.0}});
+      },
+      ::testing::ThrowsMessage<InvalidInput>(
+          ::testing::HasSubstr("box_mass_kg must be in [0.1, 5], got 0")));
+  EXPECT_THAT(
+      [] {
+        make_task("push-box", {{"mass", 1.0}});
+      },
+      ::testing::ThrowsMessage<InvalidInput>(::testing::HasSubstr("unknown parameter 'mass'")));
+}
+
+}  // namespace
+}  // namespace ilosa::tasks

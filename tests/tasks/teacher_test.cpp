@@ -1,0 +1,161 @@
+// The scripted teacher: a kinesthetic demonstration of the unplug task pulls the plug out and
+// reaches the goal, recordings and inputs are reproducible per seed and differ across seeds, and
+// the corrections follow the person's model (delay, patience, dead-band, goal button).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "common/errors.hpp"
+#include "tasks/task_registry.hpp"
+#include "tasks/teacher.hpp"
+
+namespace ilosa::tasks {
+namespace {
+
+using control::RobotState;
+using control::SimbodyPanda;
+
+struct Demonstrated {
+  DemonstrationRecording recording;
+  TaskProgress progress;
+};
+
+Demonstrated demonstrate_unplug(std::uint64_t seed, int index) {
+  const auto task = make_task("unplug", {{"duration_s", 3.0}});
+  SimbodyPanda robot(task->robot_options());
+  task->build_scene(robot);
+  task->reset(robot);
+  ScriptedTeacher teacher(*task, teacher_profile("expert"), seed);
+  Demonstrated out;
+  out.recording = teacher.demonstrate(robot, index);
+  task->observe(robot.state(), robot);
+  out.progress = task->progress();
+  return out;
+}
+
+TEST(ScriptedTeacher, DemonstrationUnplugsAndEndsAtTheGoalRecordedAt10Hz) {
+  const Demonstrated demo = demonstrate_unplug(3, 0);
+  const DemonstrationRecording& r = demo.recording;
+  std::printf("demonstration: %ld samples over %.1f s, goal error %.4f m, peak pull %.1f N\n",
+              static_cast<long>(r.time_s.size()), r.duration_s(), demo.progress.goal_error_m,
+              demo.progress.metrics.at("peak_pull_force_n"));
+  ASSERT_GT(r.time_s.size(), 30);
+  EXPECT_EQ(r.time_s(0), 0.0);
+  for (Eigen::Index i = 1; i < r.time_s.size(); ++i) {
+    EXPECT_NEAR(r.time_s(i) - r.time_s(i - 1), 0.1, 1e-9);
+  }
+  EXPECT_EQ(r.positions_m.cols(), 3);
+  EXPECT_EQ(r.orientations.cols(), 4);
+  EXPECT_EQ(r.joints_rad.cols(), 7);
+  EXPECT_NEAR(r.orientations.row(r.time_s.size() - 1).norm(), 1.0, 1e-9);
+  // Held pointing down by the hand: w, x of (0, 1, 0, 0) within a few degrees.
+  EXPECT_GT(std::abs(r.orientations(r.time_s.size() - 1, 1)), 0.99);
+  EXPECT_EQ(demo.progress.metrics.at("released"), 1.0);
+  EXPECT_TRUE(demo.progress.success);
+}
+
+TEST(ScriptedTeacher, RecordingsRepeatPerSeedAndDifferAcrossSeeds) {
+  const DemonstrationRecording a = demonstrate_unplug(11, 1).recording;
+  const DemonstrationRecording b = demonstrate_unplug(11, 1).recording;
+  const DemonstrationRecording c = demonstrate_unplug(12, 1).recording;
+  ASSERT_EQ(a.positions_m.rows(), b.positions_m.rows());
+  EXPECT_EQ(a.positions_m, b.positions_m);
+  EXPECT_EQ(a.joints_rad, b.joints_rad);
+  const Eigen::Index n = std::min(a.positions_m.rows(), c.positions_m.rows());
+  EXPECT_GT((a.positions_m.topRows(n) - c.positions_m.topRows(n)).cwiseAbs().maxCoeff(), 1e-4);
+}
+
+TEST(ScriptedTeacher, DemonstrationRequiresTheTaskAtItsStart) {
+  const auto task = make_task("unplug");
+  SimbodyPanda robot;  // the default start pose, not the socket
+  task->build_scene(robot);
+  ScriptedTeacher teacher(*task, teacher_profile("expert"), 1);
+  EXPECT_THAT([&] { teacher.demonstrate(robot, 0); },
+              ::testing::ThrowsMessage<InvalidInput>(::testing::HasSubstr("call task.reset")));
+}
+
+RobotState at(double t, const Eigen::Vector3d& p,
+              const Eigen::Vector3d& v = Eigen::Vector3d::Zero()) {
+  RobotState s;
+  s.time_s = t;
+  s.p_WE_m = p;
+  s.V_WE.head<3>() = v;
+  return s;
+}
+
+/// Feeds a stuck plug (robot at rest at the seat) for `seconds` at 100 Hz; returns the inputs.
+std::vector<TeleopInput> stuck_plug_inputs(const TeacherProfile& profile, std::uint64_t seed,
+                                           double seconds) {
+  const auto task = make_task("unplug");
+  ScriptedTeacher teacher(*task, profile, seed);
+  teacher.begin_episode();
+  const Eigen::Vector3d seat = task->intent(0).path.front().p_WE_m;
+  std::vector<TeleopInput> inputs;
+  for (int k = 0; k < static_cast<int>(seconds * 100); ++k) {
+    inputs.push_back(teacher.feedback(at(0.01 * k, seat), TaskProgress{}));
+  }
+  return inputs;
+}
+
+TEST(ScriptedTeacher, AStuckPlugIsPulledAlongThePullAxisAfterPatienceAndDelay) {
+  const TeacherProfile expert = teacher_profile("expert");  // patience 0.5 s, delay 0.15 s
+  const std::vector<TeleopInput> inputs = stuck_plug_inputs(expert, 5, 1.5);
+  const double first = expert.patience_s + expert.reaction_delay_s;
+  for (std::size_t k = 0; k < inputs.size(); ++k) {
+    const double t = 0.01 * static_cast<double>(k);
+    if (t < first - 0.015) {
+      EXPECT_FALSE(inputs[k].active()) << "t = " << t;
+    } else if (t > first + 0.015) {
+      EXPECT_GT(inputs[k].u.z(), 0.8) << "t = " << t;
+      EXPECT_LT(inputs[k].u.head<2>().norm(), 0.2) << "t = " << t;
+      EXPECT_FALSE(inputs[k].goal_pressed);
+    }
+  }
+}
+
+TEST(ScriptedTeacher, InputsRepeatPerSeedAndDifferAcrossSeeds) {
+  const TeacherProfile novice = teacher_profile("novice");
+  const auto a = stuck_plug_inputs(novice, 21, 3.0);
+  const auto b = stuck_plug_inputs(novice, 21, 3.0);
+  const auto c = stuck_plug_inputs(novice, 22, 3.0);
+  bool differ = false;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].u, b[k].u);
+    differ = differ || a[k].u != c[k].u;
+    for (int i = 0; i < 3; ++i) {  // inside [−1, 1], zero or beyond the dead-band
+      EXPECT_LE(std::abs(a[k].u[i]), 1.0);
+      EXPECT_TRUE(a[k].u[i] == 0.0 || std::abs(a[k].u[i]) >= novice.dead_band);
+    }
+  }
+  EXPECT_TRUE(differ);
+}
+
+TEST(ScriptedTeacher, ADeviationIsPushedBackAndTheGoalButtonPressedOnceAtTheGoal) {
+  const auto task = make_task("unplug");
+  TeacherProfile calm = teacher_profile("expert");
+  calm.input_noise = 0.0;
+  ScriptedTeacher teacher(*task, calm, 1);
+  teacher.begin_episode();
+  const TaskIntent intent = task->intent(0);
+  // Moving along the path but 5 cm off it along −x: pushed back along +x after the delay.
+  const Eigen::Vector3d on_path = intent.position_at(0.8 * intent.duration_s());
+  TeleopInput in;
+  for (int k = 0; k < 30; ++k) {
+    in = teacher.feedback(
+        at(0.01 * k, on_path - Eigen::Vector3d(0.05, 0, 0), Eigen::Vector3d(0, 0.1, 0)),
+        TaskProgress{});
+  }
+  EXPECT_NEAR(in.u.x(), 1.0, 1e-12);  // 40/m · 5 cm = 2, clipped
+  EXPECT_EQ(in.u.y(), 0.0);
+  // At rest at the path's end: one press, after the delay.
+  int presses = 0;
+  for (int k = 30; k < 200; ++k) {
+    presses +=
+        teacher.feedback(at(0.01 * k, intent.path.back().p_WE_m), TaskProgress{}).goal_pressed;
+  }
+  EXPECT_EQ(presses, 1);
+}
+
+}  // namespace
+}  // namespace ilosa::tasks
