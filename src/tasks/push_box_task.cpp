@@ -28,8 +28,8 @@ std::vector<ParameterSpec> push_box_specs() {
       {"remove_box_at_s", -1.0, -1.0, 600.0,
        "episode time at which the box is taken away (s); negative: never"},
       {"duration_s", 6.0, 1.0, 60.0, "duration of the intended motion (s)"},
-      {"path_variation_m", 0.01, 0.0, 0.05,
-       "demonstrations 1, 2, …: the push line shifted sideways by up to this much (m)"},
+      {"path_variation_m", 0.005, 0.0, 0.05,
+       "demonstrations 1, 2, …: the pusher touches the box up to this far off centre (m)"},
       {"variation_seed", 1.0, 0.0, 1e9, "seed of the demonstrations' path variation", true},
   };
 }
@@ -167,19 +167,21 @@ class PushBoxTask final : public Task {
     require(demonstration_index >= 0, "task 'push-box': demonstration index must be >= 0, got ",
             demonstration_index);
     const double duration = parameters_.get("duration_s");
+    // Demonstrations differ where a person's would: where along the face the pusher touches
+    // the box and when; every push ends where the box is at the goal.
     Eigen::Vector3d shift = Eigen::Vector3d::Zero();
+    double touch_fraction = 0.2;
     if (demonstration_index > 0) {
       SeededRandom random =
           SeededRandom::derived(static_cast<std::uint64_t>(parameters_.get_int("variation_seed")),
                                 static_cast<std::uint64_t>(demonstration_index));
       shift.x() = random.uniform(-1.0, 1.0) * parameters_.get("path_variation_m");
+      touch_fraction += random.uniform(-0.05, 0.05);
     }
     const Eigen::Vector3d touch =
         box_start_W_ - Eigen::Vector3d(0, half_ + parameters_.get("pusher_radius_m"), 0) + shift;
     TaskIntent intent;
-    intent.path = {{0.0, tcp_start_W_},
-                   {0.2 * duration, touch},
-                   {duration, Eigen::Vector3d(tcp_end_W_ + shift)}};
+    intent.path = {{0.0, tcp_start_W_}, {touch_fraction * duration, touch}, {duration, tcp_end_W_}};
     intent.Q_WE = Q_WE_;
     intent.goal_W_m = goal_W_;
     intent.goal_tolerance_m = parameters_.get("goal_tolerance_m");

@@ -55,6 +55,20 @@ TEST(ScriptedTeacher, DemonstrationUnplugsAndEndsAtTheGoalRecordedAt10Hz) {
   EXPECT_TRUE(demo.progress.success);
 }
 
+TEST(ScriptedTeacher, DemonstrationPushesTheBoxToTheGoal) {
+  const auto task = make_task("push-box", {{"duration_s", 4.0}});
+  SimbodyPanda robot(task->robot_options());
+  task->build_scene(robot);
+  task->reset(robot);
+  ScriptedTeacher teacher(*task, teacher_profile("expert"), 2);
+  const DemonstrationRecording r = teacher.demonstrate(robot, 1);
+  task->observe(robot.state(), robot);
+  const TaskProgress p = task->progress();
+  std::printf("push demonstration: %.1f s, box goal error %.4f m\n", r.duration_s(),
+              p.goal_error_m);
+  EXPECT_TRUE(p.success);  // within 3 cm
+}
+
 TEST(ScriptedTeacher, RecordingsRepeatPerSeedAndDifferAcrossSeeds) {
   const DemonstrationRecording a = demonstrate_unplug(11, 1).recording;
   const DemonstrationRecording b = demonstrate_unplug(11, 1).recording;
