@@ -13,6 +13,8 @@ namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
 constexpr int kWaypointsPerLoop = 36;
+/// The intent goes on 40° past its last turn (4 waypoints).
+constexpr int kOvershootWaypoints = 4;
 /// The hand keeps this much clear of the obstacle in the obstacle variant's intent.
 constexpr double kObstacleMarginM = 0.005;
 /// The shelf's thickness above its underside.
@@ -192,16 +194,16 @@ TaskIntent WipeBoardTask::intent(int demonstration_index) const {
   intent.loops = loops;
   intent.gripper_width_m = 0.02;  // closed on the sponge
   intent.path.push_back({0.0, start_position()});
-  for (int k = 0; k < loops; ++k) {
-    for (int j = 0; j < kWaypointsPerLoop; ++j) {
-      const double phase = kTwoPi * j / kWaypointsPerLoop;
-      intent.path.push_back({approach_s + period * (k + static_cast<double>(j) / kWaypointsPerLoop),
-                             Eigen::Vector3d(center.x() + axes.x() * std::cos(phase),
-                                             center.y() + axes.y() * std::sin(phase), z)});
-    }
+  // The loops, then kOvershootWaypoints more: a path that stopped exactly where the last turn
+  // closes would leave that turn to the robot's lag (a loop counts once the phase has turned).
+  const int waypoints = loops * kWaypointsPerLoop + kOvershootWaypoints;
+  for (int w = 0; w <= waypoints; ++w) {
+    const double phase = kTwoPi * w / kWaypointsPerLoop;
+    intent.path.push_back({approach_s + period * w / kWaypointsPerLoop,
+                           Eigen::Vector3d(center.x() + axes.x() * std::cos(phase),
+                                           center.y() + axes.y() * std::sin(phase), z)});
   }
-  const Eigen::Vector3d end(center.x() + axes.x(), center.y(), z);
-  intent.path.push_back({approach_s + period * loops, end});
+  const Eigen::Vector3d end = intent.path.back().p_WE_m;
   intent.goal_W_m = end;
   intent.goal_tolerance_m = 0.02;
   ForceRegion press;

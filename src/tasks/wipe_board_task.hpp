@@ -13,7 +13,7 @@
 //
 // The intent: from the start 5 cm above the loop's first point, down onto the board, `loops`
 // ellipses around the area's centre at the TCP height of a pad compressed by press_force_n,
-// ending on the loop's first point (the goal). A force region over the area asks for
+// going on 40° past the last turn, where it ends (the goal). A force region over the area asks for
 // press_force_n downwards. Demonstrations with index > 0 vary the ellipse (semi-axes, centre,
 // period) by a seeded few per cent.
 #include <memory>

@@ -106,7 +106,7 @@ TEST(WipeBoardTask, DefaultsAreValidAndTheIntentLoopsOverTheArea) {
   EXPECT_NO_THROW(intent.validate("wipe-board"));
   EXPECT_EQ(intent.loops, 5);
   EXPECT_LT((intent.path.front().p_WE_m - task.start_position()).norm(), 1e-12);
-  EXPECT_NEAR(intent.duration_s(), 1.5 + 5 * 4.0, 1e-9);
+  EXPECT_NEAR(intent.duration_s(), 1.5 + (5 + 1.0 / 9.0) * 4.0, 1e-9);  // 40° past the fifth turn
   ASSERT_EQ(intent.force_regions.size(), 1u);
   EXPECT_EQ(intent.force_regions[0].direction_W, -Eigen::Vector3d::UnitZ());
   EXPECT_NE(intent.force_region_at(intent.position_at(5.0)), nullptr);
