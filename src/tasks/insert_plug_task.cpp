@@ -11,7 +11,7 @@ namespace ilosa::tasks {
 namespace {
 
 const Eigen::Quaterniond kToolDown(0.0, 1.0, 0.0, 0.0);  // TCP z axis (the plug's) along −z
-constexpr double kPauseS = 0.5;                          // above the hole, before going down
+constexpr double kPauseS = 1.0;  // above the hole, before going down (the hand settles)
 constexpr double kRestSpeedMps = 0.01;
 
 PlugSocketContact socket_of(const TaskParameters& p) {
