@@ -49,7 +49,8 @@ PlugContact evaluate_plug_contact(const PlugSocketContact& s, const control::Bod
     const double f_n = std::max(
         0.0, s.face_stiffness_n_per_m * out.depth_m - s.contact_damping_ns_per_m * v_tip.z());
     const Eigen::Vector3d v_t(v_tip.x(), v_tip.y(), 0.0);
-    const double v_s = s.slip_speed_m_per_s;
+    const double v_s =
+        std::max(s.slip_speed_m_per_s, s.wall_friction * f_n / s.max_friction_damping_ns_per_m);
     out.on_face = true;
     out.face_force_n = f_n;
     out.f_W_tip = -s.wall_friction * f_n * v_t / std::sqrt(v_t.squaredNorm() + v_s * v_s) +
@@ -68,7 +69,8 @@ PlugContact evaluate_plug_contact(const PlugSocketContact& s, const control::Bod
   }
   out.wall_force_n = wall_sum;
   double axial = -s.axial_damping_ns_per_m * v_tip.z();
-  const double v_s = s.slip_speed_m_per_s;
+  const double v_s =
+      std::max(s.slip_speed_m_per_s, s.wall_friction * wall_sum / s.max_friction_damping_ns_per_m);
   axial -= s.wall_friction * wall_sum * v_tip.z() / std::sqrt(v_tip.z() * v_tip.z() + v_s * v_s);
   const double detent = (out.depth_m - s.detent_start_m) / s.detent_width_m;
   if (detent > 0.0 && detent < 1.0) axial += s.insertion_force_n * std::sin(kTwoPi * detent);

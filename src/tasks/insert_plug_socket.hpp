@@ -34,7 +34,11 @@ struct PlugSocketContact {
   double contact_damping_ns_per_m = 100.0;  ///< of the face, walls and bottom (normal only)
   double axial_damping_ns_per_m = 20.0;     ///< rubbing inside the hole
   double wall_friction = 0.3;
-  double slip_speed_m_per_s = 0.01;  ///< Coulomb regularisation (stable at the 1 ms step)
+  double slip_speed_m_per_s = 0.01;  ///< Coulomb regularisation below this slip speed
+  /// The regularised friction is a damping μ f_n / v_s near zero slip; v_s grows with f_n so
+  /// that it stays below this, which the explicit 1 ms step resolves on a Cartesian mass of
+  /// ≥ 1 kg (without the cap a 100 N push on the face chattered at 2 cm/s).
+  double max_friction_damping_ns_per_m = 1000.0;
 };
 
 struct PlugContact {

@@ -34,7 +34,9 @@ PadContact evaluate_pad_contact(const SpongeBoardContact& contact,
   const double f_n =
       std::max(0.0, contact.stiffness_n_per_m * penetration - contact.damping_ns_per_m * v.z());
   const Eigen::Vector3d v_t(v.x(), v.y(), 0.0);
-  const double v_s = contact.slip_speed_m_per_s;
+  const double v_s =
+      std::max(contact.slip_speed_m_per_s,
+               contact.friction_coefficient * f_n / contact.max_friction_damping_ns_per_m);
   const Eigen::Vector3d f_t =
       -contact.friction_coefficient * f_n * v_t / std::sqrt(v_t.squaredNorm() + v_s * v_s);
   out.in_contact = f_n > 0.0;

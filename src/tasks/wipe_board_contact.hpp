@@ -30,6 +30,9 @@ struct SpongeBoardContact {
   /// Coulomb friction is regularised as μ f_n v_t / √(|v_t|² + v_s²): below v_s the pad slips
   /// slowly instead of sticking. μ f_n / v_s is a damping the explicit 1 ms step must resolve.
   double slip_speed_m_per_s = 0.01;
+  /// v_s grows with f_n so that μ f_n / v_s stays below this (a hard press would otherwise make
+  /// the friction a damping the 1 ms step cannot resolve on a ~1 kg Cartesian mass).
+  double max_friction_damping_ns_per_m = 1000.0;
 };
 
 /// One evaluation of the pad–board contact.

@@ -184,5 +184,38 @@ TEST(InsertPlugTask, AWeakPushStallsAtTheDetent) {
   EXPECT_LT(weak.progress.metrics.at("max_depth_m"), 0.2 * 0.02 + 0.4 * 0.02);
 }
 
+TEST(InsertPlugTask, AHardPushSlidingOnTheFaceDoesNotChatter) {
+  // 2000 N/m pressing the plug 6 mm off the axis onto the face (~100 N) while the attractor
+  // slides at 2 mm/s: the friction's regularisation keeps the explicit step from chattering
+  // (without the cap on μ f_n / v_s the TCP shook at 2 cm/s).
+  InsertPlugTask task({});
+  control::SimbodyPanda robot(task.robot_options());
+  task.build_scene(robot);
+  task.reset(robot);
+  control::ImpedanceCommand command = robot.command();
+  command.stiffness.head<3>() << 2000.0, 2000.0, 2000.0;
+  const Eigen::Vector3d start = robot.state().p_WE_m;
+  const Eigen::Vector3d above = task.tcp_at_depth(-0.01) + Eigen::Vector3d(0.006, 0.0, 0.0);
+  double max_speed = 0.0;
+  robot.run(5.0, [&](const control::RobotState& s, control::Robot& r) {
+    const double t = s.time_s;
+    if (t < 2.0) {
+      command.p_WD = start + (t / 2.0) * (above - start);
+    } else if (t < 3.0) {
+      command.p_WD = above - Eigen::Vector3d(0.0, 0.0, 0.08 * (t - 2.0));
+    } else {
+      command.p_WD = above + Eigen::Vector3d(0.0, 0.002 * (t - 3.0), -0.08);
+    }
+    r.set_command(command);
+    task.observe(s, robot);
+    if (t > 4.0) max_speed = std::max(max_speed, s.V_WE.head<3>().norm());
+  });
+  std::printf("hard push sliding on the face: face force %.0f N, max TCP speed %.1f mm/s\n",
+              task.progress().metrics.at("max_face_force_n"), 1e3 * max_speed);
+  EXPECT_EQ(task.progress().metrics.at("on_face"), 1.0);
+  EXPECT_GT(task.progress().metrics.at("max_face_force_n"), 80.0);
+  EXPECT_LT(max_speed, 0.005);
+}
+
 }  // namespace
 }  // namespace ilosa::tasks
