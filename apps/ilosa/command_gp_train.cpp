@@ -3,7 +3,7 @@
 //   ilosa gp-train --data demo.csv --inputs x,y,z --outputs dx,dy,dz --kernel ilosa
 //                  [--bounds rbf.length_scale=0.01:1 ...] --optimizer nlopt-lbfgs
 //                  --restarts 20 --seed 0 [--threads 2] [--jitter 1e-10]
-//                  [--regressor sparse-vfe --inducing 256]
+//                  [--regressor sparse-vfe|sparse-fitc --inducing 256]
 //
 // Output keys (other tools parse them; extend, never rename): lml, theta (name → value),
 // kernel (spec with the fitted values), seconds, evaluations, status, plus message,
@@ -157,7 +157,8 @@ void add_gp_train(CLI::App& app) {
   cmd->add_option("--every", args->every, "use every k-th row of the file")->capture_default_str();
   cmd->add_option("--jitter", args->jitter, "diagonal jitter of the factorisation")
       ->capture_default_str();
-  cmd->add_option("--regressor", args->regressor, "exact or sparse-vfe (the training objective)")
+  cmd->add_option("--regressor", args->regressor,
+                  "exact, sparse-vfe or sparse-fitc (the training objective)")
       ->capture_default_str();
   cmd->add_option("--inducing", args->inducing, "inducing inputs M of a sparse regressor")
       ->capture_default_str();

@@ -209,8 +209,16 @@ void ExactGp::add_to_targets(const Eigen::Ref<const Eigen::MatrixXd>& dY) {
           dY.cols(), ", the targets are ", n_, " x ", Y_.cols());
   require(dY.allFinite(), "add_to_targets: dY must be finite");
   Y_.topRows(n_) += dY;
-  alpha_.topRows(n_).noalias() +=
-      K_inverse_.topLeftCorner(n_, n_).selfadjointView<Eigen::Lower>() * dY;
+  // One symmetric matrix-vector product per changed column (a correction often changes only a
+  // few of the outputs): BLAS dsymv reads K⁻¹ at memory speed, where Eigen's self-adjoint
+  // matrix product with a handful of columns is several times slower.
+  auto z = z_.head(n_);
+  for (Eigen::Index c = 0; c < dY.cols(); ++c) {
+    if (dY.col(c).isZero(0)) continue;
+    symmetric_matrix_vector(K_inverse_.data(), static_cast<int>(n_),
+                            static_cast<int>(K_inverse_.outerStride()), dY.col(c).data(), z.data());
+    alpha_.col(c).head(n_) += z;
+  }
 }
 
 void ExactGp::add_rank_one_to_targets(const Eigen::Ref<const Eigen::VectorXd>& w,
@@ -226,6 +234,19 @@ void ExactGp::add_rank_one_to_targets(const Eigen::Ref<const Eigen::VectorXd>& w
   alpha_.topRows(n_).noalias() += z * e.transpose();
 }
 
+void ExactGp::add_solved_rank_one_to_targets(const Eigen::Ref<const Eigen::VectorXd>& w,
+                                             const Eigen::Ref<const Eigen::VectorXd>& K_inverse_w,
+                                             const Eigen::Ref<const Eigen::VectorXd>& e) {
+  ILOSA_DEMAND(kernel_ != nullptr);
+  require(w.size() == n_ && K_inverse_w.size() == n_ && e.size() == Y_.cols(),
+          "add_solved_rank_one_to_targets: w has ", w.size(), " entries, K⁻¹w ", K_inverse_w.size(),
+          " and e ", e.size(), ", the GP has ", n_, " samples and ", Y_.cols(), " outputs");
+  require(w.allFinite() && K_inverse_w.allFinite() && e.allFinite(),
+          "add_solved_rank_one_to_targets: w, K⁻¹w and e must be finite");
+  Y_.topRows(n_).noalias() += w * e.transpose();
+  alpha_.topRows(n_).noalias() += K_inverse_w * e.transpose();
+}
+
 void ExactGp::add_to_target_row(Eigen::Index i, const Eigen::Ref<const Eigen::VectorXd>& dy) {
   ILOSA_DEMAND(kernel_ != nullptr);
   require(i >= 0 && i < n_ && dy.size() == Y_.cols(), "add_to_target_row: row ", i, " of ", n_,
@@ -238,6 +259,15 @@ void ExactGp::add_to_target_row(Eigen::Index i, const Eigen::Ref<const Eigen::Ve
   z.tail(n_ - i) = K_inverse_.col(i).segment(i, n_ - i);
   Y_.row(i) += dy.transpose();
   alpha_.topRows(n_).noalias() += z * dy.transpose();
+}
+
+void ExactGp::mean_weights(const Eigen::Ref<const Eigen::VectorXd>& x,
+                           Eigen::Ref<Eigen::VectorXd> out) const {
+  ILOSA_DEMAND(kernel_ != nullptr && x.size() == X_.cols() && out.size() == n_);
+  auto k = k_.head(n_);
+  kernel_->cross_point(x, X_.topRows(n_), k, nullptr);
+  symmetric_matrix_vector(K_inverse_.data(), static_cast<int>(n_),
+                          static_cast<int>(K_inverse_.outerStride()), k.data(), out.data());
 }
 
 PointPrediction Regressor::make_point_prediction() const {

@@ -60,9 +60,17 @@ class ExactGp final : public Regressor {
   /// Y += w eᵀ (w: N, e: P) in O(N²): α += (K⁻¹w) eᵀ with one symmetric matrix-vector
   /// product. Both of ILoSA's correction rules change the targets this way.
   void add_rank_one_to_targets(const Eigen::Ref<const Eigen::VectorXd>& w,
-                               const Eigen::Ref<const Eigen::VectorXd>& e);
+                               const Eigen::Ref<const Eigen::VectorXd>& e) override;
+  /// The same change when the caller already has K⁻¹w (e.g. w ∝ k* of the last step, whose
+  /// K⁻¹k* is last_weights()): O(N P), no matrix-vector product.
+  void add_solved_rank_one_to_targets(const Eigen::Ref<const Eigen::VectorXd>& w,
+                                      const Eigen::Ref<const Eigen::VectorXd>& K_inverse_w,
+                                      const Eigen::Ref<const Eigen::VectorXd>& e);
   /// Y.row(i) += dy (P) in O(N P): α += K⁻¹[:, i] dy.
-  void add_to_target_row(Eigen::Index i, const Eigen::Ref<const Eigen::VectorXd>& dy);
+  void add_to_target_row(Eigen::Index i, const Eigen::Ref<const Eigen::VectorXd>& dy) override;
+  /// (K + σ²I)⁻¹ k*: one symmetric matrix-vector product, O(N²).
+  void mean_weights(const Eigen::Ref<const Eigen::VectorXd>& x,
+                    Eigen::Ref<Eigen::VectorXd> out) const override;
   /// k* and K⁻¹k* of the last predict_point(): valid until the next call that changes the GP
   /// or predicts again (they live in the prediction workspace). The pseudo-inverse update rule
   /// needs K⁻¹k*, which the step computed anyway.
@@ -74,7 +82,7 @@ class ExactGp final : public Regressor {
   /// How many appends fell back to a full refactorisation.
   int refactorizations_on_append() const { return refactorizations_on_append_; }
   /// The variance a new observation adds: the kernel's noise plus the jitter.
-  double observation_noise() const { return kernel_->noise_variance() + report_.jitter; }
+  double observation_noise() const override { return kernel_->noise_variance() + report_.jitter; }
 
  private:
   ExactGp(const ExactGp& other);

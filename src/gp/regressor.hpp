@@ -1,5 +1,5 @@
 #pragma once
-// The interface every GP regressor implements (exact now; sparse and compact variants later),
+// The interface every GP regressor implements (exact, sparse-vfe, sparse-fitc, compact),
 // so that the learner, the training and the experiments pick one by name.
 //
 //   μ(x) = k*ᵀ (K + σn² I)⁻¹ Y                  (ILoSA Eq. 2; one column per output)
@@ -66,6 +66,18 @@ class Regressor {
                       const Eigen::Ref<const Eigen::VectorXd>& y) = 0;
   /// Y += dY (N × P) without refactorising.
   virtual void add_to_targets(const Eigen::Ref<const Eigen::MatrixXd>& dY) = 0;
+  /// Y += w εᵀ (w: N, ε: P): the form of both of ILoSA's correction rules.
+  virtual void add_rank_one_to_targets(const Eigen::Ref<const Eigen::VectorXd>& w,
+                                       const Eigen::Ref<const Eigen::VectorXd>& e) = 0;
+  /// Y.row(i) += dy (P).
+  virtual void add_to_target_row(Eigen::Index i, const Eigen::Ref<const Eigen::VectorXd>& dy) = 0;
+  /// The N-vector c(x) with μ(x) = c(x)ᵀ Y (the mean is linear in the targets): for the exact GP
+  /// (K + σ²I)⁻¹k*, for sparse-vfe K_fu Σ⁻¹ k_u/σ², etc. `out` has size() entries.
+  virtual void mean_weights(const Eigen::Ref<const Eigen::VectorXd>& x,
+                            Eigen::Ref<Eigen::VectorXd> out) const = 0;
+  /// The variance a new observation adds on top of the latent variance (noise, and jitter where
+  /// the regressor adds it to the training diagonal).
+  virtual double observation_noise() const = 0;
 
   virtual Eigen::Index size() const = 0;
   virtual Eigen::Index input_dimension() const = 0;

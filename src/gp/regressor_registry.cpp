@@ -5,6 +5,7 @@
 #include <map>
 
 #include "common/errors.hpp"
+#include "gp/sparse_fitc.hpp"
 
 namespace ilosa::gp {
 namespace {
@@ -14,6 +15,8 @@ using Factory = std::function<std::unique_ptr<Regressor>(const RegressorOptions&
 const std::map<std::string, Factory>& table() {
   static const std::map<std::string, Factory> regressors = {
       {"exact", [](const RegressorOptions& o) { return std::make_unique<ExactGp>(o.exact); }},
+      {"sparse-fitc",
+       [](const RegressorOptions& o) { return std::make_unique<SparseFitc>(o.sparse); }},
       {"sparse-vfe",
        [](const RegressorOptions& o) { return std::make_unique<SparseVfe>(o.sparse); }},
   };

@@ -379,4 +379,51 @@ void SparseVfe::add_to_targets(const Eigen::Ref<const Eigen::MatrixXd>& dY) {
   L_.triangularView<Eigen::Lower>().transpose().solveInPlace(beta_);
 }
 
+void SparseVfe::add_rank_one_to_targets(const Eigen::Ref<const Eigen::VectorXd>& w,
+                                        const Eigen::Ref<const Eigen::VectorXd>& e) {
+  ILOSA_DEMAND(kernel_ != nullptr);
+  require(w.size() == n_ && e.size() == Y_.cols(), "add_rank_one_to_targets: w has ", w.size(),
+          " entries and e ", e.size(), ", the GP has ", n_, " samples and ", Y_.cols(), " outputs");
+  require(w.allFinite() && e.allFinite(), "add_rank_one_to_targets: w and e must be finite");
+  Eigen::MatrixXd g = cross_times(w) / noise_;
+  L_.triangularView<Eigen::Lower>().solveInPlace(g);
+  w_.noalias() += g * e.transpose();
+  Y_.topRows(n_).noalias() += w * e.transpose();
+  y_squared_ = Y_.topRows(n_).squaredNorm();
+  beta_.noalias() = B_inverse_ * w_;
+  L_.triangularView<Eigen::Lower>().transpose().solveInPlace(beta_);
+}
+
+void SparseVfe::add_to_target_row(Eigen::Index i, const Eigen::Ref<const Eigen::VectorXd>& dy) {
+  ILOSA_DEMAND(kernel_ != nullptr);
+  require(i >= 0 && i < n_ && dy.size() == Y_.cols(), "add_to_target_row: row ", i, " of ", n_,
+          " with ", dy.size(), " values for ", Y_.cols(), " outputs");
+  require(dy.allFinite(), "add_to_target_row: dy must be finite");
+  kernel_->cross_point(X_.row(i).transpose(), Z_, u_, nullptr);
+  L_.triangularView<Eigen::Lower>().solveInPlace(u_);
+  w_.noalias() += u_ * dy.transpose() / noise_;
+  y_squared_ -= Y_.row(i).squaredNorm();
+  Y_.row(i) += dy.transpose();
+  y_squared_ += Y_.row(i).squaredNorm();
+  beta_.noalias() = B_inverse_ * w_;
+  L_.triangularView<Eigen::Lower>().transpose().solveInPlace(beta_);
+}
+
+void SparseVfe::mean_weights(const Eigen::Ref<const Eigen::VectorXd>& x,
+                             Eigen::Ref<Eigen::VectorXd> out) const {
+  ILOSA_DEMAND(kernel_ != nullptr && out.size() == n_);
+  Eigen::VectorXd t(Z_.rows());
+  kernel_->cross_point(x, Z_, t, nullptr);
+  L_.triangularView<Eigen::Lower>().solveInPlace(t);
+  t = (B_inverse_ * t).eval();
+  L_.triangularView<Eigen::Lower>().transpose().solveInPlace(t);
+  t /= noise_;
+  Eigen::MatrixXd Kfu;
+  for (Eigen::Index start = 0; start < n_; start += options_.chunk_rows) {
+    const Eigen::Index rows = std::min(options_.chunk_rows, n_ - start);
+    kernel_->cross(X_.middleRows(start, rows), Z_, Kfu);
+    out.segment(start, rows).noalias() = Kfu * t;
+  }
+}
+
 }  // namespace ilosa::gp

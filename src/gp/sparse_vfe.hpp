@@ -69,6 +69,15 @@ class SparseVfe final : public Regressor {
   void append(const Eigen::Ref<const Eigen::VectorXd>& x,
               const Eigen::Ref<const Eigen::VectorXd>& y) override;
   void add_to_targets(const Eigen::Ref<const Eigen::MatrixXd>& dY) override;
+  /// w += L⁻¹ K_uf w_vec εᵀ/σ²: one O(NM) pass.
+  void add_rank_one_to_targets(const Eigen::Ref<const Eigen::VectorXd>& w,
+                               const Eigen::Ref<const Eigen::VectorXd>& e) override;
+  /// w += L⁻¹ k_u(x_i) dyᵀ/σ²: O(M²).
+  void add_to_target_row(Eigen::Index i, const Eigen::Ref<const Eigen::VectorXd>& dy) override;
+  /// c = K_fu Σ⁻¹ k_u(x)/σ² = K_fu L⁻ᵀ B⁻¹ L⁻¹ k_u(x)/σ² (O(NM)).
+  void mean_weights(const Eigen::Ref<const Eigen::VectorXd>& x,
+                    Eigen::Ref<Eigen::VectorXd> out) const override;
+  double observation_noise() const override { return noise_; }
 
   Eigen::Index size() const override { return n_; }
   Eigen::Index input_dimension() const override { return X_.cols(); }

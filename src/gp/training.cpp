@@ -8,6 +8,7 @@
 #include "gp/exact_gp.hpp"
 #include "gp/exact_lml.hpp"
 #include "gp/large_buffers.hpp"
+#include "gp/regressor_registry.hpp"
 #include "gp/sparse_inducing.hpp"
 #include "hyperopt/registry.hpp"
 
@@ -43,21 +44,24 @@ class NegativeLogMarginalLikelihood final : public hyperopt::Objective {
   Eigen::VectorXd gradient_;
 };
 
-/// −F(θ), Titsias's variational bound, for fixed inducing inputs (in `options`).
-class NegativeVfeBound final : public hyperopt::Objective {
+/// The negated objective of a named regressor (sparse-vfe: Titsias's bound; sparse-fitc: the
+/// FITC evidence), for fixed inducing inputs (in `options`).
+class NegativeRegressorObjective final : public hyperopt::Objective {
  public:
-  NegativeVfeBound(const kernels::Kernel& kernel, const Eigen::Ref<const Eigen::MatrixXd>& X,
-                   const Eigen::Ref<const Eigen::MatrixXd>& Y, const SparseVfeOptions& options)
-      : kernel_(kernel.clone()), X_(X), Y_(Y), gp_(options) {}
+  NegativeRegressorObjective(const kernels::Kernel& kernel,
+                             const Eigen::Ref<const Eigen::MatrixXd>& X,
+                             const Eigen::Ref<const Eigen::MatrixXd>& Y, const std::string& name,
+                             const RegressorOptions& options)
+      : kernel_(kernel.clone()), X_(X), Y_(Y), gp_(make_regressor(name, options)) {}
 
   int dimension() const override { return kernel_->num_hyperparameters(); }
 
   double evaluate(const Eigen::VectorXd& log_theta, Eigen::VectorXd& gradient) override {
     kernel_->set_log_hyperparameters(log_theta);
     try {
-      gp_.fit(*kernel_, X_, Y_);
-      const double bound = gp_.log_marginal_likelihood();
-      gradient = -gp_.log_marginal_likelihood_gradient();
+      gp_->fit(*kernel_, X_, Y_);
+      const double bound = gp_->log_marginal_likelihood();
+      gradient = -gp_->log_marginal_likelihood_gradient();
       return std::isfinite(bound) && gradient.allFinite() ? -bound
                                                           : std::numeric_limits<double>::infinity();
     } catch (const NumericalError&) {
@@ -68,8 +72,12 @@ class NegativeVfeBound final : public hyperopt::Objective {
  private:
   std::unique_ptr<kernels::Kernel> kernel_;
   Eigen::Ref<const Eigen::MatrixXd> X_, Y_;
-  SparseVfe gp_;
+  std::unique_ptr<Regressor> gp_;
 };
+
+bool is_inducing_regressor(const std::string& name) {
+  return name == "sparse-vfe" || name == "sparse-fitc";
+}
 
 }  // namespace
 
@@ -79,9 +87,9 @@ void TrainingOptions::validate() const {
   require(restarts >= 0 && restarts <= 10000, "training: restarts must be in [0, 10000], got ",
           restarts);
   require(threads >= 1 && threads <= 256, "training: threads must be in [1, 256], got ", threads);
-  require(regressor == "exact" || regressor == "sparse-vfe", "training: unknown regressor '",
-          regressor, "'; known: exact, sparse-vfe");
-  if (regressor == "sparse-vfe") sparse.validate();
+  require(regressor == "exact" || is_inducing_regressor(regressor), "training: unknown regressor '",
+          regressor, "'; known: exact, sparse-fitc, sparse-vfe");
+  if (is_inducing_regressor(regressor)) sparse.validate();
 }
 
 TrainingResult train_hyperparameters(const kernels::Kernel& initial,
@@ -103,16 +111,20 @@ TrainingResult train_hyperparameters(const kernels::Kernel& initial,
   multistart.seed = options.seed;
   multistart.threads = options.threads;
   const kernels::Kernel& prototype = *kernel;
-  SparseVfeOptions sparse = options.sparse;
+  RegressorOptions regressor_options;
+  SparseVfeOptions& sparse = regressor_options.sparse;
+  sparse = options.sparse;
   sparse.jitter = options.jitter;
-  if (options.regressor == "sparse-vfe" && sparse.inducing_inputs.size() == 0) {
+  const bool inducing = is_inducing_regressor(options.regressor);
+  if (inducing && sparse.inducing_inputs.size() == 0) {
     sparse.inducing_inputs =
         gather_rows(X, select_inducing_indices(sparse.selection, *kernel, X, sparse.inducing));
   }
   auto summary = hyperopt::minimize_multistart(
       [&]() -> std::unique_ptr<hyperopt::Objective> {
-        if (options.regressor == "sparse-vfe")
-          return std::make_unique<NegativeVfeBound>(prototype, X, Y, sparse);
+        if (inducing)
+          return std::make_unique<NegativeRegressorObjective>(prototype, X, Y, options.regressor,
+                                                              regressor_options);
         return std::make_unique<NegativeLogMarginalLikelihood>(prototype, X, Y, options.jitter);
       },
       *optimizer, bounds, x0, multistart);
@@ -132,7 +144,7 @@ TrainingResult train_hyperparameters(const kernels::Kernel& initial,
     result.message = "no start reached a point where the kernel matrix is positive definite";
   }
   result.starts = std::move(summary);
-  if (options.regressor == "sparse-vfe") result.inducing_inputs = sparse.inducing_inputs;
+  if (inducing) result.inducing_inputs = sparse.inducing_inputs;
   result.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
   return result;

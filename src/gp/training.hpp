@@ -35,11 +35,12 @@ struct TrainingOptions {
   int threads = 1;
   /// The diagonal jitter of the factorisations (ILoSA: 1e-10).
   JitterOptions jitter;
-  /// The objective: "exact" (the log marginal likelihood) or "sparse-vfe" (Titsias's bound,
-  /// gp/sparse_vfe.hpp, with the inducing inputs chosen once from the initial kernel and then
-  /// held fixed, so that the objective is a smooth function of θ).
+  /// The objective: "exact" (the log marginal likelihood), "sparse-vfe" (Titsias's bound,
+  /// gp/sparse_vfe.hpp) or "sparse-fitc" (the FITC evidence, gp/sparse_fitc.hpp); the sparse ones
+  /// choose the inducing inputs once from the initial kernel and then hold them fixed, so that
+  /// the objective is a smooth function of θ.
   std::string regressor = "exact";
-  /// Options of "sparse-vfe" (its jitter is taken from `jitter` above).
+  /// Options of "sparse-vfe" and "sparse-fitc" (their jitter is taken from `jitter` above).
   SparseVfeOptions sparse;
   void validate() const;
 };
@@ -54,8 +55,8 @@ struct TrainingResult {
   int cached_evaluations = 0;          ///< of which answered from the multi-start's shared cache
   double seconds = 0;                  ///< wall time
   hyperopt::MultiStartSummary starts;  ///< every start's summary
-  /// "sparse-vfe": the M × D inducing inputs the bound was trained with (fit with the same ones
-  /// through SparseVfeOptions::inducing_inputs); empty for "exact".
+  /// "sparse-vfe", "sparse-fitc": the M × D inducing inputs the bound was trained with (fit with
+  /// the same ones through SparseVfeOptions::inducing_inputs); empty for "exact".
   Eigen::MatrixXd inducing_inputs;
   bool usable() const { return kernel != nullptr && hyperopt::is_usable(status); }
 };

@@ -116,6 +116,27 @@ TEST(ExactGp, RankOneAndRowTargetChangesEqualRefit) {
   EXPECT_THROW(changed.add_rank_one_to_targets(w.head(3), e), InvalidInput);
 }
 
+TEST(ExactGp, SolvedRankOneChangeWithTheStepsWeightsEqualsRefit) {
+  // The kernel-scaled rule's direction is k*/Σ_max, whose K⁻¹w the step already computed.
+  const Data all = helix(50);
+  auto kernel = kernels::make_kernel("ilosa");
+  ExactGp changed;
+  changed.fit(*kernel, all.X, all.Y);
+  auto p = changed.make_point_prediction();
+  changed.predict_point(all.X.row(20).transpose() + Eigen::Vector3d(0.005, 0, 0), p);
+  const double scale = 1.0 / 0.3;
+  const Eigen::VectorXd w = scale * changed.last_cross_covariance();
+  const Eigen::VectorXd K_inverse_w = scale * changed.last_weights();
+  const Eigen::Vector2d e(0.02, -0.01);
+  changed.add_solved_rank_one_to_targets(w, K_inverse_w, e);
+  const Eigen::MatrixXd Y = all.Y + w * e.transpose();
+  ExactGp refit;
+  refit.fit(*kernel, all.X, Y);
+  expect_same_predictions(changed, refit, 1e-9);
+  EXPECT_TRUE(ilosa::testing::MatricesNear(changed.targets(), Y, 1e-15));
+  EXPECT_THROW(changed.add_solved_rank_one_to_targets(w, K_inverse_w.head(3), e), InvalidInput);
+}
+
 TEST(ExactGp, LastWeightsAreTheInverseTimesTheCrossCovariance) {
   const Data all = helix(30);
   ExactGp gp;

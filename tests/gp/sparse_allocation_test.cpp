@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "gp/sparse_fitc.hpp"
 #include "gp/sparse_vfe.hpp"
 #include "kernels/kernel_registry.hpp"
 
@@ -33,6 +34,24 @@ TEST(SparseVfePredictPoint, AllocatesNothingInSteadyState) {
     gp.fit(*kernels::make_kernel(spec), X, Y);
     EXPECT_GT(malloc_calls.load() - before, 0);
   }
+}
+
+TEST(SparseFitcPredictPoint, AllocatesNothingInSteadyState) {
+  if (ILOSA_UNDER_ASAN) GTEST_SKIP() << "malloc is AddressSanitizer's in this build";
+  Eigen::MatrixXd X = Eigen::MatrixXd::Random(300, 3) * 0.3;
+  Eigen::MatrixXd Y = Eigen::MatrixXd::Random(300, 3) * 0.01;
+  SparseFitcOptions options;
+  options.inducing = 40;
+  SparseFitc gp(options);
+  gp.fit(*kernels::make_kernel("ilosa"), X, Y);
+  auto p = gp.make_point_prediction();
+  const Eigen::Vector3d x(0.1, -0.05, 0.02);
+  gp.predict_point(x, p);
+  const long before = malloc_calls.load();
+  for (int i = 0; i < 100; ++i) gp.predict_point(x, p);
+  EXPECT_EQ(malloc_calls.load() - before, 0);
+  gp.fit(*kernels::make_kernel("ilosa"), X, Y);
+  EXPECT_GT(malloc_calls.load() - before, 0);
 }
 
 }  // namespace

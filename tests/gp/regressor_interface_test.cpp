@@ -1,0 +1,143 @@
+// The parts of the Regressor interface the learner uses, for every registered regressor, each
+// against its definition: observation_noise(), add_rank_one_to_targets (Y += w εᵀ),
+// add_to_target_row, mean_weights (μ(x) = c(x)ᵀY, and c itself against its closed form).
+#include <gtest/gtest.h>
+#include <Eigen/Cholesky>
+
+#include "common/errors.hpp"
+#include "gp/regressor_registry.hpp"
+#include "gp/sparse_inducing.hpp"
+#include "kernels/kernel_registry.hpp"
+#include "sparse_test_data.hpp"
+
+namespace ilosa::gp {
+namespace {
+
+using testdata::Data;
+using testdata::expect_same;
+using testdata::helix;
+
+struct Case {
+  std::string regressor;
+  std::string kernel;
+};
+
+class RegressorInterface : public ::testing::TestWithParam<Case> {
+ protected:
+  // Fixed inducing inputs (every 4th sample) so that a refit uses the same Z.
+  std::unique_ptr<Regressor> make(const Data& d) const {
+    RegressorOptions options;
+    options.sparse.inducing_inputs =
+        gather_rows(d.X, select_inducing_indices("subsample", *kernel(), d.X, d.X.rows() / 4));
+    options.sparse.chunk_rows = 13;
+    return make_regressor(GetParam().regressor, options);
+  }
+  std::unique_ptr<kernels::Kernel> kernel() const {
+    auto k = kernels::make_kernel(GetParam().kernel);
+    k->bind_input_dimension(3);
+    return k;
+  }
+};
+
+TEST_P(RegressorInterface, RankOneAndRowTargetChangesEqualARefit) {
+  const Data d = helix(48, 21);
+  const auto k = kernel();
+  auto changed = make(d);
+  changed->fit(*k, d.X, d.Y);
+  const Eigen::VectorXd w = Eigen::VectorXd::LinSpaced(48, -1, 1).array().sin();
+  const Eigen::Vector2d e(0.02, -0.01);
+  changed->add_rank_one_to_targets(w, e);
+  const Eigen::Vector2d dy(0.3, 0.1);
+  changed->add_to_target_row(17, dy);
+  Eigen::MatrixXd Y = d.Y + w * e.transpose();
+  Y.row(17) += dy.transpose();
+  auto refit = make(d);
+  refit->fit(*k, d.X, Y);
+  expect_same(*changed, *refit, 1e-9);
+  EXPECT_TRUE(ilosa::testing::MatricesNear(changed->targets(), Y, 1e-15));
+  EXPECT_THROW(changed->add_rank_one_to_targets(w.head(3), e), InvalidInput);
+  EXPECT_THROW(changed->add_to_target_row(48, dy), InvalidInput);
+}
+
+TEST_P(RegressorInterface, MeanWeightsReproduceTheMean) {
+  const Data d = helix(48, 22);
+  const auto k = kernel();
+  auto gp = make(d);
+  gp->fit(*k, d.X, d.Y);
+  auto p = gp->make_point_prediction();
+  Eigen::VectorXd c(48);
+  for (const Eigen::Vector3d& x :
+       {Eigen::Vector3d(0.6, 0.1, 0.35), Eigen::Vector3d(0.4, -0.1, 0.4)}) {
+    gp->predict_point(x, p);
+    gp->mean_weights(x, c);
+    EXPECT_TRUE(
+        ilosa::testing::MatricesNear(c.transpose() * d.Y, p.mean.transpose(), 1e-12, 1e-10));
+  }
+}
+
+TEST_P(RegressorInterface, ObservationNoiseIsTheKernelsWhiteNoise) {
+  const Data d = helix(30, 23);
+  const auto k = kernel();
+  auto gp = make(d);
+  gp->fit(*k, d.X, d.Y);
+  // The exact GP adds its jitter (1e-10 here) to the training diagonal.
+  EXPECT_NEAR(gp->observation_noise(), k->noise_variance(), 2e-10);
+  auto p = gp->make_point_prediction();
+  gp->predict_point(Eigen::Vector3d(0.6, 0.1, 0.35), p);
+  EXPECT_NEAR(p.noisy_variance - p.latent_variance, gp->observation_noise(), 1e-15);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    All, RegressorInterface,
+    ::testing::Values(
+        Case{"exact", "const(value=0.5)*rbf(ard,length_scale=0.15)+white(noise=0.01)"},
+        Case{"sparse-vfe", "const(value=0.5)*rbf(ard,length_scale=0.15)+white(noise=0.01)"},
+        Case{"sparse-fitc", "const(value=0.5)*rbf(ard,length_scale=0.15)+white(noise=0.01)"}),
+    [](const auto& info) {
+      std::string name = info.param.regressor;
+      for (auto& c : name)
+        if (c == '-') c = '_';
+      return name;
+    });
+
+// The closed forms: exact c = (K + σ²I)⁻¹ k*, sparse-vfe c = K_fu Σ⁻¹ k_u / σ² with
+// Σ = K_uu + K_uf K_fu/σ², sparse-fitc c = Λ⁻¹ K_fu Σ⁻¹ k_u with Σ = K_uu + K_uf Λ⁻¹ K_fu.
+TEST(MeanWeights, EqualTheirClosedForms) {
+  const Data d = helix(40, 24);
+  const auto k =
+      kernels::make_kernel("const(value=0.5)*rbf(ard,length_scale=0.15)+white(noise=0.01)");
+  k->bind_input_dimension(3);
+  const Eigen::Vector3d x(0.55, 0.05, 0.33);
+  const Eigen::MatrixXd Z = d.X(Eigen::seq(0, 39, 3), Eigen::all);
+  RegressorOptions options;
+  options.sparse.inducing_inputs = Z;
+  const double s2 = 0.01;
+  Eigen::MatrixXd K, Kfu, Kuu, ks, ku;
+  k->gram(d.X, K);
+  k->cross(d.X, Z, Kfu);
+  k->cross(Z, Z, Kuu);
+  k->cross(d.X, x.transpose(), ks);
+  k->cross(Z, x.transpose(), ku);
+  Eigen::VectorXd c(40);
+  auto exact = make_regressor("exact", options);
+  exact->fit(*k, d.X, d.Y);
+  exact->mean_weights(x, c);
+  K.diagonal().array() += 1e-10;
+  EXPECT_TRUE(ilosa::testing::MatricesNear(c, K.ldlt().solve(ks), 1e-8, 1e-8));
+  auto vfe = make_regressor("sparse-vfe", options);
+  vfe->fit(*k, d.X, d.Y);
+  vfe->mean_weights(x, c);
+  Eigen::MatrixXd Sigma = Kuu + Kfu.transpose() * Kfu / s2;
+  EXPECT_TRUE(ilosa::testing::MatricesNear(c, Kfu * Sigma.ldlt().solve(ku) / s2, 1e-7, 1e-7));
+  auto fitc = make_regressor("sparse-fitc", options);
+  fitc->fit(*k, d.X, d.Y);
+  fitc->mean_weights(x, c);
+  const Eigen::VectorXd q = (Kfu * Kuu.ldlt().solve(Kfu.transpose())).diagonal();
+  const Eigen::VectorXd lambda = (K.diagonal().array() - 1e-10 - q.array()).matrix();
+  Sigma = Kuu + Kfu.transpose() * lambda.cwiseInverse().asDiagonal() * Kfu;
+  EXPECT_TRUE(ilosa::testing::MatricesNear(
+      c, lambda.cwiseInverse().asDiagonal() * (Kfu * Sigma.ldlt().solve(ku)), 1e-7, 1e-7));
+}
+
+}  // namespace
+}  // namespace ilosa::gp
