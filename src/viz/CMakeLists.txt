@@ -13,6 +13,7 @@ ilosa_add_library(viz
     heat_map.cpp
     line_plot.cpp
     markers.cpp
+    paper_figures.cpp
     trajectories.cpp
     vector_field.cpp
     detail/canvas.cpp

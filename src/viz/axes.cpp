@@ -143,10 +143,10 @@ std::vector<Tick> Axes::y_ticks() const {
 
 std::optional<ColorbarLayout> Axes::colorbar() const {
   if (!colorbar_scale_) return std::nullopt;
-  const PixelRect raw = raw_plot_area();
+  // Beside the plot area (which equal aspect may have narrowed), not at the panel's edge.
   const PixelRect a = plot_area();
   ColorbarLayout layout;
-  layout.bar = {raw.x + raw.width + detail::kColorbarGap, a.y, detail::kColorbarWidth, a.height};
+  layout.bar = {a.x + a.width + detail::kColorbarGap, a.y, detail::kColorbarWidth, a.height};
   layout.scale = *colorbar_scale_;
   layout.label = colorbar_label_;
   return layout;
