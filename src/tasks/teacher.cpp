@@ -20,6 +20,15 @@ constexpr double kDemonstrationHoldS = 1.0;
 constexpr double kMaxHandLeadM = 0.05;
 /// Where force is needed, the hand pushes this much beyond the force the intent states.
 constexpr double kForceMargin = 1.25;
+/// How fast the person's extra push builds up while the robot does not give (N/s).
+constexpr double kPushRampNPerS = 40.0;
+/// The demonstration's wobble fades out over this distance from a force region (m).
+constexpr double kPrecisionRampM = 0.03;
+/// A force region's direction is "across the motion" below this |cos| with the path tangent.
+constexpr double kAcrossMotionCosine = 0.5;
+/// Pressing below this fraction of a region's force is too light; from the firm one on, enough.
+constexpr double kLightPressFraction = 0.5;
+constexpr double kFirmPressFraction = 0.8;
 
 /// The person's wrist holding the tool's orientation while dragging the arm: a rotational
 /// spring-damper about the intended orientation (the hand force itself is control::TeacherHand).
@@ -76,6 +85,17 @@ class Wobble {
   double phase_rad_[2][3] = {};
 };
 
+/// A person is careful where the task needs force (the plug in front of its socket, the sponge
+/// on the board): the wobble fades out within kPrecisionRampM of every force region.
+double precision_factor(const TaskIntent& intent, const Eigen::Vector3d& p_W) {
+  double factor = 1.0;
+  for (const ForceRegion& region : intent.force_regions) {
+    const double outside_m = (p_W - region.center_W_m).norm() - region.radius_m;
+    factor = std::min(factor, std::clamp(outside_m / kPrecisionRampM, 0.0, 1.0));
+  }
+  return factor;
+}
+
 }  // namespace
 
 ScriptedTeacher::ScriptedTeacher(const Task& task, TeacherProfile profile, std::uint64_t seed)
@@ -88,7 +108,8 @@ ScriptedTeacher::ScriptedTeacher(const Task& task, TeacherProfile profile, std::
   intent_.validate(task_.name());
 }
 
-DemonstrationRecording ScriptedTeacher::demonstrate(control::SimbodyPanda& robot, int index) {
+DemonstrationRecording ScriptedTeacher::demonstrate(control::SimbodyPanda& robot, int index,
+                                                    const control::PolicyCallback& observer) {
   require(index >= 0, "teacher: demonstration index must be >= 0, got ", index);
   const TaskIntent intent = task_.intent(index);
   intent.validate(task_.name());
@@ -108,11 +129,13 @@ DemonstrationRecording ScriptedTeacher::demonstrate(control::SimbodyPanda& robot
   // where the intent says the task needs force (the hand pulls past the detent's release force).
   struct HandPlan {
     double tau_s = 0.0;
+    double push_force_n = 0.0;
     Eigen::Vector3d push_offset_m = Eigen::Vector3d::Zero();
   };
   auto plan = std::make_shared<HandPlan>();
   auto nominal = [intent, wobble, scale](double tau_s) {
-    return Eigen::Vector3d(intent.position_at(tau_s / scale) + wobble.at(tau_s));
+    const Eigen::Vector3d on_path = intent.position_at(tau_s / scale);
+    return Eigen::Vector3d(on_path + precision_factor(intent, on_path) * wobble.at(tau_s));
   };
   control::TeacherHand::Target target = [plan, nominal](double /*time_s*/) {
     return Eigen::Vector3d(nominal(plan->tau_s) + plan->push_offset_m);
@@ -131,15 +154,25 @@ DemonstrationRecording ScriptedTeacher::demonstrate(control::SimbodyPanda& robot
   const int decimation = std::max(1, static_cast<int>(std::lround(kRecordingPeriodS / policy_s)));
   std::vector<control::RobotState> samples;
   long calls = 0;
-  auto step = [&](const control::RobotState& state, control::Robot&) {
+  auto step = [&](const control::RobotState& state, control::Robot& r) {
+    if (observer) observer(state, r);
     if (calls++ % decimation == 0) samples.push_back(state);
     if ((state.p_WE_m - nominal(plan->tau_s)).norm() < kMaxHandLeadM) {
       plan->tau_s = std::min(plan->tau_s + policy_s, motion_s);
     }
+    // Where the task needs force, the person pushes harder while the robot does not give
+    // (slow along the force's direction), up to kForceMargin × the force; a robot moving freely
+    // is not shoved (a plug is not rammed onto its socket).
     const ForceRegion* region = intent.force_region_at(state.p_WE_m);
+    if (region == nullptr) {
+      plan->push_force_n = 0.0;
+    } else if (state.V_WE.head<3>().dot(region->direction_W) < kStallSpeedMps) {
+      plan->push_force_n =
+          std::min(plan->push_force_n + kPushRampNPerS * policy_s, kForceMargin * region->force_n);
+    }
     plan->push_offset_m = region != nullptr
-                              ? Eigen::Vector3d(region->direction_W * kForceMargin *
-                                                region->force_n / profile_.hand_stiffness_n_per_m)
+                              ? Eigen::Vector3d(region->direction_W * plan->push_force_n /
+                                                profile_.hand_stiffness_n_per_m)
                               : Eigen::Vector3d::Zero();
   };
   // A person gives up on a motion that does not follow (the recording then shows it).
@@ -178,6 +211,7 @@ void ScriptedTeacher::begin_episode() {
   current_ = TeleopInput{};
   path_time_s_ = 0.0;
   stall_since_s_ = -1.0;
+  light_since_s_ = -1.0;
   goal_was_in_reach_ = false;
 }
 
@@ -194,12 +228,17 @@ TeleopInput ScriptedTeacher::perceive(const control::RobotState& state,
   if (intent_.loops == 1) {
     closest = intent_.closest_point(p);
   } else {
-    const double loop_s = intent_.duration_s() / intent_.loops;
-    closest = intent_.closest_point(p, path_time_s_ - 0.2 * loop_s, path_time_s_ + 0.6 * loop_s);
+    const double window_s = intent_.duration_s() / intent_.loops;
+    closest =
+        intent_.closest_point(p, path_time_s_ - 0.2 * window_s, path_time_s_ + 0.6 * window_s);
   }
   path_time_s_ = closest.time_s;
 
-  const bool at_end = (p - path_end).norm() < 0.5 * intent_.goal_tolerance_m;
+  // A periodic path passes its end on every loop: only the last loop's pass counts.
+  const double loop_s = intent_.duration_s() / intent_.loops;
+  const bool in_last_loop =
+      intent_.loops == 1 || path_time_s_ >= intent_.duration_s() - 0.5 * loop_s;
+  const bool at_end = in_last_loop && (p - path_end).norm() < 0.5 * intent_.goal_tolerance_m;
   const bool finished = progress.success || at_end;
 
   // Off the path: push back towards it.
@@ -221,6 +260,24 @@ TeleopInput ScriptedTeacher::perceive(const control::RobotState& state,
       if (ahead.norm() > 1e-6) direction = ahead.normalized();
     }
     in.u += profile_.push_input * direction;
+  }
+
+  // Pressing too lightly where the task needs force across the motion (the sponge on the
+  // board): push along the force after patience. Force along the motion (pulling, pushing a
+  // box, inserting) is left to the stall rule: a person does not push on into a vanished box.
+  const ForceRegion* region = intent_.force_region_at(p);
+  const bool across = region != nullptr &&
+                      std::abs(closest.tangent_W.dot(region->direction_W)) < kAcrossMotionCosine;
+  // The contact's force on the TCP, negated: what the robot applies along the region's direction.
+  const double applied_n =
+      region != nullptr ? -progress.contact_force_W_n.dot(region->direction_W) : 0.0;
+  if (across && !finished && applied_n < kLightPressFraction * region->force_n) {
+    if (light_since_s_ < 0.0) light_since_s_ = state.time_s;
+  } else if (!across || finished || applied_n >= kFirmPressFraction * region->force_n) {
+    light_since_s_ = -1.0;
+  }
+  if (light_since_s_ >= 0.0 && state.time_s - light_since_s_ >= profile_.patience_s) {
+    in.u += profile_.push_input * region->direction_W;
   }
 
   if (!in.u.isZero()) {

@@ -56,16 +56,21 @@ class ScriptedTeacher {
   ScriptedTeacher(const ScriptedTeacher&) = delete;
   ScriptedTeacher& operator=(const ScriptedTeacher&) = delete;
 
-  /// Kinesthetic demonstration `index` (the task's intent(index), plus the person's own wobble):
-  /// the robot in ControlMode::kKinesthetic, the TCP dragged by a control::TeacherHand towards
-  /// the moving target and its orientation held by the hand, recorded at 10 Hz until the path
+  /// Kinesthetic demonstration `index` along the task's intent(index): the robot in
+  /// ControlMode::kKinesthetic, the TCP dragged by a control::TeacherHand towards a target moving
+  /// along the path (plus the person's wobble, which fades out within 3 cm of a force region:
+  /// care where it matters), the orientation held by the hand, recorded at 10 Hz until the path
   /// ends and the hand has settled (1 s). The target waits while the TCP lags it by more than
-  /// 5 cm, and inside a force region the hand pushes 1.25 × the stated force along it (so a
-  /// stuck plug is pulled until it gives); after max(3 T, T + 10 s) the person gives up. Call
+  /// 5 cm; inside a force region the hand's extra push along it builds up at 40 N/s while the
+  /// robot does not give, up to 1.25 × the stated force (a stuck plug is pulled until it gives,
+  /// a free one is not rammed); after max(3 T, T + 10 s) the person gives up. Call
   /// task.reset(robot) first (the robot must be within 2 cm of the path's start, else
-  /// ilosa::InvalidInput). It clears the robot's TCP wrench sources at the end and leaves the robot
-  /// in impedance mode holding its final pose.
-  DemonstrationRecording demonstrate(control::SimbodyPanda& robot, int index);
+  /// ilosa::InvalidInput). It clears the robot's TCP wrench sources at the end and leaves the
+  /// robot in impedance mode holding its final pose. `observer`, when given, is called every
+  /// policy tick before the teacher acts (the runner calls task.observe() and logs there; it must
+  /// not change the command).
+  DemonstrationRecording demonstrate(control::SimbodyPanda& robot, int index,
+                                     const control::PolicyCallback& observer = nullptr);
 
   /// Starts a corrective episode: empties the delay line and the stall timer, progress along
   /// the intended path back to its start (the random stream goes on).
@@ -74,9 +79,11 @@ class ScriptedTeacher {
   /// the state now and acts reaction_delay_s later: deviation from the intended path beyond the
   /// tolerance is pushed back (u = gain · deviation); a robot stalled away from the goal for
   /// longer than patience_s is pushed along the intended direction (inside a force region, along
-  /// the force the task needs: the plug that does not come out is pulled); noise is added while
-  /// acting, then the dead-band. The goal button is pressed once when the robot arrives at rest
-  /// within half the goal tolerance.
+  /// the force the task needs: the plug that does not come out is pulled); where the task needs
+  /// force across the motion (pressing on a board) and the robot applies less than half of it
+  /// (from progress.contact_force_W_n) for longer than patience_s, the person pushes along it;
+  /// noise is added while acting, then the dead-band. The goal button is pressed once when the
+  /// robot arrives at rest within half the goal tolerance.
   TeleopInput feedback(const control::RobotState& state, const TaskProgress& progress);
 
   const TeacherProfile& profile() const { return profile_; }
@@ -98,6 +105,7 @@ class ScriptedTeacher {
   TeleopInput current_;
   double path_time_s_ = 0.0;
   double stall_since_s_ = -1.0;
+  double light_since_s_ = -1.0;
   bool goal_was_in_reach_ = false;
 };
 

@@ -171,5 +171,42 @@ TEST(ScriptedTeacher, ADeviationIsPushedBackAndTheGoalButtonPressedOnceAtTheGoal
   EXPECT_EQ(presses, 1);
 }
 
+/// Moves along the wipe-board intent's loops (on the path, at its speed) pressing with
+/// `press_n` on the board; returns the inputs.
+std::vector<TeleopInput> wiping_inputs(double press_n) {
+  const auto task = make_task("wipe-board");
+  TeacherProfile calm = teacher_profile("expert");
+  calm.input_noise = 0.0;
+  ScriptedTeacher teacher(*task, calm, 1);
+  teacher.begin_episode();
+  const TaskIntent intent = task->intent(0);
+  const double start = intent.path[1].time_s;  // on the board
+  std::vector<TeleopInput> inputs;
+  TaskProgress progress;
+  progress.contact_force_W_n = Eigen::Vector3d(0, 0, press_n);  // the board pushes back up
+  for (int k = 0; k < 300; ++k) {
+    const double t = start + 0.01 * k;
+    const Eigen::Vector3d v = (intent.position_at(t + 0.01) - intent.position_at(t)) / 0.01;
+    inputs.push_back(teacher.feedback(at(0.01 * k, intent.position_at(t), v), progress));
+  }
+  return inputs;
+}
+
+TEST(ScriptedTeacher, PressingTooLightlyOnTheBoardIsPushedDownAfterPatience) {
+  const std::vector<TeleopInput> light = wiping_inputs(1.0);  // the intent asks for 12 N
+  const std::vector<TeleopInput> firm = wiping_inputs(12.0);
+  const TeacherProfile expert = teacher_profile("expert");
+  const double first = expert.patience_s + expert.reaction_delay_s;
+  for (std::size_t k = 0; k < light.size(); ++k) {
+    const double t = 0.01 * static_cast<double>(k);
+    if (t < first - 0.015) {
+      EXPECT_EQ(light[k].u.z(), 0.0) << "t = " << t;
+    } else if (t > first + 0.015) {
+      EXPECT_LT(light[k].u.z(), -0.9) << "t = " << t;
+    }
+    EXPECT_EQ(firm[k].u.z(), 0.0) << "t = " << t;
+  }
+}
+
 }  // namespace
 }  // namespace ilosa::tasks
