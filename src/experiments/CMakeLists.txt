@@ -1,0 +1,20 @@
+# The experiment runner: configs, run plans, episodes (task + teacher + learner on the simulated
+# Panda), metrics, result files and summaries (docs/experiments.md).
+find_package(Threads REQUIRED)
+ilosa_add_library(experiments
+  SOURCES
+    command_line.cpp
+    episode.cpp
+    episode_metrics.cpp
+    experiment_config.cpp
+    json_reader.cpp
+    metrics.cpp
+    result_files.cpp
+    run_plan.cpp
+    runner.cpp
+    teacher_selection.cpp
+    timeseries.cpp
+    yaml_json.cpp
+  PUBLIC_DEPS ilosa::learners ilosa::tasks ilosa::control ilosa::common
+    nlohmann_json::nlohmann_json
+  PRIVATE_DEPS yaml-cpp Threads::Threads)

@@ -1,0 +1,269 @@
+#include "experiments/episode.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include "common/errors.hpp"
+#include "control/simbody_panda.hpp"
+#include "experiments/episode_metrics.hpp"
+#include "experiments/teacher_selection.hpp"
+#include "learners/model_file.hpp"
+#include "tasks/task_registry.hpp"
+#include "tasks/teacher.hpp"
+
+namespace ilosa::experiments {
+namespace {
+
+/// A roll-out may end early once the task has been done (success, at rest) for this long.
+constexpr double kDoneHoldS = 1.0;
+/// The robot advances in chunks of this length between checks of the task's progress.
+constexpr double kChunkS = 0.1;
+
+learners::Demonstration to_demonstration(const tasks::DemonstrationRecording& r) {
+  learners::Demonstration d;
+  d.time_s = r.time_s;
+  d.positions_m = r.positions_m;
+  d.orientations = r.orientations;
+  d.gripper_width_m = r.gripper_width_m;
+  d.joints_rad = r.joints_rad;
+  return d;
+}
+
+control::ImpedanceCommand to_impedance(const learners::Command& c,
+                                       const control::ImpedanceCommand& previous) {
+  control::ImpedanceCommand out = previous;
+  out.p_WD = c.attractor_position_m;
+  out.Q_WD =
+      Eigen::Quaterniond(c.orientation(0), c.orientation(1), c.orientation(2), c.orientation(3))
+          .normalized();
+  out.stiffness.head<3>() = c.stiffness_n_per_m;
+  out.stiffness.tail<3>().setConstant(c.rotational_stiffness_nm_per_rad);
+  if (c.nullspace_configuration_rad.size() == control::kNumJoints) {
+    out.q_ns_rad = c.nullspace_configuration_rad;
+    out.k_ns_nm_per_rad = c.nullspace_stiffness_nm_per_rad;
+  } else {
+    out.k_ns_nm_per_rad = 0;
+  }
+  return out;
+}
+
+tasks::ParameterMap task_parameters(const nlohmann::json& object) {
+  tasks::ParameterMap map;
+  for (auto it = object.begin(); it != object.end(); ++it) map[it.key()] = it->get<double>();
+  return map;
+}
+
+// A seed for roll-out k's disturbance, distinct per run seed and roll-out (splitmix64 mix).
+std::uint64_t disturbance_seed(std::uint64_t seed, int rollout) {
+  std::uint64_t z = seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(rollout) + 1;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+// The disturbance source also reports what it pushed, for the time series.
+class RecordedDisturbance final : public control::TcpWrenchSource {
+ public:
+  explicit RecordedDisturbance(const control::RandomForceDisturbance::Options& o) : inner_(o) {}
+  control::Vector6d wrench(const control::RobotState& state) override {
+    last_ = inner_.wrench(state);
+    return last_;
+  }
+  Eigen::Vector3d force() const { return last_.head<3>(); }
+
+ private:
+  control::RandomForceDisturbance inner_;
+  control::Vector6d last_ = control::Vector6d::Zero();
+};
+
+class Episode {
+ public:
+  Episode(const PlannedRun& run, const ProgressSink& progress)
+      : run_(run), config_(run.config), progress_(progress) {}
+
+  EpisodeOutput run() {
+    const auto start = std::chrono::steady_clock::now();
+    task_ = tasks::make_task(config_.task, task_parameters(config_.task_parameters));
+    control::SimbodyPandaOptions options = task_->robot_options();
+    options.controller.max_position_error_m = config_.robot.max_position_error_m;
+    robot_ = std::make_unique<control::SimbodyPanda>(options);
+    task_->build_scene(*robot_);
+    teacher_ = std::make_unique<tasks::ScriptedTeacher>(
+        *task_, teacher_for_run(config_.teacher, run_.seed_index), run_.seed);
+
+    demonstrate_and_train();
+    interact();
+    evaluate();
+
+    EpisodeOutput out;
+    out.record.id = run_.id();
+    out.record.group = run_.group;
+    out.record.variant = run_.variant;
+    out.record.sweep_point = run_.sweep_point;
+    out.record.seed = run_.seed;
+    out.record.config = config_.to_json();
+    out.record.config["teacher"]["profile_used"] = teacher_->profile().name;
+    out.record.metrics = metrics_.finish(*learner_, recorder_, config_, task_->intent(0).loops > 1);
+    out.record.wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    out.timeseries = recorder_.table();
+    out.learner = std::move(learner_);
+    return out;
+  }
+
+ private:
+  void say(const std::string& line) const {
+    if (progress_) progress_(run_.id() + ": " + line);
+  }
+
+  void demonstrate_and_train() {
+    std::vector<learners::Demonstration> demos;
+    for (int i = 0; i < config_.teacher.demonstrations; ++i) {
+      task_->reset(*robot_);
+      const auto recording = teacher_->demonstrate(*robot_, i);
+      metrics_.add_demonstration(recording.duration_s());
+      demos.push_back(to_demonstration(recording));
+    }
+    say("recorded " + std::to_string(demos.size()) + " demonstration(s), " +
+        std::to_string(metrics_.demo_time_s()) + " s");
+    learner_ = std::make_unique<learners::IlosaLearner>(config_.learner);
+    const auto t0 = std::chrono::steady_clock::now();
+    learner_->train(learners::build_training_set(demos, config_.learner.resampling_step));
+    metrics_.set_training_s(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    command_ = learner_->make_command();
+  }
+
+  // One roll-out from the task's start; `teach` lets the teacher correct. Returns whether the
+  // teacher gave any feedback.
+  bool rollout(Phase phase, int episode, double duration_s, bool teach,
+               RecordedDisturbance* disturbance) {
+    task_->reset(*robot_);
+    if (teach) teacher_->begin_episode();
+    const double t0 = robot_->state().time_s;
+    bool any_feedback = false;
+    tasks::TeleopInput input;
+    const auto policy = [&](const control::RobotState& s, control::Robot& robot) {
+      task_->observe(s, *robot_);
+      const tasks::TaskProgress progress = task_->progress();
+      const Eigen::Vector4d q(s.Q_WE.w(), s.Q_WE.x(), s.Q_WE.y(), s.Q_WE.z());
+      learner_->command(s.p_WE_m, q, command_);
+      input = teach ? teacher_->feedback(s, progress) : tasks::TeleopInput{};
+      if (input.active()) {
+        const auto result = learner_->correct(s.p_WE_m, input.u, input.goal_pressed);
+        if (result.feedback) any_feedback = true;
+        if (result.added_point || result.modified_existing)
+          learner_->command(s.p_WE_m, q, command_);
+      }
+      robot.set_command(to_impedance(command_, robot.command()));
+      TimeseriesRow row;
+      row.phase = phase;
+      row.episode = episode;
+      row.time_s = s.time_s - t0;
+      row.q_rad = s.q_rad;
+      row.p_WE_m = s.p_WE_m;
+      row.v_WE_mps = s.V_WE.head<3>();
+      row.attractor_m = command_.attractor_position_m;
+      row.stiffness_n_per_m = command_.stiffness_n_per_m;
+      row.variance = command_.variance;
+      row.input = input.u;
+      row.goal = input.goal_pressed;
+      row.contact_force_n = progress.contact_force_W_n;
+      if (disturbance != nullptr) row.disturbance_n = disturbance->force();
+      recorder_.add(row);
+    };
+    bool diverged = false;
+    double done_since = -1;
+    try {
+      while (robot_->state().time_s - t0 < duration_s - 1e-9) {
+        robot_->run(std::min(kChunkS, duration_s - (robot_->state().time_s - t0)), policy);
+        const auto p = task_->progress();
+        if (p.done && done_since < 0) done_since = robot_->state().time_s;
+        if (!p.done) done_since = -1;
+        // With random pushes the robot must hold the goal for the whole roll-out.
+        if (disturbance == nullptr && done_since >= 0 &&
+            robot_->state().time_s - done_since >= kDoneHoldS)
+          break;
+      }
+    } catch (const NumericalError& e) {
+      diverged = true;
+      say(std::string("roll-out diverged: ") + e.what());
+    }
+    robot_->clear_tcp_wrench_sources();
+    metrics_.add_rollout(phase, episode, task_->progress(), robot_->state().time_s - t0, diverged,
+                         any_feedback);
+    return any_feedback;
+  }
+
+  void interact() {
+    const auto& ic = config_.interaction;
+    for (int round = 0; round < ic.max_correction_rounds; ++round) {
+      const long before = learner_->counters().feedback_steps;
+      const bool feedback = rollout(Phase::kInteraction, round, ic.duration_s, true, nullptr);
+      say("round " + std::to_string(round + 1) + ": " +
+          std::to_string(learner_->counters().feedback_steps - before) + " feedback steps, " +
+          (task_->progress().success ? "success" : "no success"));
+      if (!feedback && task_->progress().success) break;
+    }
+  }
+
+  void evaluate() {
+    const auto& ec = config_.evaluation;
+    for (int k = 0; k < ec.rollouts; ++k) {
+      std::shared_ptr<RecordedDisturbance> disturbance;
+      if (ec.disturbance) {
+        auto o = ec.disturbance_options;
+        const double t_now = robot_->state().time_s;  // the source sees robot time
+        o.start_s += t_now;
+        o.end_s += t_now;
+        o.seed = disturbance_seed(run_.seed, k);
+        disturbance = std::make_shared<RecordedDisturbance>(o);
+      }
+      rollout_with(k, disturbance);
+      const auto p = task_->progress();
+      say("evaluation " + std::to_string(k + 1) + "/" + std::to_string(ec.rollouts) + ": " +
+          (p.success ? "success" : "failure") + ", goal error " + std::to_string(p.goal_error_m) +
+          " m");
+    }
+  }
+
+  void rollout_with(int k, const std::shared_ptr<RecordedDisturbance>& disturbance) {
+    if (disturbance) robot_->add_tcp_wrench_source(disturbance);
+    rollout(Phase::kEvaluation, k, config_.evaluation.duration_s, false, disturbance.get());
+  }
+
+  const PlannedRun& run_;
+  const RunConfig& config_;
+  ProgressSink progress_;
+  std::unique_ptr<tasks::Task> task_;
+  std::unique_ptr<control::SimbodyPanda> robot_;
+  std::unique_ptr<tasks::ScriptedTeacher> teacher_;
+  std::unique_ptr<learners::IlosaLearner> learner_;
+  learners::Command command_;
+  TimeseriesRecorder recorder_;
+  EpisodeMetrics metrics_;
+};
+
+}  // namespace
+
+EpisodeOutput run_episode(const PlannedRun& run, const ProgressSink& progress) {
+  return Episode(run, progress).run();
+}
+
+void write_episode(EpisodeOutput& output, const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  if (output.timeseries.rows() > 0) output.timeseries.write(dir + "/timeseries.csv", 9);
+  if (output.learner) {
+    try {
+      learners::save_model(*output.learner, dir + "/model.json");
+    } catch (const InvalidInput& e) {
+      output.record.model_error = e.what();
+    }
+  }
+  // metrics.json last: its presence marks a complete run directory.
+  write_run_record(dir + "/metrics.json", output.record);
+}
+
+}  // namespace ilosa::experiments

@@ -1,0 +1,42 @@
+#pragma once
+// One run of an experiment, as the paper runs it with a person (docs/experiments.md, "A run"):
+//
+//   1. the task's scene on a SimbodyPanda built with the task's robot options;
+//   2. the scripted teacher's kinesthetic demonstrations (10 Hz) → learners::Demonstration →
+//      build_training_set → IlosaLearner::train;
+//   3. up to max_correction_rounds rounds of interaction at the policy rate (100 Hz): the
+//      learner commands the impedance controller, the teacher's teleoperation input and goal
+//      button go to learner.correct(); the phase ends after a round without feedback that
+//      succeeded;
+//   4. evaluation roll-outs without feedback, with the configured random disturbance;
+//   5. the metrics, the time series of phases 3–4 and the trained model.
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "common/csv_table.hpp"
+#include "experiments/result_files.hpp"
+#include "experiments/run_plan.hpp"
+#include "learners/ilosa_learner.hpp"
+
+namespace ilosa::experiments {
+
+struct EpisodeOutput {
+  RunRecord record;
+  CsvTable timeseries;
+  std::unique_ptr<learners::IlosaLearner> learner;  ///< null if the run failed before training
+};
+
+/// Receives one line of progress ("demonstration 1/3 recorded", "round 2: 41 feedback steps").
+using ProgressSink = std::function<void(const std::string& line)>;
+
+/// Runs `run`. Bad input (an unknown task, a bad parameter) throws InvalidInput; a simulation
+/// that diverges (NumericalError) is a result: the roll-out fails and `diverged_rollouts` counts
+/// it, as the paper counts A′'s diverged runs.
+EpisodeOutput run_episode(const PlannedRun& run, const ProgressSink& progress = nullptr);
+
+/// Writes timeseries.csv, model.json (if trained) and metrics.json into `dir` (created). A model
+/// the learners library refuses to write is recorded in record.model_error, not a failed run.
+void write_episode(EpisodeOutput& output, const std::string& dir);
+
+}  // namespace ilosa::experiments

@@ -1,0 +1,324 @@
+#include "experiments/experiment_config.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include "common/errors.hpp"
+#include "experiments/json_reader.hpp"
+#include "experiments/teacher_selection.hpp"
+#include "experiments/yaml_json.hpp"
+#include "learners/config_io.hpp"
+#include "tasks/task_registry.hpp"
+
+namespace ilosa::experiments {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The learner's messages read "learner config: <field> <rule>"; say it as "<path>.<field>: <rule>".
+[[noreturn]] void rethrow_learner_error(const InvalidInput& e, const std::string& path) {
+  std::string message = e.what();
+  const std::string prefix = "learner config: ";
+  if (message.rfind(prefix, 0) == 0) {
+    message = message.substr(prefix.size());
+    const auto space = message.find(' ');
+    const std::string field = message.substr(0, space);
+    // Only a lower-case identifier is a field name ("need min <= mean …" is a sentence).
+    const bool is_field = !field.empty() && std::all_of(field.begin(), field.end(), [](char c) {
+      return (c >= 'a' && c <= 'z') || c == '_' || (c >= '0' && c <= '9');
+    });
+    if (is_field && space != std::string::npos && field != "need" && field != "the" &&
+        field != "unknown") {
+      throw InvalidInput(join_path(path, field) + ": " + message.substr(space + 1));
+    }
+  }
+  throw InvalidInput(path + ": " + message);
+}
+
+learners::LearnerConfig parse_learner(const nlohmann::json& section, const std::string& path,
+                                      std::string& preset) {
+  JsonReader reader(section, path);
+  preset = reader.string("preset", "default");
+  learners::LearnerConfig base;
+  try {
+    base = learners::learner_preset(preset);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(join_path(path, "preset") + ": " + e.what());
+  }
+  nlohmann::json fields = section.is_null() ? nlohmann::json::object() : section;
+  fields.erase("preset");
+  try {
+    return learners::config_from_json(fields, base);
+  } catch (const InvalidInput& e) {
+    rethrow_learner_error(e, path);
+  }
+}
+
+control::RandomForceDisturbance::Options parse_disturbance(const nlohmann::json& section,
+                                                           const std::string& path) {
+  JsonReader r(section, path);
+  control::RandomForceDisturbance::Options o;
+  o.mean_n = r.number_in("mean_n", o.mean_n, -kInf, kInf);
+  o.stddev_n = r.number_in("stddev_n", o.stddev_n, 0, kInf);
+  o.period_s = r.positive("period_s", o.period_s);
+  o.hold_s = r.positive("hold_s", o.period_s);
+  if (o.hold_s > o.period_s) fail_field(r.field_path("hold_s"), "must be <= period_s", o.hold_s);
+  o.random_sign = r.boolean("random_sign", o.random_sign);
+  const auto& axes = r.raw("axes");
+  if (!axes.is_null()) {
+    const bool ok =
+        axes.is_array() && axes.size() == 3 &&
+        std::all_of(axes.begin(), axes.end(), [](const auto& a) {
+          return a.is_number() && (a.template get<double>() == 0 || a.template get<double>() == 1);
+        });
+    if (!ok) fail_field(r.field_path("axes"), "must be a list of three 0/1 values", axes);
+    o.axes = Eigen::Vector3d(axes[0].get<double>(), axes[1].get<double>(), axes[2].get<double>());
+  }
+  o.start_s = r.number_in("start_s", o.start_s, 0, kInf);
+  o.end_s = r.number("end_s", o.end_s);
+  if (!(o.end_s > o.start_s)) fail_field(r.field_path("end_s"), "must be > start_s", o.end_s);
+  r.finish();
+  return o;
+}
+
+// RFC 7386 merge patch: objects merge key by key, null deletes, anything else replaces.
+nlohmann::json merged(nlohmann::json target, const nlohmann::json& patch) {
+  target.merge_patch(patch);
+  return target;
+}
+
+}  // namespace
+
+void set_at_path(nlohmann::json& object, const std::string& path, const nlohmann::json& value) {
+  nlohmann::json* node = &object;
+  std::size_t begin = 0;
+  while (true) {
+    const auto dot = path.find('.', begin);
+    const std::string key = path.substr(begin, dot - begin);
+    require(!key.empty(), "sweep: '", path, "' is not a dotted path of keys");
+    if (node->is_null()) *node = nlohmann::json::object();
+    require(node->is_object(), "sweep: '", path, "' goes through a value that is not a mapping");
+    if (dot == std::string::npos) {
+      (*node)[key] = value;
+      return;
+    }
+    node = &(*node)[key];
+    begin = dot + 1;
+  }
+}
+
+nlohmann::json RunConfig::to_json() const {
+  nlohmann::json d = nlohmann::json::object();
+  const auto& o = evaluation.disturbance_options;
+  d["task"] = {{"name", task}, {"parameters", task_parameters}};
+  d["teacher"] = {{"profile", teacher.profiles},
+                  {"demonstrations", teacher.demonstrations},
+                  {"parameters", teacher.parameters},
+                  {"population_seed", teacher.population_seed}};
+  d["robot"] = {{"max_position_error_m", robot.max_position_error_m}};
+  d["learner"] = learners::config_to_json(learner);
+  d["learner"]["preset"] = learner_preset;
+  d["interaction"] = {{"max_correction_rounds", interaction.max_correction_rounds},
+                      {"duration_s", interaction.duration_s}};
+  d["evaluation"] = {{"rollouts", evaluation.rollouts}, {"duration_s", evaluation.duration_s}};
+  if (evaluation.disturbance) {
+    d["evaluation"]["disturbance"] = {
+        {"mean_n", o.mean_n},           {"stddev_n", o.stddev_n},
+        {"period_s", o.period_s},       {"hold_s", o.hold_s},
+        {"random_sign", o.random_sign}, {"axes", {o.axes.x(), o.axes.y(), o.axes.z()}},
+        {"start_s", o.start_s}};
+    if (std::isfinite(o.end_s)) d["evaluation"]["disturbance"]["end_s"] = o.end_s;
+  } else {
+    d["evaluation"]["disturbance"] = nullptr;
+  }
+  return d;
+}
+
+RunConfig parse_run_config(const nlohmann::json& run_part, const std::string& path) {
+  JsonReader root(run_part, path);
+  RunConfig c;
+  {
+    const auto& section = root.raw("task");
+    if (section.is_null()) fail_field(root.field_path("task"), "is required", section);
+    JsonReader r(section, root.field_path("task"));
+    const auto& name = r.raw("name");
+    if (!name.is_string() || name.get<std::string>().empty())
+      fail_field(r.field_path("name"), "must be a task name", name);
+    c.task = name.get<std::string>();
+    const auto& parameters = r.raw("parameters");
+    if (!parameters.is_null() && !parameters.is_object())
+      fail_field(r.field_path("parameters"), "must be a mapping", parameters);
+    if (parameters.is_object()) {
+      for (auto it = parameters.begin(); it != parameters.end(); ++it)
+        if (!it->is_number())
+          fail_field(join_path(r.field_path("parameters"), it.key()), "must be a number", *it);
+      c.task_parameters = parameters;
+    }
+    r.finish();
+  }
+  {
+    JsonReader r(root.raw("teacher"), root.field_path("teacher"));
+    c.teacher.profiles = r.strings("profile", c.teacher.profiles);
+    c.teacher.demonstrations =
+        static_cast<int>(r.integer_at_least("demonstrations", c.teacher.demonstrations, 1));
+    if (c.teacher.demonstrations > 20)
+      fail_field(r.field_path("demonstrations"), "must be <= 20", c.teacher.demonstrations);
+    const auto& parameters = r.raw("parameters");
+    if (!parameters.is_null() && !parameters.is_object())
+      fail_field(r.field_path("parameters"), "must be a mapping", parameters);
+    if (parameters.is_object()) {
+      for (auto it = parameters.begin(); it != parameters.end(); ++it)
+        if (!it->is_number())
+          fail_field(join_path(r.field_path("parameters"), it.key()), "must be a number", *it);
+      c.teacher.parameters = parameters;
+    }
+    c.teacher.population_seed = r.seed("population_seed", c.teacher.population_seed);
+    r.finish();
+  }
+  {
+    JsonReader r(root.raw("robot"), root.field_path("robot"));
+    c.robot.max_position_error_m =
+        r.number_in("max_position_error_m", c.robot.max_position_error_m, 1e-3, 10);
+    r.finish();
+  }
+  c.learner = parse_learner(root.raw("learner"), root.field_path("learner"), c.learner_preset);
+  {
+    JsonReader r(root.raw("interaction"), root.field_path("interaction"));
+    c.interaction.max_correction_rounds = static_cast<int>(
+        r.integer_at_least("max_correction_rounds", c.interaction.max_correction_rounds, 0));
+    c.interaction.duration_s = r.number_in("duration_s", c.interaction.duration_s, 0.01, 3600);
+    r.finish();
+  }
+  {
+    JsonReader r(root.raw("evaluation"), root.field_path("evaluation"));
+    c.evaluation.rollouts =
+        static_cast<int>(r.integer_at_least("rollouts", c.evaluation.rollouts, 1));
+    c.evaluation.duration_s = r.number_in("duration_s", c.evaluation.duration_s, 0.01, 3600);
+    const auto& disturbance = r.raw("disturbance");
+    c.evaluation.disturbance = !disturbance.is_null();
+    if (c.evaluation.disturbance)
+      c.evaluation.disturbance_options =
+          parse_disturbance(disturbance, r.field_path("disturbance"));
+    r.finish();
+  }
+  root.finish();
+  // The task and the teacher validate their own parameters; their messages name the key.
+  tasks::ParameterMap parameters;
+  for (auto it = c.task_parameters.begin(); it != c.task_parameters.end(); ++it)
+    parameters[it.key()] = it->get<double>();
+  try {
+    tasks::make_task(c.task, parameters);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(root.field_path("task") + ": " + e.what());
+  }
+  for (std::size_t k = 0; k < c.teacher.profiles.size(); ++k)
+    teacher_for_run(c.teacher, k, root.field_path("teacher"));
+  return c;
+}
+
+ExperimentDefinition parse_experiment(const nlohmann::json& original, const std::string& source,
+                                      bool quick) {
+  require(original.is_object(), source, ": an experiment must be a mapping, got ", original.dump());
+  nlohmann::json document = original;
+  if (quick) {
+    const auto it = original.find("quick");
+    if (it != original.end() && !it->is_null()) {
+      if (!it->is_object()) fail_field("quick", "must be a mapping (a patch of this file)", *it);
+      nlohmann::json patch = *it;
+      patch.erase("quick");
+      document.merge_patch(patch);
+    }
+  }
+  ExperimentDefinition e;
+  e.source = source;
+  e.quick = quick;
+  e.document = document;
+  JsonReader top(document, "");
+  e.name = top.string("name", "");
+  if (e.name.empty()) fail_field("name", "is required", nullptr);
+  e.description = top.has("description") ? top.string("description", "") : "";
+  top.raw("quick");
+  for (const char* key : {"task", "teacher", "learner", "robot", "interaction", "evaluation"}) {
+    const auto& section = top.raw(key);
+    if (!section.is_null()) e.run_part[key] = section;
+  }
+  const RunConfig base = parse_run_config(e.run_part, "");
+
+  // seeds: a list, or {first, count}
+  const auto& seeds = top.raw("seeds");
+  if (seeds.is_array()) {
+    e.seeds.clear();
+    for (std::size_t i = 0; i < seeds.size(); ++i) {
+      if (!seeds[i].is_number_unsigned())
+        fail_field("seeds[" + std::to_string(i) + "]", "must be a non-negative integer", seeds[i]);
+      e.seeds.push_back(seeds[i].get<std::uint64_t>());
+    }
+    if (e.seeds.empty()) fail_field("seeds", "must not be empty", seeds);
+  } else if (!seeds.is_null()) {
+    JsonReader r(seeds, "seeds");
+    const std::uint64_t first = r.seed("first", 1);
+    const auto count = r.integer_at_least("count", 1, 1);
+    r.finish();
+    e.seeds.clear();
+    for (long long i = 0; i < count; ++i) e.seeds.push_back(first + static_cast<std::uint64_t>(i));
+  }
+  auto sorted = e.seeds;
+  std::sort(sorted.begin(), sorted.end());
+  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+    fail_field("seeds", "must not repeat a seed", seeds);
+
+  const auto& variants = top.raw("variants");
+  if (!variants.is_null()) {
+    if (!variants.is_object() || variants.empty())
+      fail_field("variants", "must be a non-empty mapping of name to patch", variants);
+    for (auto it = variants.begin(); it != variants.end(); ++it) {
+      const std::string path = "variants." + it.key();
+      const bool name_ok = std::all_of(it.key().begin(), it.key().end(),
+                                       [](char ch) {
+                                         return std::isalnum(static_cast<unsigned char>(ch)) ||
+                                                ch == '-' || ch == '_' || ch == '.';
+                                       }) &&
+                           it.key().front() != '.';
+      if (!name_ok) fail_field(path, "a variant name may use letters, digits, - _ .", it.key());
+      const nlohmann::json patch = it->is_null() ? nlohmann::json::object() : *it;
+      if (!patch.is_object()) fail_field(path, "must be a mapping (a patch of the run)", *it);
+      parse_run_config(merged(e.run_part, patch), path);
+      e.variants.push_back({it.key(), patch});
+    }
+  } else {
+    e.variants.push_back({"default", nlohmann::json::object()});
+  }
+
+  const auto& sweep = top.raw("sweep");
+  if (!sweep.is_null()) {
+    if (!sweep.is_object()) fail_field("sweep", "must be a mapping of dotted path to list", sweep);
+    for (auto it = sweep.begin(); it != sweep.end(); ++it) {
+      const std::string path = "sweep." + it.key();
+      if (!it->is_array() || it->empty()) fail_field(path, "must be a non-empty list", *it);
+      SweepAxis axis{it.key(), {}};
+      for (std::size_t i = 0; i < it->size(); ++i) {
+        axis.values.push_back((*it)[i]);
+        // Each value must give a valid run with every variant.
+        for (const auto& v : e.variants) {
+          nlohmann::json run = merged(e.run_part, v.patch);
+          try {
+            set_at_path(run, it.key(), (*it)[i]);
+          } catch (const InvalidInput& ex) {
+            throw InvalidInput(path + ": " + ex.what());
+          }
+          parse_run_config(run, path + "[" + std::to_string(i) + "]");
+        }
+      }
+      e.sweep.push_back(std::move(axis));
+    }
+  }
+  (void)base;
+  top.finish();
+  return e;
+}
+
+ExperimentDefinition read_experiment(const std::string& path, bool quick) {
+  return parse_experiment(read_yaml_file(path), path, quick);
+}
+
+}  // namespace ilosa::experiments

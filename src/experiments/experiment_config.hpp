@@ -1,0 +1,118 @@
+#pragma once
+// One experiment as a YAML file (docs/experiments.md has the whole schema):
+//
+//   name: A2-unplug-disturbance
+//   task: {name: unplug, parameters: {release_force_n: 30}}
+//   teacher: {profile: expert, demonstrations: 1}        # profile may be a list: one per user
+//   learner: {preset: default, update_rule: pseudo-inverse}   # any LearnerConfig field
+//   robot: {max_position_error_m: 0.05}                  # controller options the runner sets
+//   interaction: {max_correction_rounds: 3, duration_s: 12}
+//   evaluation: {rollouts: 1, duration_s: 12, disturbance: {mean_n: 10, stddev_n: 5}}
+//   seeds: [1, 2, 3, 4, 5]                               # or {first: 1, count: 5}
+//   variants: {prior-on: {}, prior-off: {learner: {stabilizer: none}}}   # merge patches
+//   sweep: {learner.attractor_kernel: [ilosa, "matern52"]}              # dotted path: values
+//   quick: {seeds: [1], interaction: {duration_s: 4}}    # merge patch of the whole file (--quick)
+//
+// A run's configuration is the file's run part (task … evaluation) patched by its variant and
+// set at its sweep point; it is parsed into RunConfig, and every error names the field path and
+// the value (`variants.prior-off.learner.add_point_threshold: must be in (0, 1), got 1.5`).
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "control/external_forces.hpp"
+#include "learners/learner_config.hpp"
+
+namespace ilosa::experiments {
+
+struct TeacherConfig {
+  /// Teacher profile names; with several, run k of a variant (seed index k) is taught by
+  /// profiles[k mod size] — the simulated users of experiment D.
+  std::vector<std::string> profiles{"expert"};
+  /// Kinesthetic demonstrations before training (the paper's A: 1 or 3).
+  int demonstrations = 1;
+  /// Overrides of the profile's numeric fields (tasks::TeacherProfile names, e.g. input_noise).
+  nlohmann::json parameters = nlohmann::json::object();
+  /// Seed of the user population for the profile name `population`: run k is taught by
+  /// tasks::sample_user(k, population_seed) (experiment D's 15 participants).
+  std::uint64_t population_seed = 1;
+};
+
+/// Robot options the runner may change (the task gives the rest).
+struct RobotConfig {
+  /// The controller's attractor-error clip per axis (m; TU Delft controller: 0.05). Experiment
+  /// B's attractor-only baseline ("unbounded distance") raises it.
+  double max_position_error_m = 0.05;
+};
+
+struct InteractionConfig {
+  /// Most rounds of correction; a round is one roll-out from the task's start in which the
+  /// teacher may correct. The phase ends early after a round without feedback that succeeded.
+  int max_correction_rounds = 3;
+  /// Simulated length of one round (s).
+  double duration_s = 10.0;
+};
+
+struct EvaluationConfig {
+  /// Roll-outs without feedback after the interaction, each from the task's start.
+  int rollouts = 1;
+  double duration_s = 10.0;
+  /// The paper's random pushes (A′); seeded per run and roll-out.
+  bool disturbance = false;
+  control::RandomForceDisturbance::Options disturbance_options;
+};
+
+struct RunConfig {
+  std::string task = "unplug";
+  nlohmann::json task_parameters = nlohmann::json::object();
+  TeacherConfig teacher;
+  std::string learner_preset = "default";
+  learners::LearnerConfig learner;
+  RobotConfig robot;
+  InteractionConfig interaction;
+  EvaluationConfig evaluation;
+
+  /// Every resolved field (learner: every LearnerConfig field), as results record it.
+  nlohmann::json to_json() const;
+};
+
+/// Parses the run part (keys task, teacher, learner, robot, interaction, evaluation); `path`
+/// prefixes every error's field path.
+RunConfig parse_run_config(const nlohmann::json& run_part, const std::string& path = "");
+
+struct Variant {
+  std::string name;
+  nlohmann::json patch = nlohmann::json::object();  ///< merge patch over the run part
+};
+
+struct SweepAxis {
+  std::string path;  ///< dotted path into the run part, e.g. learner.stabilizer
+  std::vector<nlohmann::json> values;
+};
+
+struct ExperimentDefinition {
+  std::string name;
+  std::string description;
+  std::string source;                                  ///< file it came from (for messages)
+  nlohmann::json run_part = nlohmann::json::object();  ///< task … evaluation, as written
+  std::vector<Variant> variants;                       ///< sorted by name; {"default", {}} if none
+  std::vector<SweepAxis> sweep;                        ///< sorted by path
+  std::vector<std::uint64_t> seeds{1};
+  bool quick = false;  ///< the quick patch was applied
+  /// The document after the quick patch (what the results record).
+  nlohmann::json document;
+};
+
+/// Parses and validates a whole experiment document: the base, every variant and every sweep
+/// point are parsed as RunConfigs, so a bad value fails here, before anything runs.
+ExperimentDefinition parse_experiment(const nlohmann::json& document, const std::string& source,
+                                      bool quick = false);
+ExperimentDefinition read_experiment(const std::string& path, bool quick = false);
+
+/// Sets `value` at the dotted `path` inside `object` (creating mappings on the way).
+void set_at_path(nlohmann::json& object, const std::string& path, const nlohmann::json& value);
+
+}  // namespace ilosa::experiments

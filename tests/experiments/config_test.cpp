@@ -1,0 +1,138 @@
+// Experiment configs: YAML typing, defaults, every kind of validation error naming the field path
+// and the value, quick mode, variants and sweeps.
+#include <gtest/gtest.h>
+
+#include "common/errors.hpp"
+#include "experiments/experiment_config.hpp"
+#include "experiments/yaml_json.hpp"
+
+namespace ilosa::experiments {
+namespace {
+
+ExperimentDefinition parse(const std::string& yaml, bool quick = false) {
+  return parse_experiment(parse_yaml(yaml, "test.yaml"), "test.yaml", quick);
+}
+
+// The message of the InvalidInput that parsing `yaml` throws ("" if none).
+std::string error_of(const std::string& yaml) {
+  try {
+    parse(yaml);
+  } catch (const InvalidInput& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const std::string kBase = "name: t\ntask: {name: unplug}\n";
+
+TEST(ExperimentsYaml, PlainScalarsAreTypedAndQuotedOnesAreStrings) {
+  const auto j = parse_yaml("a: 1\nb: 1.5\nc: true\nd: '2'\ne: ~\nf: text\ng: [1, x]\n", "y");
+  EXPECT_TRUE(j["a"].is_number_integer());
+  EXPECT_DOUBLE_EQ(j["b"].get<double>(), 1.5);
+  EXPECT_EQ(j["c"], true);
+  EXPECT_EQ(j["d"], "2");
+  EXPECT_TRUE(j["e"].is_null());
+  EXPECT_EQ(j["f"], "text");
+  EXPECT_EQ(j["g"][1], "x");
+}
+
+TEST(ExperimentsYaml, DuplicateKeysAndBadSyntaxNameTheSource) {
+  EXPECT_THROW(parse_yaml("a: 1\na: 2\n", "dup.yaml"), InvalidInput);
+  try {
+    parse_yaml("a: [1, 2\n", "bad.yaml");
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.yaml"), std::string::npos);
+  }
+}
+
+TEST(ExperimentsConfig, DefaultsAreValidAndFilledIn) {
+  const auto e = parse(kBase);
+  EXPECT_EQ(e.name, "t");
+  ASSERT_EQ(e.variants.size(), 1u);
+  EXPECT_EQ(e.variants[0].name, "default");
+  EXPECT_EQ(e.seeds, std::vector<std::uint64_t>{1});
+  const RunConfig c = parse_run_config(e.run_part);
+  EXPECT_EQ(c.task, "unplug");
+  EXPECT_EQ(c.teacher.profiles, std::vector<std::string>{"expert"});
+  EXPECT_EQ(c.teacher.demonstrations, 1);
+  EXPECT_FALSE(c.evaluation.disturbance);
+  EXPECT_EQ(c.learner.update_rule, learners::LearnerConfig{}.update_rule);
+}
+
+TEST(ExperimentsConfig, LearnerPresetAndOverridesAndDisturbance) {
+  const auto e = parse(kBase +
+                       "learner: {preset: reference, update_rule: pseudo-inverse}\n"
+                       "evaluation: {rollouts: 2, disturbance: {mean_n: 12, axes: [1, 0, 1]}}\n"
+                       "seeds: {first: 3, count: 2}\n");
+  const RunConfig c = parse_run_config(e.run_part);
+  EXPECT_EQ(c.learner_preset, "reference");
+  EXPECT_EQ(c.learner.force_split, "one-sided");  // from the preset
+  EXPECT_EQ(c.learner.update_rule, "pseudo-inverse");
+  EXPECT_TRUE(c.evaluation.disturbance);
+  EXPECT_DOUBLE_EQ(c.evaluation.disturbance_options.mean_n, 12);
+  EXPECT_DOUBLE_EQ(c.evaluation.disturbance_options.axes.y(), 0);
+  EXPECT_EQ(c.evaluation.rollouts, 2);
+  EXPECT_EQ(e.seeds, (std::vector<std::uint64_t>{3, 4}));
+  // The resolved config parses back to the same values.
+  const RunConfig again = parse_run_config(
+      nlohmann::json{{"task", {{"name", "unplug"}}}, {"learner", c.to_json()["learner"]}});
+  EXPECT_EQ(again.learner.update_rule, "pseudo-inverse");
+}
+
+TEST(ExperimentsConfig, ErrorsNameTheFieldPathAndTheValue) {
+  EXPECT_EQ(error_of(kBase + "variants: {prior-off: {learner: {add_point_threshold: 1.5}}}\n"),
+            "variants.prior-off.learner.add_point_threshold: must be in (0, 1), got 1.5");
+  EXPECT_EQ(error_of(kBase + "evaluation: {rollouts: 0}\n"),
+            "evaluation.rollouts: must be an integer >= 1, got 0");
+  EXPECT_EQ(error_of(kBase + "interaction: {duration_s: -1}\n"),
+            "interaction.duration_s: must be in [0.01, 3600.0], got -1.0");
+  EXPECT_EQ(error_of(kBase + "teacher: {demonstrations: two}\n"),
+            "teacher.demonstrations: must be an integer >= 1, got \"two\"");
+  EXPECT_EQ(error_of(kBase + "evaluation: {disturbance: {hold_s: 0.5}}\n"),
+            "evaluation.disturbance.hold_s: must be <= period_s, got 0.5");
+  EXPECT_EQ(error_of(kBase + "seeds: [1, 1]\n"), "seeds: must not repeat a seed, got [1,1]");
+  EXPECT_EQ(error_of(kBase + "seeds: [1, -2]\n"),
+            "seeds[1]: must be a non-negative integer, got -2");
+  EXPECT_EQ(error_of("task: {name: unplug}\n"), "name: is required, got null");
+  EXPECT_EQ(error_of("name: t\n"), "task: is required, got null");
+  const std::string unknown = error_of(kBase + "evaluation: {rolouts: 3}\n");
+  EXPECT_EQ(unknown.rfind("evaluation.rolouts: unknown key; known keys here: ", 0), 0u) << unknown;
+  const std::string learner = error_of(kBase + "learner: {kernel: rbf}\n");
+  EXPECT_EQ(learner.rfind("learner: ", 0), 0u) << learner;
+  EXPECT_NE(learner.find("'kernel'"), std::string::npos) << learner;
+  EXPECT_EQ(error_of(kBase + "learner: {preset: fancy}\n").rfind("learner.preset: ", 0), 0u);
+  const std::string sweep = error_of(kBase + "sweep: {learner.add_point_threshold: [0.3, 2]}\n");
+  EXPECT_EQ(sweep,
+            "sweep.learner.add_point_threshold[1].learner.add_point_threshold: must be in "
+            "(0, 1), got 2");
+  EXPECT_EQ(error_of(kBase + "sweep: {learner.update_rule: []}\n"),
+            "sweep.learner.update_rule: must be a non-empty list, got []");
+  EXPECT_EQ(error_of(kBase + "variants: {\"a b\": {}}\n"),
+            "variants.a b: a variant name may use letters, digits, - _ ., got \"a b\"");
+}
+
+TEST(ExperimentsConfig, QuickPatchAppliesOnlyInQuickMode) {
+  const std::string yaml = kBase +
+                           "seeds: [1, 2, 3]\ninteraction: {duration_s: 10}\n"
+                           "quick: {seeds: [1], interaction: {duration_s: 2}}\n";
+  const auto full = parse(yaml);
+  const auto quick = parse(yaml, true);
+  EXPECT_EQ(full.seeds.size(), 3u);
+  EXPECT_EQ(quick.seeds.size(), 1u);
+  EXPECT_DOUBLE_EQ(parse_run_config(full.run_part).interaction.duration_s, 10);
+  EXPECT_DOUBLE_EQ(parse_run_config(quick.run_part).interaction.duration_s, 2);
+  EXPECT_TRUE(quick.quick);
+}
+
+TEST(ExperimentsConfig, SetAtPathCreatesMappings) {
+  nlohmann::json j = {{"a", {{"b", 1}}}};
+  set_at_path(j, "a.c.d", 2);
+  EXPECT_EQ(j["a"]["c"]["d"], 2);
+  EXPECT_EQ(j["a"]["b"], 1);
+  EXPECT_THROW(set_at_path(j, "a.b.x", 3), InvalidInput);
+  EXPECT_THROW(set_at_path(j, "a..x", 3), InvalidInput);
+}
+
+}  // namespace
+}  // namespace ilosa::experiments
