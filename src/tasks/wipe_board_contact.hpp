@@ -21,7 +21,7 @@ struct SpongeBoardContact {
   Eigen::Vector2d board_half_size_m = Eigen::Vector2d(0.2, 0.15);  ///< beyond it, no board
   double surface_z_m = 0.25;
   double pad_offset_m = 0.02;
-  double pad_radius_m = 0.025;
+  double pad_radius_m = 0.03;
   /// Sponge compression: a kitchen sponge is about 5 kN/m; with the arm's 600 N/m in series a
   /// 3 cm deep attractor presses with ~16 N.
   double stiffness_n_per_m = 5000.0;

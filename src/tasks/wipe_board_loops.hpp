@@ -48,7 +48,7 @@ class WipeLoopTracker {
   struct Options {
     WipeArea area;
     double min_force_n = 5.0;
-    double pad_radius_m = 0.025;
+    double pad_radius_m = 0.03;
     int phase_samples = 72;  ///< resampling of each loop's path (every 5°)
   };
   explicit WipeLoopTracker(const Options& options);

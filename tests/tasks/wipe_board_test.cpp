@@ -64,8 +64,9 @@ TEST(WipeBoardLoops, ALoopWipesOnlyTheCellsUnderThePadWhileItPresses) {
       PadContact c;
       c.p_W_pad = Eigen::Vector3d(0.45 + 0.045 * std::cos(phase), 0.018 * std::sin(phase), 0.25);
       c.p_W_contact = c.p_W_pad;
-      // Pressing on the upper half (y > 0) only unless press_all.
-      c.normal_force_n = (press_all || std::sin(phase) > 0.0 || i == 0) ? 8.0 : 1.0;
+      // Pressing on the +x half only unless press_all: the cells at x = −5 cm stay > 3 cm
+      // from every pressing sample.
+      c.normal_force_n = (press_all || std::cos(phase) > 0.0) ? 8.0 : 1.0;
       c.in_contact = true;
       tracker.add(t0 + 0.02 * i, c.p_W_pad + Eigen::Vector3d(0, 0, z), c);
     }
