@@ -1,0 +1,102 @@
+#include "lasa/dynamical_system.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <limits>
+#include <thread>
+
+#include "common/errors.hpp"
+#include "gp/dense_cholesky.hpp"
+#include "gp/regressor_registry.hpp"
+#include "kernels/kernel_registry.hpp"
+#include "learners/impedance_shaping.hpp"
+#include "learners/stabilizer.hpp"
+
+namespace ilosa::lasa {
+
+GpDynamicalSystem::GpDynamicalSystem(std::unique_ptr<gp::Regressor> fitted)
+    : gp_(std::move(fitted)) {
+  ILOSA_DEMAND(gp_ != nullptr);
+  require(gp_->input_dimension() == 2 && gp_->output_dimension() == 2,
+          "lasa: the dynamical system needs a GP from 2-D positions to 2-D velocities, got ",
+          gp_->input_dimension(), " → ", gp_->output_dimension());
+  prediction_ = gp_->make_point_prediction();
+}
+
+void GpDynamicalSystem::calibrate_stabilizer(double max_speed_m_per_s) {
+  require(std::isfinite(max_speed_m_per_s) && max_speed_m_per_s > 0,
+          "lasa: stabilizer_max_speed_m_per_s must be > 0, got ", max_speed_m_per_s);
+  const Eigen::MatrixXd X = gp_->inputs();
+  const Eigen::Vector2d shift = learners::kernel_length_scales(gp_->kernel(), 2);
+  double alpha = std::numeric_limits<double>::infinity();
+  for (Eigen::Index j = 0; j < X.rows(); ++j) {
+    gp_->predict_point(X.row(j).transpose() + shift, prediction_);
+    const double norm = prediction_.variance_gradient.norm();
+    if (norm > 0) alpha = std::min(alpha, max_speed_m_per_s / norm);
+  }
+  require(std::isfinite(alpha),
+          "lasa: the variance gradient is zero at every shifted training input, no stabiliser "
+          "gain can be chosen");
+  alpha_ = alpha;
+}
+
+Eigen::Vector2d GpDynamicalSystem::velocity(const Eigen::Vector2d& x,
+                                            const FieldTerms& terms) const {
+  gp_->predict_point(x, prediction_);
+  Eigen::Vector2d v = prediction_.mean.head<2>();
+  if (terms.modulation)
+    v *= learners::uncertainty_stiffness_factor(prediction_.latent_variance, prior_variance(),
+                                                terms.modulation_threshold);
+  if (terms.stabilizer) v -= alpha_ * prediction_.variance_gradient.head<2>();
+  return v;
+}
+
+Eigen::Vector2d GpDynamicalSystem::stabilizing_velocity(const Eigen::Vector2d& x) const {
+  gp_->predict_point(x, prediction_);
+  return -alpha_ * prediction_.variance_gradient.head<2>();
+}
+
+double GpDynamicalSystem::variance(const Eigen::Vector2d& x) const {
+  gp_->predict_point(x, prediction_);
+  return prediction_.latent_variance;
+}
+
+LearnedSystem learn_dynamical_system(const TrainingSet& set, const LasaConfig& config) {
+  config.validate();
+  const auto wall_start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
+
+  auto kernel = kernels::make_kernel(config.kernel);
+  kernel->bind_input_dimension(2);
+  gp::TrainingOptions options;
+  options.optimizer = config.optimizer;
+  options.restarts = config.restarts;
+  options.seed = config.seed;
+  options.threads = config.threads > 0
+                        ? config.threads
+                        : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  options.jitter.initial_jitter = config.jitter;
+  options.regressor = config.regressor;
+  options.sparse.inducing = config.inducing;
+  // One BLAS thread: the restarts run in parallel instead, and θ must not depend on threads.
+  gp::set_blas_threads(1);
+  auto training = gp::train_hyperparameters(*kernel, set.X, set.Y, options);
+  if (!training.usable())
+    throw NumericalError("lasa: hyper-parameter training found no usable optimum (" +
+                         hyperopt::to_string(training.status) + ": " + training.message + ")");
+
+  gp::RegressorOptions regressor_options;
+  regressor_options.exact.jitter = options.jitter;
+  regressor_options.sparse.jitter = options.jitter;
+  regressor_options.sparse.inducing_inputs = training.inducing_inputs;
+  auto regressor = gp::make_regressor(config.regressor, regressor_options);
+  regressor->fit(*training.kernel, set.X, set.Y);
+
+  const double cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return LearnedSystem{GpDynamicalSystem(std::move(regressor)), std::move(training), wall, cpu};
+}
+
+}  // namespace ilosa::lasa

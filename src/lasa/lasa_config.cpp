@@ -1,0 +1,131 @@
+#include "lasa/lasa_config.hpp"
+
+#include <cmath>
+#include <set>
+#include <variant>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "common/atomic_file.hpp"
+#include "common/errors.hpp"
+
+namespace ilosa::lasa {
+namespace {
+
+using FieldRef = std::variant<double*, int*, long*, std::uint64_t*, bool*, std::string*>;
+
+struct Field {
+  const char* name;
+  FieldRef ref;
+};
+
+// The one list of fields: adding a field to LasaConfig means adding one line here.
+std::vector<Field> fields(LasaConfig& c) {
+  return {
+      {"unit_m", &c.unit_m},
+      {"first_sample", &c.first_sample},
+      {"every", &c.every},
+      {"kernel", &c.kernel},
+      {"regressor", &c.regressor},
+      {"inducing", &c.inducing},
+      {"optimizer", &c.optimizer},
+      {"restarts", &c.restarts},
+      {"seed", &c.seed},
+      {"threads", &c.threads},
+      {"jitter", &c.jitter},
+      {"stabilizer", &c.stabilizer},
+      {"stabilizer_max_speed_m_per_s", &c.stabilizer_max_speed_m_per_s},
+      {"uncertainty_modulation", &c.uncertainty_modulation},
+      {"modulation_threshold", &c.modulation_threshold},
+      {"duration_factor", &c.duration_factor},
+      {"goal_tolerance_m", &c.goal_tolerance_m},
+      {"convergence_grid", &c.convergence_grid},
+      {"convergence_margin", &c.convergence_margin},
+      {"figures", &c.figures},
+  };
+}
+
+std::string known_keys() {
+  LasaConfig scratch;
+  std::string out;
+  for (const auto& f : fields(scratch)) out += (out.empty() ? "" : ", ") + std::string(f.name);
+  return out;
+}
+
+void positive(double value, const char* name) {
+  require(std::isfinite(value) && value > 0, "lasa config: ", name, " must be > 0, got ", value);
+}
+
+}  // namespace
+
+void LasaConfig::validate() const {
+  positive(unit_m, "unit_m");
+  require(first_sample >= 0, "lasa config: first_sample must be >= 0, got ", first_sample);
+  require(every >= 1, "lasa config: every must be >= 1, got ", every);
+  require(!kernel.empty(), "lasa config: kernel must not be empty");
+  require(inducing >= 1, "lasa config: inducing must be >= 1, got ", inducing);
+  require(restarts >= 0, "lasa config: restarts must be >= 0, got ", restarts);
+  require(threads >= 0, "lasa config: threads must be >= 0, got ", threads);
+  require(std::isfinite(jitter) && jitter >= 0, "lasa config: jitter must be >= 0, got ", jitter);
+  require(stabilizer == "none" || stabilizer == "variance-gradient", "lasa config: stabilizer '",
+          stabilizer, "' is unknown; known: none, variance-gradient");
+  positive(stabilizer_max_speed_m_per_s, "stabilizer_max_speed_m_per_s");
+  require(modulation_threshold >= 0 && modulation_threshold < 1,
+          "lasa config: modulation_threshold must be in [0, 1), got ", modulation_threshold);
+  positive(duration_factor, "duration_factor");
+  positive(goal_tolerance_m, "goal_tolerance_m");
+  require(convergence_grid >= 0 && convergence_grid != 1,
+          "lasa config: convergence_grid must be 0 (off) or >= 2, got ", convergence_grid);
+  require(std::isfinite(convergence_margin) && convergence_margin >= 0,
+          "lasa config: convergence_margin must be >= 0, got ", convergence_margin);
+}
+
+nlohmann::ordered_json config_to_json(const LasaConfig& config) {
+  LasaConfig copy = config;
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
+  for (const auto& f : fields(copy))
+    std::visit([&](auto* target) { out[f.name] = *target; }, f.ref);
+  return out;
+}
+
+LasaConfig read_lasa_config(const std::string& path, LasaConfig base) {
+  const std::string text = read_file(path);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InvalidInput("lasa config " + path + ": not valid YAML: " + e.what());
+  }
+  if (!root.IsNull()) {
+    require(root.IsMap(), "lasa config ", path, ": expected a mapping of field names to values");
+    auto all = fields(base);
+    std::set<std::string> seen;
+    for (const auto& item : root) {
+      const std::string key = item.first.as<std::string>();
+      require(seen.insert(key).second, "lasa config ", path, ": key '", key, "' given twice");
+      const Field* field = nullptr;
+      for (const auto& f : all)
+        if (key == f.name) field = &f;
+      require(field != nullptr, "lasa config ", path, ": unknown key '", key,
+              "'; known keys: ", known_keys());
+      require(item.second.IsScalar(), "lasa config ", path, ": ", key, " must be a scalar");
+      // YAML scalars carry no type: read them as the field's type.
+      std::visit(
+          [&](auto* target) {
+            using T = std::remove_pointer_t<decltype(target)>;
+            try {
+              *target = item.second.as<T>();
+            } catch (const YAML::Exception&) {
+              throw InvalidInput("lasa config " + path + ": " + key +
+                                 " has a value of the wrong type: '" + item.second.Scalar() + "'");
+            }
+          },
+          field->ref);
+    }
+  }
+  base.validate();
+  return base;
+}
+
+}  // namespace ilosa::lasa

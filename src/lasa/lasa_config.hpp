@@ -1,0 +1,75 @@
+#pragma once
+// The recipe of a LASA run (docs/lasa.md): how the GP dynamical system is learned, which field is
+// rolled out, and the convergence map. A YAML file (`ilosa lasa --config`) overrides fields by
+// name; an unknown key or a value of the wrong type is an InvalidInput error naming the key.
+#include <cstdint>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace ilosa::lasa {
+
+struct LasaConfig {
+  // --- data ---
+  /// Metres per length unit of the CSV (LASA: mm). Results are written back in that unit.
+  double unit_m = 1e-3;
+  /// Training samples: first_sample, first_sample + every, … of each demonstration
+  /// (the authors' notebook: every 10th from the 100th).
+  int first_sample = 100;
+  int every = 10;
+
+  // --- learning ---
+  /// Kernel spec or preset (docs/kernels.md); scikit-learn's start (1) and bounds (1e-5, 1e5).
+  std::string kernel = "const*matern32(ard)+white";
+  /// "exact" or "sparse-vfe" (gp/regressor_registry.hpp).
+  std::string regressor = "exact";
+  /// Inducing inputs of "sparse-vfe".
+  long inducing = 256;
+  /// A registered hyper-parameter optimiser (hyperopt): "nlopt-lbfgs", "ceres-lbfgs".
+  std::string optimizer = "nlopt-lbfgs";
+  /// Random restarts besides the kernel's initial θ, and their seed.
+  int restarts = 20;
+  std::uint64_t seed = 0;
+  /// Threads running the restarts (0: one per core); θ does not depend on it.
+  int threads = 0;
+  /// Diagonal jitter of the factorisations.
+  double jitter = 1e-10;
+
+  // --- the field that is rolled out ---
+  /// "none" or "variance-gradient": add ILoSA's stabilising prior −α∇Σ(x) (Eq. 6).
+  std::string stabilizer = "none";
+  /// α = min_j v_max / |∇Σ(ξ_j + ℓ)| over the training inputs ξ_j shifted by one length scale
+  /// per axis (the learner's recipe, with a speed in place of the force limit), in m/s.
+  double stabilizer_max_speed_m_per_s = 0.01;
+  /// Uncertainty modulation (Eq. 7 applied to the learned velocity): μ(x) is scaled by
+  /// (1 − r)/(1 − θ) where r = Σ(x)/Σ_max > θ; off when false.
+  bool uncertainty_modulation = false;
+  double modulation_threshold = 0.5;
+
+  // --- roll-outs ---
+  /// Each roll-out runs for duration_factor × its demonstration's duration at the
+  /// demonstration's time step, and stops within goal_tolerance_m of the goal (the origin).
+  double duration_factor = 1.5;
+  double goal_tolerance_m = 5e-4;
+
+  // --- convergence map ---
+  /// A convergence_grid × convergence_grid grid of starts over the demonstrations' bounding box
+  /// widened by convergence_margin of its size on each side; each start runs for
+  /// duration_factor × the longest demonstration at the median time step. 0 disables the map.
+  int convergence_grid = 10;
+  double convergence_margin = 0.1;
+
+  // --- output ---
+  /// Write DIR/field.png and DIR/convergence.png (figures.hpp).
+  bool figures = true;
+
+  void validate() const;
+};
+
+/// Every field, by name.
+nlohmann::ordered_json config_to_json(const LasaConfig& config);
+
+/// Reads a YAML (or JSON) mapping of field names to values from `path` over `base`, validated.
+LasaConfig read_lasa_config(const std::string& path, LasaConfig base = {});
+
+}  // namespace ilosa::lasa
