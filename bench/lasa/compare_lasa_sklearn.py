@@ -12,7 +12,8 @@ scikit-learn runs with one BLAS thread; its fit time is reported as wall and CPU
 wall time of `ilosa lasa` (fit_seconds, restarts on --threads) and CPU time (fit_cpu_seconds).
 
 scikit-learn takes 90-140 s per shape: --sklearn-cache FILE keeps its results (JSON, keyed by
-shape and recipe) so that a second run only re-runs ours; --sklearn-only fills the cache.
+shape and recipe) so that a second run only re-runs ours; --sklearn-only fills the cache,
+--cached-only compares only the shapes already in it.
 
 Usage: bench/lasa/compare_lasa_sklearn.py [--build build/release] [--shapes Angle,CShape]
          [--restarts 20] [--threads 2] [--sklearn-cache out/lasa-bench/sklearn.json]
@@ -165,6 +166,8 @@ def main():
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--sklearn-cache", default="")
     parser.add_argument("--sklearn-only", action="store_true")
+    parser.add_argument("--cached-only", action="store_true",
+                        help="skip the shapes without scikit-learn results in --sklearn-cache")
     args = parser.parse_args()
     cache = {}
     if args.sklearn_cache and os.path.exists(args.sklearn_cache):
@@ -182,6 +185,9 @@ def main():
             csv = os.path.join(DATA, shape + ".csv")
             demos = load(csv)
             key = f"{shape}|restarts={args.restarts}|seed={args.seed}|first={FIRST}|every={EVERY}"
+            if key not in cache and args.cached_only:
+                print(f"{shape:>8} | skipped: no scikit-learn result cached", flush=True)
+                continue
             if key not in cache:
                 cache[key] = sklearn_shape(demos, args.restarts, args.seed)
                 if args.sklearn_cache:

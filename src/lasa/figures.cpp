@@ -56,7 +56,7 @@ void write_field_figure(const ShapeRun& run, const std::string& path) {
   viz::Figure figure({900, 720, 1, 1, "", viz::colors::kWhite});
   viz::Axes& ax = figure.axes();
   label_axes(ax, run,
-             run.shape.name + ": learned field over Σ/Σ_max, demonstrations, reproductions");
+             run.shape.name + ": learned field over the variance, demonstrations, reproductions");
   ax.options().x_range = xr;
   ax.options().y_range = yr;
   ax.options().legend = viz::LegendPosition::kLowerRight;
@@ -64,7 +64,8 @@ void write_field_figure(const ShapeRun& run, const std::string& path) {
   viz::HeatMapOptions heat;
   heat.samples_x = heat.samples_y = 80;
   heat.value_range = viz::Range{0, 1};
-  heat.colorbar_label = "Σ(x) / Σ_max";
+  // ASCII only: the figure fonts have no Greek letters.
+  heat.colorbar_label = "variance / prior variance";
   viz::draw_heat_map(
       ax, [&](double x, double y) { return system.variance(Eigen::Vector2d(x, y) * unit) / prior; },
       xr, yr, heat);
