@@ -49,7 +49,7 @@ IlosaLearner& learner_for(const std::string& rule) {
     LearnerConfig config;
     config.attractor_kernel = kKernel;
     config.optimizer = "none";  // the benchmark times the control loop, not training
-    config.update_rule = rule;
+    config.update_rule = rule.substr(0, rule.find('/'));  // "<rule>[/<instance>]"
     slot = std::make_unique<IlosaLearner>(config);
     slot->train(build_training_set({spiral(1000)}, 2));
   }
@@ -89,15 +89,39 @@ void BM_Correct(benchmark::State& state, const std::string& rule) {
     state.PauseTiming();
     learner.command(x, Eigen::Vector4d(1, 0, 0, 0), command);
     state.ResumeTiming();
-    // Small alternating inputs: attractor corrections that keep the targets bounded.
-    const double sign = (q % 2) ? 1.0 : -1.0;
+    // Small inputs whose sign alternates between visits of the same point, so that the targets
+    // stay bounded (with 64 points, alternating per call would push each point the same way
+    // every time until its targets saturate, which BM_CorrectSaturated times on purpose).
+    const double sign = ((q / xs.size()) % 2) ? 1.0 : -1.0;
     const CorrectionResult r =
-        learner.correct(x, Eigen::Vector3d(0.2 * sign, -0.1 * sign, 0.1), false);
+        learner.correct(x, Eigen::Vector3d(0.2 * sign, -0.1 * sign, 0.1 * sign), false);
     added += r.added_point;
   }
   state.counters["N"] = static_cast<double>(learner.size());
   state.counters["points_added"] = static_cast<double>(added);
 }
+// The worst case: every correction at a point pushes the same way, so the attractor targets
+// saturate at ±Δ_lim, inputs turn into stiffness changes and clipping touches most rows (then
+// the change goes through one N × N × 6 product instead of a rank-one update).
+void BM_CorrectSaturated(benchmark::State& state, const std::string& rule) {
+  IlosaLearner& learner = learner_for(rule + "/saturated");
+  Command command = learner.make_command();
+  const auto xs = queries();
+  std::size_t q = 0;
+  for (auto _ : state) {
+    const Eigen::Vector3d& x = xs[q++ % xs.size()];
+    state.PauseTiming();
+    learner.command(x, Eigen::Vector4d(1, 0, 0, 0), command);
+    state.ResumeTiming();
+    learner.correct(x, Eigen::Vector3d(0.9, -0.9, 0.9), false);
+  }
+  state.counters["N"] = static_cast<double>(learner.size());
+}
+BENCHMARK_CAPTURE(BM_CorrectSaturated, kernel_scaled, std::string("kernel-scaled"))
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_CorrectSaturated, pseudo_inverse, std::string("pseudo-inverse"))
+    ->Unit(benchmark::kMicrosecond);
+
 BENCHMARK_CAPTURE(BM_Correct, kernel_scaled, std::string("kernel-scaled"))
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Correct, pseudo_inverse, std::string("pseudo-inverse"))

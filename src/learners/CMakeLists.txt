@@ -10,7 +10,6 @@ ilosa_add_library(learners
     learner_state.cpp
     model_file.cpp
     orientation.cpp
-    posterior_weights.cpp
     replay.cpp
     stabilizer.cpp
     update_rule.cpp

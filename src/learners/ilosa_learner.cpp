@@ -1,6 +1,7 @@
 #include "learners/ilosa_learner.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "common/errors.hpp"
@@ -110,7 +111,7 @@ void IlosaLearner::fit_policy(const kernels::Kernel& kernel) {
   prediction_ = policy_gp_.make_point_prediction();
   const Eigen::Index capacity = std::max(positions_.rows(), n_);
   k_star_.resize(capacity);
-  a_.resize(capacity);
+  solved_w_.resize(capacity);
   w_.resize(capacity);
   dY_.resize(capacity, kOutputs);
   unclipped_.resize(capacity, kOutputs);
@@ -253,7 +254,7 @@ void IlosaLearner::add_point(const Eigen::Vector3d& x, const Eigen::Ref<const Ei
     gripper.head(n_) = gripper_.head(n_);
     gripper_.swap(gripper);
     k_star_.resize(capacity);
-    a_.resize(capacity);
+    solved_w_.resize(capacity);
     w_.resize(capacity);
     dY_.resize(capacity, kOutputs);
     unclipped_.resize(capacity, kOutputs);
@@ -270,11 +271,8 @@ void IlosaLearner::add_point(const Eigen::Vector3d& x, const Eigen::Ref<const Ei
 
 void IlosaLearner::change_targets(const Eigen::Ref<const Eigen::VectorXd>& epsilon) {
   const double prior = policy_gp_.kernel().prior_variance() + policy_gp_.observation_noise();
-  auto k = k_star_.head(n_);
-  auto a = a_.head(n_);
   // A(ξ, x)ᵀ = (K + σn² I)⁻¹k*: the policy GP computed it in the step at x (predict_at).
-  if (rule_->needs_posterior_weights()) a = policy_gp_.last_weights();
-  const CorrectionContext context{k, a, prior};
+  const CorrectionContext context{k_star_.head(n_), policy_gp_.last_weights(), prior};
   auto dY = dY_.topRows(n_);
   auto w = w_.head(n_);
   const bool rank_one = rule_->target_direction(context, w);
@@ -289,23 +287,72 @@ void IlosaLearner::change_targets(const Eigen::Ref<const Eigen::VectorXd>& epsil
   unclipped = Y + dY;
   dY = unclipped;
   clip_targets(dY);
-  // Rows that clipping changed need more than the rank-one change.
+  if (!rank_one) {
+    dY -= Y;
+    Y += dY;
+    policy_gp_.add_to_targets(dY);
+    return;
+  }
+  // Describe each output column's change in the cheapest of three ways:
+  //  * rank-one: w ε_c, except in the few rows that clipping changed;
+  //  * sparse: only a few rows changed at all (ΔK targets held at a limit clip back everywhere);
+  //  * general: clipping touched many rows but left others changed (one K⁻¹ product).
+  // Rows outside a rank-one or sparse description are corrected one by one with a column of
+  // K⁻¹ (O(N P) each); the general columns go through one matrix-vector product each.
+  const Eigen::Index few_rows = std::max<Eigen::Index>(1, n_ / 16);
+  Eigen::Matrix<double, kOutputs, 1> rank_one_epsilon = epsilon;
+  std::array<bool, kOutputs> general{};
+  bool any_general = false;
+  for (Eigen::Index c = 0; c < kOutputs; ++c) {
+    Eigen::Index clipped = 0, changed = 0;
+    for (Eigen::Index j = 0; j < n_; ++j) {
+      clipped += dY(j, c) != unclipped(j, c);
+      changed += dY(j, c) != Y(j, c);
+    }
+    if (clipped <= changed && clipped <= few_rows) continue;  // rank-one
+    rank_one_epsilon(c) = 0;
+    general[c] = changed > few_rows;
+    any_general = any_general || general[c];
+  }
   clipped_rows_.clear();
   for (Eigen::Index j = 0; j < n_; ++j) {
-    if (dY.row(j) != unclipped.row(j)) clipped_rows_.push_back(j);
+    for (Eigen::Index c = 0; c < kOutputs; ++c) {
+      if (general[c]) continue;
+      const bool described =
+          rank_one_epsilon(c) != 0 ? dY(j, c) == unclipped(j, c) : dY(j, c) == Y(j, c);
+      if (!described) {
+        clipped_rows_.push_back(j);
+        break;
+      }
+    }
   }
   dY -= Y;
   Y += dY;
-  const auto clipped = static_cast<Eigen::Index>(clipped_rows_.size());
-  if (!rank_one || clipped > n_ / 8) {
-    policy_gp_.add_to_targets(dY);  // a general change, or one that clipping made so
-    return;
+  if (!rank_one_epsilon.isZero()) {
+    auto K_inverse_w = solved_w_.head(n_);
+    if (rule_->solved_direction(context, K_inverse_w)) {
+      policy_gp_.add_solved_rank_one_to_targets(w, K_inverse_w, rank_one_epsilon);
+    } else {
+      policy_gp_.add_rank_one_to_targets(w, rank_one_epsilon);  // α += K⁻¹w εᵀ: one product
+    }
   }
-  // α += K⁻¹w εᵀ (one matrix-vector product), then each clipped row with one column of K⁻¹.
-  policy_gp_.add_rank_one_to_targets(w, epsilon);
   for (const Eigen::Index j : clipped_rows_) {
-    extra_row_ = dY.row(j).transpose() - w(j) * epsilon;
+    extra_row_ = dY.row(j).transpose() - w(j) * rank_one_epsilon;
+    for (Eigen::Index c = 0; c < kOutputs; ++c) {
+      if (general[c]) extra_row_(c) = 0;
+    }
     policy_gp_.add_to_target_row(j, extra_row_);
+  }
+  if (any_general) {
+    auto general_change = unclipped;  // reused as workspace: the general columns of dY only
+    for (Eigen::Index c = 0; c < kOutputs; ++c) {
+      if (general[c]) {
+        general_change.col(c) = dY.col(c);
+      } else {
+        general_change.col(c).setZero();
+      }
+    }
+    policy_gp_.add_to_targets(general_change);  // skips the zero columns
   }
 }
 

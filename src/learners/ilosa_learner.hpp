@@ -25,7 +25,6 @@
 #include "learners/hyperparameter_training.hpp"
 #include "learners/impedance_shaping.hpp"
 #include "learners/learner_config.hpp"
-#include "learners/posterior_weights.hpp"
 #include "learners/stabilizer.hpp"
 #include "learners/update_rule.hpp"
 
@@ -152,7 +151,7 @@ class IlosaLearner {
   gp::PointPrediction prediction_, nullspace_prediction_;
   Eigen::Vector3d predicted_distance_, predicted_increment_, unshaped_stiffness_;
   Eigen::Index nearest_ = 0;
-  Eigen::VectorXd k_star_, a_, w_;
+  Eigen::VectorXd k_star_, w_, solved_w_;
   Eigen::MatrixXd dY_, unclipped_;
   Eigen::VectorXd extra_row_;
   std::vector<Eigen::Index> clipped_rows_;

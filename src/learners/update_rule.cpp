@@ -14,7 +14,6 @@ class PseudoInverseRule final : public UpdateRule {
  public:
   explicit PseudoInverseRule(bool clip) : clip_(clip) {}
   std::string name() const override { return "pseudo-inverse"; }
-  bool needs_posterior_weights() const override { return true; }
   bool target_direction(const CorrectionContext& context,
                         Eigen::Ref<Eigen::VectorXd> w) const override {
     const auto& a = context.posterior_weights;
@@ -56,6 +55,11 @@ class KernelScaledRule final : public UpdateRule {
   bool target_direction(const CorrectionContext& context,
                         Eigen::Ref<Eigen::VectorXd> w) const override {
     w = context.cross_covariance / context.prior_variance;
+    return true;
+  }
+  bool solved_direction(const CorrectionContext& context,
+                        Eigen::Ref<Eigen::VectorXd> K_inverse_w) const override {
+    K_inverse_w = context.posterior_weights / context.prior_variance;
     return true;
   }
   void target_change(const CorrectionContext& context,

@@ -17,7 +17,7 @@ namespace ilosa::learners {
 struct CorrectionContext {
   /// k*(ξ, x), N: the noise-free cross-covariances to the database.
   Eigen::Ref<const Eigen::VectorXd> cross_covariance;
-  /// A(ξ, x)ᵀ = (K + σn² I)⁻¹ k*, N: filled only for rules with needs_posterior_weights().
+  /// A(ξ, x)ᵀ = (K + σn² I)⁻¹ k*, N (the control step computed it anyway).
   Eigen::Ref<const Eigen::VectorXd> posterior_weights;
   /// Σ_max, the prior (noisy) variance of the GP.
   double prior_variance;
@@ -38,13 +38,18 @@ class UpdateRule {
   virtual std::string name() const = 0;
   /// Whether every correction adds a point, certain or not (the aggregation baseline).
   virtual bool always_adds_points() const { return false; }
-  /// Whether target_change() reads context.posterior_weights (costs an O(N²) product).
-  virtual bool needs_posterior_weights() const { return false; }
   /// ILoSA's rules change the targets by a rank-one matrix dY = w εᵀ. Such a rule writes w (N)
   /// and returns true, which lets the GP update α with one matrix-vector product instead of a
   /// matrix product; a rule of another form returns false and only target_change() is used.
   virtual bool target_direction(const CorrectionContext& /*context*/,
                                 Eigen::Ref<Eigen::VectorXd> /*w*/) const {
+    return false;
+  }
+  /// For a rank-one rule whose K⁻¹w the context already determines (w a multiple of k*, whose
+  /// (K + σn² I)⁻¹k* is the posterior weights): writes K⁻¹w (N) and returns true, so that the GP
+  /// update costs O(N P) instead of a matrix-vector product.
+  virtual bool solved_direction(const CorrectionContext& /*context*/,
+                                Eigen::Ref<Eigen::VectorXd> /*K_inverse_w*/) const {
     return false;
   }
   /// The target change dY (N × P) for the output correction ε (P) at x. Allocates nothing.

@@ -224,6 +224,41 @@ TEST(Learner, TargetsStayInsideTheirLimits) {
   }
 }
 
+TEST(Learner, IncrementalTargetChangesEqualARefitAfterClipping) {
+  // Saturating corrections exercise every way change_targets describes a column (rank-one with
+  // clipped rows, only the changed rows, a general column through K⁻¹): the GP updated in place
+  // must predict what a GP refitted to the same databases predicts.
+  for (const char* rule : {"kernel-scaled", "pseudo-inverse"}) {
+    LearnerConfig config = fixed_kernel_config(kShortKernel);
+    config.update_rule = rule;
+    Trained t(config);
+    for (int i = 0; i < 60; ++i) {
+      const Eigen::Vector3d x(0.6 - 0.001 * i, 0.001 * i, 0.3);
+      t.learner.command(x, kIdentity, t.command);
+      const double sign = (i / 20) % 2 ? -1.0 : 1.0;
+      t.learner.correct(x, {sign, -0.5 * sign, i % 3 ? 0.8 : -0.8}, false);
+    }
+    IlosaLearner refit(config, t.learner.state());
+    Command refit_command = refit.make_command();
+    for (int i = 0; i < 40; ++i) {
+      const Eigen::Vector3d x(0.62 - 0.002 * i, 0.002 * i, 0.3 + 0.001 * (i % 5));
+      t.learner.command(x, kIdentity, t.command);
+      refit.command(x, kIdentity, refit_command);
+      EXPECT_LT(
+          (t.command.predicted_attractor_distance_m - refit_command.predicted_attractor_distance_m)
+              .cwiseAbs()
+              .maxCoeff(),
+          1e-9)
+          << rule << " at " << i;
+      EXPECT_LT((t.command.unshaped_stiffness_n_per_m - refit_command.unshaped_stiffness_n_per_m)
+                    .cwiseAbs()
+                    .maxCoeff(),
+                1e-6)
+          << rule << " at " << i;
+    }
+  }
+}
+
 TEST(Learner, AggregateAlwaysAppends) {
   LearnerConfig config = fixed_kernel_config();
   config.update_rule = "aggregate";
