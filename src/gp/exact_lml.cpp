@@ -43,4 +43,21 @@ double exact_log_marginal_likelihood(const kernels::Kernel& kernel,
   return lml;
 }
 
+void kernel_diagonal_gradients(const kernels::Kernel& kernel,
+                               const Eigen::Ref<const Eigen::RowVectorXd>& z,
+                               Eigen::VectorXd& d_prior, Eigen::VectorXd& d_noise) {
+  Eigen::MatrixXd twice(2, z.size());
+  twice.row(0) = z;
+  twice.row(1) = z;
+  Eigen::Matrix2d diagonal = Eigen::Matrix2d::Zero(), off = Eigen::Matrix2d::Zero();
+  diagonal(0, 0) = 1;
+  off(0, 1) = off(1, 0) = 0.5;
+  const int p = kernel.num_hyperparameters();
+  Eigen::VectorXd with_noise(p);
+  d_prior.resize(p);
+  kernel.contract_gram_gradients(twice, diagonal, with_noise);
+  kernel.contract_gram_gradients(twice, off, d_prior);
+  d_noise = with_noise - d_prior;
+}
+
 }  // namespace ilosa::gp

@@ -24,4 +24,12 @@ Eigen::VectorXd lml_gradient_from_inverse(const kernels::Kernel& kernel,
                                           const Eigen::Ref<const Eigen::MatrixXd>& alpha,
                                           const Eigen::Ref<const Eigen::MatrixXd>& K_inverse);
 
+/// ∂k(x,x)/∂ log θ (the latent prior variance, into d_prior) and ∂σ²/∂ log θ (the white noise,
+/// into d_noise), exactly, from the gram of two samples at the input z: its diagonal carries
+/// k(x,x) + σ², its off-diagonal k(x,x) alone (white noise is by sample index). Stationary
+/// kernels: the same at every z.
+void kernel_diagonal_gradients(const kernels::Kernel& kernel,
+                               const Eigen::Ref<const Eigen::RowVectorXd>& z,
+                               Eigen::VectorXd& d_prior, Eigen::VectorXd& d_noise);
+
 }  // namespace ilosa::gp

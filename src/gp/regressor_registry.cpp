@@ -14,6 +14,7 @@ using Factory = std::function<std::unique_ptr<Regressor>(const RegressorOptions&
 
 const std::map<std::string, Factory>& table() {
   static const std::map<std::string, Factory> regressors = {
+      {"compact", [](const RegressorOptions& o) { return std::make_unique<CompactGp>(o.compact); }},
       {"exact", [](const RegressorOptions& o) { return std::make_unique<ExactGp>(o.exact); }},
       {"sparse-fitc",
        [](const RegressorOptions& o) { return std::make_unique<SparseFitc>(o.sparse); }},
@@ -28,6 +29,7 @@ const std::map<std::string, Factory>& table() {
 void RegressorOptions::validate() const {
   exact.validate();
   sparse.validate();
+  compact.validate();
 }
 
 std::unique_ptr<Regressor> make_regressor(const std::string& name,

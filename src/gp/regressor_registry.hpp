@@ -1,10 +1,11 @@
 #pragma once
-// Regressors by name, for configs and the CLI ("exact", "sparse-vfe"). The table lives in
-// regressor_registry.cpp (one line per regressor).
+// Regressors by name, for configs and the CLI ("compact", "exact", "sparse-fitc", "sparse-vfe").
+// The table lives in regressor_registry.cpp (one line per regressor).
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "gp/compact_gp.hpp"
 #include "gp/exact_gp.hpp"
 #include "gp/regressor.hpp"
 #include "gp/sparse_vfe.hpp"
@@ -14,7 +15,8 @@ namespace ilosa::gp {
 /// The options of every registered regressor; each reads its own part.
 struct RegressorOptions {
   ExactGpOptions exact;
-  SparseVfeOptions sparse;
+  SparseVfeOptions sparse;  ///< sparse-vfe and sparse-fitc
+  CompactGpOptions compact;
   void validate() const;
 };
 

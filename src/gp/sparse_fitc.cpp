@@ -5,30 +5,10 @@
 
 #include "common/errors.hpp"
 #include "gp/exact_gp.hpp"
+#include "gp/exact_lml.hpp"
 #include "gp/sparse_inducing.hpp"
 
 namespace ilosa::gp {
-namespace {
-
-// ∂k(x,x)/∂ log θ and ∂σ²/∂ log θ from the gram of two samples at one input (as in sparse-vfe).
-void prior_and_noise_gradients(const kernels::Kernel& kernel,
-                               const Eigen::Ref<const Eigen::RowVectorXd>& z,
-                               Eigen::VectorXd& d_prior, Eigen::VectorXd& d_noise) {
-  Eigen::MatrixXd twice(2, z.size());
-  twice.row(0) = z;
-  twice.row(1) = z;
-  Eigen::Matrix2d diagonal = Eigen::Matrix2d::Zero(), off = Eigen::Matrix2d::Zero();
-  diagonal(0, 0) = 1;
-  off(0, 1) = off(1, 0) = 0.5;
-  const int p = kernel.num_hyperparameters();
-  Eigen::VectorXd with_noise(p);
-  d_prior.resize(p);
-  kernel.contract_gram_gradients(twice, diagonal, with_noise);
-  kernel.contract_gram_gradients(twice, off, d_prior);
-  d_noise = with_noise - d_prior;
-}
-
-}  // namespace
 
 SparseFitc::SparseFitc(SparseFitcOptions options) : options_(std::move(options)) {
   options_.validate();
@@ -172,7 +152,7 @@ Eigen::VectorXd SparseFitc::log_marginal_likelihood_gradient() const {
   const Eigen::Index m = post_.Z.rows(), num = kernel_->num_hyperparameters();
   const double p = static_cast<double>(Y_.cols());
   Eigen::VectorXd d_prior, d_noise;
-  prior_and_noise_gradients(*kernel_, post_.Z.row(0), d_prior, d_noise);
+  kernel_diagonal_gradients(*kernel_, post_.Z.row(0), d_prior, d_noise);
   Eigen::VectorXd gradient = Eigen::VectorXd::Zero(num), part(num);
   Eigen::MatrixXd D = Eigen::MatrixXd::Zero(m, m);
   Eigen::MatrixXd Kfu, V, T, S, alpha, W_uf;

@@ -7,32 +7,10 @@
 
 #include "common/errors.hpp"
 #include "gp/exact_gp.hpp"
+#include "gp/exact_lml.hpp"
 #include "gp/sparse_inducing.hpp"
 
 namespace ilosa::gp {
-namespace {
-
-/// ∂k(x,x)/∂ log θ (the latent prior variance) and ∂σ²/∂ log θ (the white noise), exactly, from
-/// the gram of two samples at the same input: its diagonal carries k(x,x) + σ², its off-diagonal
-/// k(x,x) alone (white noise is by sample index).
-void prior_and_noise_gradients(const kernels::Kernel& kernel,
-                               const Eigen::Ref<const Eigen::RowVectorXd>& z,
-                               Eigen::VectorXd& d_prior, Eigen::VectorXd& d_noise) {
-  Eigen::MatrixXd twice(2, z.size());
-  twice.row(0) = z;
-  twice.row(1) = z;
-  Eigen::Matrix2d diagonal = Eigen::Matrix2d::Zero(), off = Eigen::Matrix2d::Zero();
-  diagonal(0, 0) = 1;
-  off(0, 1) = off(1, 0) = 0.5;
-  const int p = kernel.num_hyperparameters();
-  Eigen::VectorXd with_noise(p);
-  d_prior.resize(p);
-  kernel.contract_gram_gradients(twice, diagonal, with_noise);
-  kernel.contract_gram_gradients(twice, off, d_prior);
-  d_noise = with_noise - d_prior;
-}
-
-}  // namespace
 
 void SparseVfeOptions::validate() const {
   jitter.validate();
@@ -268,7 +246,7 @@ Eigen::VectorXd SparseVfe::log_marginal_likelihood_gradient() const {
   const Eigen::Index m = Z_.rows(), num = kernel_->num_hyperparameters();
   const double n = static_cast<double>(n_), p = static_cast<double>(Y_.cols());
   Eigen::VectorXd d_prior, d_noise;
-  prior_and_noise_gradients(*kernel_, Z_.row(0), d_prior, d_noise);
+  kernel_diagonal_gradients(*kernel_, Z_.row(0), d_prior, d_noise);
   const GradientWeights g = gradient_weights();
 
   // The gram contraction of W_uu also carries tr(W_uu) ∂σ², which K_uu (a cross matrix) does

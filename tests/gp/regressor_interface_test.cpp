@@ -80,7 +80,7 @@ TEST_P(RegressorInterface, ObservationNoiseIsTheKernelsWhiteNoise) {
   const auto k = kernel();
   auto gp = make(d);
   gp->fit(*k, d.X, d.Y);
-  // The exact GP adds its jitter (1e-10 here) to the training diagonal.
+  // The exact and compact GPs add their jitter (1e-10 here) to the training diagonal.
   EXPECT_NEAR(gp->observation_noise(), k->noise_variance(), 2e-10);
   auto p = gp->make_point_prediction();
   gp->predict_point(Eigen::Vector3d(0.6, 0.1, 0.35), p);
@@ -92,7 +92,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         Case{"exact", "const(value=0.5)*rbf(ard,length_scale=0.15)+white(noise=0.01)"},
         Case{"sparse-vfe", "const(value=0.5)*rbf(ard,length_scale=0.15)+white(noise=0.01)"},
-        Case{"sparse-fitc", "const(value=0.5)*rbf(ard,length_scale=0.15)+white(noise=0.01)"}),
+        Case{"sparse-fitc", "const(value=0.5)*rbf(ard,length_scale=0.15)+white(noise=0.01)"},
+        Case{"compact", "const(value=0.5)*wendland(ard,length_scale=0.25)+white(noise=0.01)"}),
     [](const auto& info) {
       std::string name = info.param.regressor;
       for (auto& c : name)

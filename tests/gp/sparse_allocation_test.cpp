@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "gp/compact_gp.hpp"
 #include "gp/sparse_fitc.hpp"
 #include "gp/sparse_vfe.hpp"
 #include "kernels/kernel_registry.hpp"
@@ -52,6 +53,19 @@ TEST(SparseFitcPredictPoint, AllocatesNothingInSteadyState) {
   EXPECT_EQ(malloc_calls.load() - before, 0);
   gp.fit(*kernels::make_kernel("ilosa"), X, Y);
   EXPECT_GT(malloc_calls.load() - before, 0);
+}
+
+TEST(CompactGpPredictPoint, AllocatesNothingInSteadyState) {
+  if (ILOSA_UNDER_ASAN) GTEST_SKIP() << "malloc is AddressSanitizer's in this build";
+  Eigen::MatrixXd X = Eigen::MatrixXd::Random(300, 3) * 0.3;
+  Eigen::MatrixXd Y = Eigen::MatrixXd::Random(300, 3) * 0.01;
+  CompactGp gp;
+  gp.fit(*kernels::make_kernel("const*wendland(ard,length_scale=0.2)+white(noise=0.01)"), X, Y);
+  auto p = gp.make_point_prediction();
+  gp.predict_point(Eigen::Vector3d(0, 0, 0), p);  // sizes the neighbour workspace
+  const long before = malloc_calls.load();
+  for (int i = 0; i < 100; ++i) gp.predict_point(Eigen::Vector3d(0.001 * i, -0.05, 0.02), p);
+  EXPECT_EQ(malloc_calls.load() - before, 0);
 }
 
 }  // namespace

@@ -350,7 +350,8 @@ TEST(SparseVfeTraining, MaximisesTheBoundWithFixedInducingInputs) {
 }
 
 TEST(RegressorRegistry, BuildsByNameAndListsTheKnownNames) {
-  EXPECT_EQ(regressor_names(), (std::vector<std::string>{"exact", "sparse-fitc", "sparse-vfe"}));
+  EXPECT_EQ(regressor_names(),
+            (std::vector<std::string>{"compact", "exact", "sparse-fitc", "sparse-vfe"}));
   RegressorOptions options;
   options.sparse.inducing = 7;
   auto sparse = make_regressor("sparse-vfe", options);
@@ -359,9 +360,9 @@ TEST(RegressorRegistry, BuildsByNameAndListsTheKnownNames) {
   sparse->fit(*kernels::make_kernel(kKernel), d.X, d.Y);
   EXPECT_EQ(dynamic_cast<SparseVfe&>(*sparse).inducing_inputs().rows(), 7);
   EXPECT_EQ(make_regressor("exact")->name(), "exact");
-  EXPECT_THAT(
-      [] { make_regressor("fitc"); },
-      ::testing::ThrowsMessage<InvalidInput>(HasSubstr("known: exact, sparse-fitc, sparse-vfe")));
+  EXPECT_THAT([] { make_regressor("fitc"); },
+              ::testing::ThrowsMessage<InvalidInput>(
+                  HasSubstr("known: compact, exact, sparse-fitc, sparse-vfe")));
 }
 
 }  // namespace
