@@ -75,11 +75,17 @@ void draw_heat_map(Axes& axes, const GridScalarField& field, HeatMapOptions opti
     const PixelRect a = ax.plot_area();
     const double x0 = field.x(0), x1 = field.x(field.x.size() - 1);
     const double y0 = field.y(0), y1 = field.y(field.y.size() - 1);
+    // The mapping is affine: data = origin + pixel-centre offset × step (no per-pixel lookup
+    // of the layout).
+    const Eigen::Vector2d origin = ax.to_data(a.x, a.y);
+    const double step_x = 1 / ax.x_scale(), step_y = -1 / ax.y_scale();
     for (int py = a.y; py < a.y + a.height; ++py) {
+      const double dy = origin.y() + (py - a.y + 0.5) * step_y;
+      if (dy < y0 || dy > y1) continue;
       for (int px = a.x; px < a.x + a.width; ++px) {
-        const Eigen::Vector2d d = ax.to_data(px + 0.5, py + 0.5);
-        if (d.x() < x0 || d.x() > x1 || d.y() < y0 || d.y() > y1) continue;
-        canvas.set_pixel(px, py, scale.color(sample(field, d.x(), d.y(), interpolate)));
+        const double dx = origin.x() + (px - a.x + 0.5) * step_x;
+        if (dx < x0 || dx > x1) continue;
+        canvas.set_pixel(px, py, scale.color(sample(field, dx, dy, interpolate)));
       }
     }
   });

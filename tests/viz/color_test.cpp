@@ -52,6 +52,11 @@ TEST(VizColor, ColorbarMapsKnownValuesToKnownColours) {
     EXPECT_LE(color_distance(image.at(column, row), bar->scale.color(value)), 2)
         << "value " << value << " at row " << row;
   }
+  // Known colours: 5 of 0 … 10 is magma's middle knot, 10 its last.
+  EXPECT_LE(color_distance(image.at(column, static_cast<int>(bar->row_of(5))), Rgb{181, 54, 122}),
+            2);
+  EXPECT_LE(color_distance(image.at(column, static_cast<int>(bar->row_of(10))), Rgb{252, 253, 191}),
+            2);
   // High values at the top: the top row is the map's last colour, the bottom row its first.
   EXPECT_EQ(image.at(column, bar->bar.y), colormap_color(Colormap::kMagma, 1));
   EXPECT_EQ(image.at(column, bar->bar.y + bar->bar.height - 1),
