@@ -1,5 +1,6 @@
 # Experiment B of the ILoSA paper: pushing a box to a goal; in the contact-loss variant the box
-# is removed mid-push. Variable stiffness with a bounded attractor distance (ILoSA) vs an
+# is removed mid-push (the contact-loss variants teach on the full push and evaluate with the
+# box taken away). Variable stiffness with a bounded attractor distance (ILoSA) vs an
 # attractor-only policy (constant stiffness, unbounded attractor distance, and the controller's
 # attractor-error clip raised to match). Paper: peak speed after contact loss with variable K and
 # bounded Δx less than half that of attractor-only.
@@ -19,11 +20,11 @@ seeds: [1, 2, 3]
 variants:
   # The teaching and evaluation of the full push: goal error, data efficiency.
   variable-stiffness: {}
-  # The same learner, evaluated with the box taken away 3 s into the push.
+  # Taught on the full push, evaluated with the box taken away 3 s into the push.
   variable-stiffness-contact-loss:
-    task: {parameters: {remove_box_at_s: 3}}
+    evaluation: {task_parameters: {remove_box_at_s: 3}}
   attractor-only-contact-loss:
-    task: {parameters: {remove_box_at_s: 3}}
+    evaluation: {task_parameters: {remove_box_at_s: 3}}
     learner:
       max_stiffness_increment_n_per_m: 0
       max_stiffness_target_n_per_m: 0

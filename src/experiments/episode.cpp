@@ -85,11 +85,7 @@ class Episode {
 
   EpisodeOutput run() {
     const auto start = std::chrono::steady_clock::now();
-    task_ = tasks::make_task(config_.task, task_parameters(config_.task_parameters));
-    control::SimbodyPandaOptions options = task_->robot_options();
-    options.controller.max_position_error_m = config_.robot.max_position_error_m;
-    robot_ = std::make_unique<control::SimbodyPanda>(options);
-    task_->build_scene(*robot_);
+    build_scene(config_.task_parameters);
     teacher_ = std::make_unique<tasks::ScriptedTeacher>(
         *task_, teacher_for_run(config_.teacher, run_.seed_index), run_.seed);
 
@@ -116,6 +112,14 @@ class Episode {
  private:
   void say(const std::string& line) const {
     if (progress_) progress_(run_.id() + ": " + line);
+  }
+
+  void build_scene(const nlohmann::json& parameters) {
+    task_ = tasks::make_task(config_.task, task_parameters(parameters));
+    control::SimbodyPandaOptions options = task_->robot_options();
+    options.controller.max_position_error_m = config_.robot.max_position_error_m;
+    robot_ = std::make_unique<control::SimbodyPanda>(options);
+    task_->build_scene(*robot_);
   }
 
   void demonstrate_and_train() {
@@ -211,6 +215,15 @@ class Episode {
 
   void evaluate() {
     const auto& ec = config_.evaluation;
+    if (!ec.task_parameters.empty()) {
+      // A fresh scene for the evaluation's parameters; the teaching scene stays alive (the
+      // teacher refers to its task) but is not used again.
+      nlohmann::json parameters = config_.task_parameters;
+      parameters.merge_patch(ec.task_parameters);
+      teaching_task_ = std::move(task_);
+      teaching_robot_ = std::move(robot_);
+      build_scene(parameters);
+    }
     for (int k = 0; k < ec.rollouts; ++k) {
       std::shared_ptr<RecordedDisturbance> disturbance;
       if (ec.disturbance) {
@@ -239,6 +252,8 @@ class Episode {
   ProgressSink progress_;
   std::unique_ptr<tasks::Task> task_;
   std::unique_ptr<control::SimbodyPanda> robot_;
+  std::unique_ptr<tasks::Task> teaching_task_;
+  std::unique_ptr<control::SimbodyPanda> teaching_robot_;
   std::unique_ptr<tasks::ScriptedTeacher> teacher_;
   std::unique_ptr<learners::IlosaLearner> learner_;
   learners::Command command_;

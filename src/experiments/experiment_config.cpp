@@ -120,7 +120,9 @@ nlohmann::json RunConfig::to_json() const {
   d["learner"]["preset"] = learner_preset;
   d["interaction"] = {{"max_correction_rounds", interaction.max_correction_rounds},
                       {"duration_s", interaction.duration_s}};
-  d["evaluation"] = {{"rollouts", evaluation.rollouts}, {"duration_s", evaluation.duration_s}};
+  d["evaluation"] = {{"rollouts", evaluation.rollouts},
+                     {"duration_s", evaluation.duration_s},
+                     {"task_parameters", evaluation.task_parameters}};
   if (evaluation.disturbance) {
     d["evaluation"]["disturbance"] = {
         {"mean_n", o.mean_n},           {"stddev_n", o.stddev_n},
@@ -194,6 +196,15 @@ RunConfig parse_run_config(const nlohmann::json& run_part, const std::string& pa
     c.evaluation.rollouts =
         static_cast<int>(r.integer_at_least("rollouts", c.evaluation.rollouts, 1));
     c.evaluation.duration_s = r.number_in("duration_s", c.evaluation.duration_s, 0.01, 3600);
+    const auto& evaluation_parameters = r.raw("task_parameters");
+    if (!evaluation_parameters.is_null()) {
+      if (!evaluation_parameters.is_object())
+        fail_field(r.field_path("task_parameters"), "must be a mapping", evaluation_parameters);
+      for (auto it = evaluation_parameters.begin(); it != evaluation_parameters.end(); ++it)
+        if (!it->is_number())
+          fail_field(join_path(r.field_path("task_parameters"), it.key()), "must be a number", *it);
+      c.evaluation.task_parameters = evaluation_parameters;
+    }
     const auto& disturbance = r.raw("disturbance");
     c.evaluation.disturbance = !disturbance.is_null();
     if (c.evaluation.disturbance)
@@ -210,6 +221,14 @@ RunConfig parse_run_config(const nlohmann::json& run_part, const std::string& pa
     tasks::make_task(c.task, parameters);
   } catch (const InvalidInput& e) {
     throw InvalidInput(root.field_path("task") + ": " + e.what());
+  }
+  for (auto it = c.evaluation.task_parameters.begin(); it != c.evaluation.task_parameters.end();
+       ++it)
+    parameters[it.key()] = it->get<double>();
+  try {
+    tasks::make_task(c.task, parameters);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(root.field_path("evaluation.task_parameters") + ": " + e.what());
   }
   for (std::size_t k = 0; k < c.teacher.profiles.size(); ++k)
     teacher_for_run(c.teacher, k, root.field_path("teacher"));

@@ -60,6 +60,10 @@ struct EvaluationConfig {
   /// Roll-outs without feedback after the interaction, each from the task's start.
   int rollouts = 1;
   double duration_s = 10.0;
+  /// Task parameters changed for the evaluation only (a patch over task.parameters), e.g.
+  /// experiment B teaches the full push and evaluates with the box removed. When given, the
+  /// evaluation runs on a fresh robot and scene built from the patched parameters.
+  nlohmann::json task_parameters = nlohmann::json::object();
   /// The paper's random pushes (A′); seeded per run and roll-out.
   bool disturbance = false;
   control::RandomForceDisturbance::Options disturbance_options;

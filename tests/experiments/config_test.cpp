@@ -108,6 +108,14 @@ TEST(ExperimentsConfig, ErrorsNameTheFieldPathAndTheValue) {
             "(0, 1), got 2");
   EXPECT_EQ(error_of(kBase + "sweep: {learner.update_rule: []}\n"),
             "sweep.learner.update_rule: must be a non-empty list, got []");
+  const std::string evaluation =
+      error_of(kBase + "evaluation: {task_parameters: {release_force_n: 500}}\n");
+  EXPECT_EQ(evaluation.rfind("evaluation.task_parameters: ", 0), 0u) << evaluation;
+  EXPECT_NE(evaluation.find("release_force_n"), std::string::npos) << evaluation;
+  EXPECT_EQ(error_of(kBase + "teacher: {profile: guru}\n").rfind("teacher.profile: ", 0), 0u);
+  EXPECT_EQ(error_of(kBase + "teacher: {parameters: {patience: 2}}\n")
+                .rfind("teacher.parameters.patience: unknown teacher profile field", 0),
+            0u);
   EXPECT_EQ(error_of(kBase + "variants: {\"a b\": {}}\n"),
             "variants.a b: a variant name may use letters, digits, - _ ., got \"a b\"");
 }
