@@ -215,6 +215,26 @@ BENCHMARK(BM_Fit)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 
+// One control step of the compact regressor at N = 100 000 (~65 stored entries per row of K):
+// neighbour query, mean, local variance and its gradient; CPU time per step.
+void BM_CompactStep(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  Eigen::MatrixXd X, Y;
+  ilosa::bench::benchmark_trajectory(n, X, Y);
+  auto gp = regressor(3, 0);
+  gp->fit(*ilosa::kernels::make_kernel(kCompactKernel100k), X, Y);
+  auto p = gp->make_point_prediction();
+  std::vector<Eigen::Vector3d> queries;
+  for (int i = 0; i < 64; ++i)
+    queries.push_back(X.row((i * 1237) % n).transpose() + Eigen::Vector3d(3e-5, -2e-5, 1e-5));
+  std::size_t q = 0;
+  for (auto _ : state) {
+    gp->predict_point(queries[q++ % queries.size()], p);
+    benchmark::DoNotOptimize(p.variance_gradient.data());
+  }
+}
+BENCHMARK(BM_CompactStep)->Arg(100000)->Unit(benchmark::kMicrosecond);
+
 // FITC objective + gradient at N = 100 000, M = 256 (as BM_SparseVfeObjective).
 void BM_SparseFitcObjective(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0)), m = static_cast<int>(state.range(1));
