@@ -149,12 +149,14 @@ def read_ours(out):
     return m, [rep[rep[:, 0] == k][:, 2:4] * MM for k in np.unique(rep[:, 0])]
 
 
-def ours_shape(build, csv, restarts, seed, threads):
+def ours_shape(build, csv, restarts, seed, threads, scipy_tolerances):
     exe = os.path.join(ROOT, build, "apps", "ilosa")
     with tempfile.TemporaryDirectory() as out:
         config = os.path.join(out, "config.yaml")
         with open(config, "w") as f:
             f.write(f"restarts: {restarts}\nseed: {seed}\nthreads: {threads}\n")
+            if scipy_tolerances:  # scipy's L-BFGS-B defaults, which scikit-learn uses
+                f.write("optimizer_function_tolerance: 2.220446049250313e-09\noptimizer_gradient_tolerance: 1e-05\n")
         subprocess.run([exe, "lasa", "--data", csv, "--out", out, "--config", config], check=True,
                        capture_output=True, text=True)
         return read_ours(out)
@@ -172,6 +174,8 @@ def main():
     parser.add_argument("--ours-from", default="",
                         help="read our results from an `ilosa lasa --all` output directory (default recipe) "
                              "instead of running ours again")
+    parser.add_argument("--scipy-tolerances", action="store_true",
+                        help="run ours with scikit-learn's stopping rules (ftol 2.2e-9, gtol 1e-5)")
     parser.add_argument("--cached-only", action="store_true",
                         help="skip the shapes without scikit-learn results in --sklearn-cache")
     args = parser.parse_args()
@@ -212,7 +216,7 @@ def main():
                     print(f"{shape:>8} | skipped: {args.ours_from} has another recipe", flush=True)
                     continue
             else:
-                m, reps = ours_shape(args.build, csv, args.restarts, args.seed, args.threads)
+                m, reps = ours_shape(args.build, csv, args.restarts, args.seed, args.threads, args.scipy_tolerances)
             # The same metric code on our reproductions must give our metrics.json's DTW and SEA.
             check, _ = metrics(reps, demos, lambda p: np.zeros_like(p))
             xcheck = max(abs(check["dtw_mm"] - m["dtw_mm"]) / max(m["dtw_mm"], 1e-9),

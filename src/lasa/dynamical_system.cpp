@@ -72,6 +72,9 @@ LearnedSystem learn_dynamical_system(const TrainingSet& set, const LasaConfig& c
   gp::TrainingOptions options;
   options.optimizer = config.optimizer;
   options.restarts = config.restarts;
+  options.optimizer_options.relative_function_tolerance = config.optimizer_function_tolerance;
+  options.optimizer_options.gradient_tolerance = config.optimizer_gradient_tolerance;
+  options.optimizer_options.max_evaluations = config.optimizer_max_evaluations;
   options.seed = config.seed;
   options.threads = config.threads > 0
                         ? config.threads

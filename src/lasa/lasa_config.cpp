@@ -34,6 +34,9 @@ std::vector<Field> fields(LasaConfig& c) {
       {"seed", &c.seed},
       {"threads", &c.threads},
       {"jitter", &c.jitter},
+      {"optimizer_function_tolerance", &c.optimizer_function_tolerance},
+      {"optimizer_gradient_tolerance", &c.optimizer_gradient_tolerance},
+      {"optimizer_max_evaluations", &c.optimizer_max_evaluations},
       {"stabilizer", &c.stabilizer},
       {"stabilizer_max_speed_m_per_s", &c.stabilizer_max_speed_m_per_s},
       {"uncertainty_modulation", &c.uncertainty_modulation},
@@ -68,6 +71,14 @@ void LasaConfig::validate() const {
   require(restarts >= 0, "lasa config: restarts must be >= 0, got ", restarts);
   require(threads >= 0, "lasa config: threads must be >= 0, got ", threads);
   require(std::isfinite(jitter) && jitter >= 0, "lasa config: jitter must be >= 0, got ", jitter);
+  require(std::isfinite(optimizer_function_tolerance) && optimizer_function_tolerance >= 0,
+          "lasa config: optimizer_function_tolerance must be >= 0, got ",
+          optimizer_function_tolerance);
+  require(std::isfinite(optimizer_gradient_tolerance) && optimizer_gradient_tolerance >= 0,
+          "lasa config: optimizer_gradient_tolerance must be >= 0, got ",
+          optimizer_gradient_tolerance);
+  require(optimizer_max_evaluations >= 1,
+          "lasa config: optimizer_max_evaluations must be >= 1, got ", optimizer_max_evaluations);
   require(stabilizer == "none" || stabilizer == "variance-gradient", "lasa config: stabilizer '",
           stabilizer, "' is unknown; known: none, variance-gradient");
   positive(stabilizer_max_speed_m_per_s, "stabilizer_max_speed_m_per_s");

@@ -34,6 +34,11 @@ struct LasaConfig {
   int threads = 0;
   /// Diagonal jitter of the factorisations.
   double jitter = 1e-10;
+  /// Per-start stopping rules (hyperopt/optimizer_options.hpp; the project's defaults).
+  /// scikit-learn's L-BFGS-B (scipy's defaults) stops at 2.2e-9 and 1e-5 respectively.
+  double optimizer_function_tolerance = 1e-10;
+  double optimizer_gradient_tolerance = 1e-8;
+  int optimizer_max_evaluations = 500;
 
   // --- the field that is rolled out ---
   /// "none" or "variance-gradient": add ILoSA's stabilising prior −α∇Σ(x) (Eq. 6).
