@@ -17,8 +17,9 @@ ScalarKernel::ScalarKernel(std::string name, std::string parameter, double value
           " must be > 0, got ", value);
   require(lower > 0 && upper > lower, "kernel '", name_,
           "': bounds must satisfy 0 < lower < upper, got [", lower, ", ", upper, "]");
-  require(value >= lower && value <= upper, "kernel '", name_, "': ", parameter_, " ", value,
+  require(within_bounds(value, lower, upper), "kernel '", name_, "': ", parameter_, " ", value,
           " is outside its bounds [", lower, ", ", upper, "]");
+  value_ = onto_bounds(value, lower, upper);
 }
 
 std::string ScalarKernel::to_string() const {

@@ -22,10 +22,11 @@ DistanceKernel::DistanceKernel(std::string name, bool ard, const ParameterSettin
   for (std::size_t i = 0; i < length_scale.values.size(); ++i) {
     const double l = length_scale.values[i];
     require(std::isfinite(l) && l > 0, "kernel '", name_, "': length_scale must be > 0, got ", l);
-    require(l >= length_scale.lower && l <= length_scale.upper, "kernel '", name_,
+    require(within_bounds(l, length_scale.lower, length_scale.upper), "kernel '", name_,
             "': length_scale ", l, " is outside its bounds [", length_scale.lower, ", ",
             length_scale.upper, "]");
-    length_scale_(static_cast<Eigen::Index>(i)) = l;
+    length_scale_(static_cast<Eigen::Index>(i)) =
+        onto_bounds(l, length_scale.lower, length_scale.upper);
   }
   if (ard_ && length_scale_.size() > 1) dimension_ = static_cast<int>(length_scale_.size());
 }

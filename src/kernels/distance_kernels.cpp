@@ -99,9 +99,10 @@ RationalQuadraticKernel::RationalQuadraticKernel(bool ard, const ParameterSettin
       alpha_upper_(alpha.upper) {
   require(alpha.values.size() == 1, "kernel 'rq': alpha takes one value, got ",
           alpha.values.size());
-  require(alpha_ > 0 && alpha_ >= alpha_lower_ && alpha_ <= alpha_upper_,
+  require(alpha_ > 0 && within_bounds(alpha_, alpha_lower_, alpha_upper_),
           "kernel 'rq': alpha must be > 0 and inside its bounds [", alpha_lower_, ", ",
           alpha_upper_, "], got ", alpha_);
+  alpha_ = onto_bounds(alpha_, alpha_lower_, alpha_upper_);
 }
 
 std::unique_ptr<Kernel> RationalQuadraticKernel::clone() const {

@@ -1,5 +1,6 @@
 #include "kernels/kernel.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -59,6 +60,15 @@ double Kernel::value(const Eigen::Ref<const Eigen::VectorXd>& a,
 Eigen::VectorXd Kernel::gram_diagonal(const Eigen::Ref<const Eigen::MatrixXd>& X) const {
   // Stationary kernels: the same prior variance at every input, plus each sample's own noise.
   return Eigen::VectorXd::Constant(X.rows(), prior_variance() + noise_variance());
+}
+
+bool within_bounds(double value, double lower, double upper) {
+  constexpr double kRoundOff = 1e-12;
+  return value >= lower * (1 - kRoundOff) && value <= upper * (1 + kRoundOff);
+}
+
+double onto_bounds(double value, double lower, double upper) {
+  return std::min(upper, std::max(lower, value));
 }
 
 std::string format_number(double value) {

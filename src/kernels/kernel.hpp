@@ -119,4 +119,10 @@ class Kernel {
 /// Formats a number so that it parses back to the same double.
 std::string format_number(double value);
 
+/// True if `value` lies in [lower, upper] up to round-off (1e-12 relative): a trained value at a
+/// bound is exp(log θ) and can land one ulp beyond it, and its spec must still parse.
+bool within_bounds(double value, double lower, double upper);
+/// `value` moved onto [lower, upper] (use after within_bounds: it only removes round-off).
+double onto_bounds(double value, double lower, double upper);
+
 }  // namespace ilosa::kernels

@@ -37,6 +37,23 @@ TEST(KernelRegistry, ToStringParsesBackToTheSameKernel) {
   }
 }
 
+TEST(KernelRegistry, AValueAtItsBoundAfterTrainingStillParses) {
+  // Training works in log θ: exp(log 0.04) is 0.04000000000000001, one ulp above the bound,
+  // and a model saved at that optimum must load (found by the experiment runner's model files).
+  auto kernel = make_kernel(
+      "const(value=0.001,bounds=[0.0005,0.04])*rbf(ard,length_scale=0.05,bounds=[0.025,0.1])");
+  kernel->bind_input_dimension(3);
+  Eigen::VectorXd log_theta = kernel->log_upper_bounds();
+  kernel->set_log_hyperparameters(log_theta);
+  auto again = make_kernel(kernel->to_string());
+  again->bind_input_dimension(3);
+  EXPECT_DOUBLE_EQ(again->hyperparameters()[0].value, 0.04);
+  EXPECT_LE(again->hyperparameters()[0].value, 0.04);  // moved onto the bound, not beyond
+  // Beyond round-off it is still an error naming the value.
+  EXPECT_THROW(make_kernel("const(value=0.0401,bounds=[0.0005,0.04])"), InvalidInput);
+  EXPECT_THROW(make_kernel("rbf(length_scale=0.0249,bounds=[0.025,0.1])"), InvalidInput);
+}
+
 TEST(KernelRegistry, IlosaPresetHasTheReferenceBoundsAndStart) {
   auto kernel = make_kernel("ilosa");
   kernel->bind_input_dimension(3);
