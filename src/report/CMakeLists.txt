@@ -1,0 +1,13 @@
+# The paper report (`ilosa paper`): runs the default experiments, regenerates the paper's
+# figures from their results and writes report.md / report.html. Also the learner-on-a-plane
+# fields that `ilosa field` draws.
+ilosa_add_library(report
+  SOURCES
+    dependency_versions.cpp
+    learner_plane.cpp
+    paper_figures.cpp
+    paper_reference.cpp
+    paper_report.cpp
+    paper_suite.cpp
+    report_document.cpp
+  PUBLIC_DEPS ilosa::experiments ilosa::viz ilosa::learners ilosa::common Eigen3::Eigen)
