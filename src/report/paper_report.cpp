@@ -1,11 +1,11 @@
 #include "report/paper_report.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <ostream>
-#include <set>
 
 #include "common/atomic_file.hpp"
 #include "report/dependency_versions.hpp"
@@ -27,16 +27,11 @@ std::string utc_now() {
   return text;
 }
 
-// The rows of one experiment's table: per group, the table's metrics first, then the rest.
+// The rows of one experiment's table: per group, the metrics of the paper's table.
 std::vector<std::vector<std::string>> experiment_rows(const PaperExperimentResult& e) {
   std::vector<std::vector<std::string>> rows;
   for (const auto& [group, g] : e.result.summary.groups) {
-    std::vector<std::string> order = table_metrics(e.spec.key);
-    const std::set<std::string> listed(order.begin(), order.end());
-    for (const auto& [metric, value] : g.metrics) {
-      if (!listed.count(metric)) order.push_back(metric);
-    }
-    for (const std::string& metric : order) {
+    for (const std::string& metric : table_metrics(e.spec.key)) {
       const auto it = g.metrics.find(metric);
       const MetricDisplay display = metric_display(metric);
       std::string measured = "–";
@@ -54,6 +49,21 @@ std::vector<std::vector<std::string>> experiment_rows(const PaperExperimentResul
                     std::to_string(g.runs) + " (" + std::to_string(g.failed) + ")", "", ""});
   }
   return rows;
+}
+
+// Every other metric the runs recorded, one line per group (means).
+std::vector<std::string> other_metrics(const PaperExperimentResult& e) {
+  const auto& listed = table_metrics(e.spec.key);
+  std::vector<std::string> lines;
+  for (const auto& [group, g] : e.result.summary.groups) {
+    std::string line;
+    for (const auto& [metric, value] : g.metrics) {
+      if (std::find(listed.begin(), listed.end(), metric) != listed.end() || value.n == 0) continue;
+      line += (line.empty() ? "" : ", ") + metric + " " + number(value.mean);
+    }
+    if (!line.empty()) lines.push_back(group + ": " + line + ".");
+  }
+  return lines;
 }
 
 }  // namespace
@@ -94,6 +104,12 @@ ReportDocument build_paper_document(const PaperSuiteResult& suite,
                   std::to_string(e.result.failed) + " failed, " + number(e.seconds, "%.1f") +
                   " s. Results in `" + e.result.out_dir + "`.");
     doc.table({"variant", "metric", "this run (mean ± sd)", "n", "paper"}, experiment_rows(e));
+    const auto others = other_metrics(e);
+    if (!others.empty()) {
+      std::string text = "Other metrics of these runs (means): ";
+      for (const auto& line : others) text += line + " ";
+      doc.paragraph(text.substr(0, text.size() - 1));
+    }
     for (const auto& run : e.result.runs) {
       if (!run.ok) doc.paragraph("Run " + run.id + " failed: " + run.error);
     }
