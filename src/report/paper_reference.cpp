@@ -39,10 +39,14 @@ FindingCheck ratio_check(const experiments::Summary* s, const std::string& exper
   FindingCheck check{experiment, claim, "not measured in this run", std::nullopt};
   const auto a = mean_of(s, numerator, metric), b = mean_of(s, denominator, metric);
   if (!a || !b) return check;
-  const double ratio = *a / *b;
   check.measured = numerator + " " + format("%.3g", *a * scale) + " " + unit + ", " + denominator +
-                   " " + format("%.3g", *b * scale) + " " + unit + ": ratio " +
-                   format("%.3g", ratio);
+                   " " + format("%.3g", *b * scale) + " " + unit;
+  if (!(*b > 0)) {  // no ratio: e.g. the attractor-only runs never reached the contact loss
+    check.measured += ": no ratio (the second is 0)";
+    return check;
+  }
+  const double ratio = *a / *b;
+  check.measured += ": ratio " + format("%.3g", ratio);
   check.holds = at_least ? ratio >= bound : ratio <= bound;
   return check;
 }
@@ -99,7 +103,8 @@ MetricDisplay metric_display(const std::string& metric) {
       {"correction_rounds", {"correction rounds", 1}},
       {"consistency_m", {"consistency (max RMSE between loops) [cm]", 100}},
       {"peak_speed_after_contact_loss_mps", {"peak speed after contact loss [m/s]", 1}},
-      {"loops_completed", {"loops wiped", 1}},
+      {"loops_completed", {"loops completed", 1}},
+      {"loops_wiped", {"loops wiped (every cell)", 1}},
       {"diverged_rollouts", {"diverged roll-outs", 1}},
   };
   const auto it = known.find(metric);
@@ -114,7 +119,7 @@ const std::vector<std::string>& table_metrics(const std::string& experiment) {
       {"B",
        {"success_rate", "feedback_time_s", "data_efficiency", "goal_error_m",
         "peak_speed_after_contact_loss_mps"}},
-      {"C", {"success_rate", "loops_completed", "consistency_m", "data_efficiency"}},
+      {"C", {"success_rate", "loops_completed", "loops_wiped", "consistency_m", "data_efficiency"}},
       {"D",
        {"success_rate", "total_teaching_time_s", "correction_rounds", "data_efficiency",
         "feedback_time_s"}},
@@ -140,11 +145,15 @@ std::vector<FindingCheck> check_findings(
     const auto* c = find_summary(summaries, "C");
     FindingCheck check{"C", "at least 5 wiped loops with consistency ≤ 1 cm (paper: 0.3 cm)",
                        "not measured in this run", std::nullopt};
-    const auto loops = mean_of(c, "free", "loops_completed");
+    const auto loops = mean_of(c, "free", "loops_wiped");
     const auto consistency = mean_of(c, "free", "consistency_m");
     if (loops && consistency) {
       check.measured = format("%.3g loops wiped, consistency %.3g cm", *loops, *consistency * 100);
       check.holds = *loops >= 5 && *consistency <= 0.01;
+    } else if (loops) {  // consistency needs two loops
+      check.measured =
+          format("%.3g loops wiped; consistency not measured (fewer than two loops)", *loops);
+      check.holds = false;
     }
     out.push_back(check);
   }

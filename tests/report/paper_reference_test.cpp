@@ -38,7 +38,7 @@ TEST(PaperReference, FindingsHoldFailOrAreNotMeasured) {
       {"B",
        summary_with({{"variable-stiffness-contact-loss", "peak_speed_after_contact_loss_mps", 0.4},
                      {"attractor-only-contact-loss", "peak_speed_after_contact_loss_mps", 0.5}})},
-      {"C", summary_with({{"free", "loops_completed", 5}, {"free", "consistency_m", 0.004}})},
+      {"C", summary_with({{"free", "loops_wiped", 5}, {"free", "consistency_m", 0.004}})},
       {"A",
        summary_with({{"one-demo", "success_rate", 1.0}, {"one-demo", "data_efficiency", 0.95}})},
   };
@@ -50,6 +50,11 @@ TEST(PaperReference, FindingsHoldFailOrAreNotMeasured) {
   EXPECT_FALSE(finding(checks, "D").holds.has_value());  // no D summary
   EXPECT_NE(finding(checks, "B").measured.find("ratio 0.8"), std::string::npos);
 
+  summaries[1]
+      .second.groups["attractor-only-contact-loss"]
+      .metrics["peak_speed_after_contact_loss_mps"]
+      .mean = 0;  // the attractor-only runs never lost contact: no ratio, not a pass or fail
+  EXPECT_FALSE(finding(check_findings(summaries), "B").holds.has_value());
   summaries[3].second.groups["one-demo"].metrics["data_efficiency"].mean = 0.85;
   EXPECT_FALSE(*finding(check_findings(summaries), "A").holds);
 }
