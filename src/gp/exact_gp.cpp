@@ -4,6 +4,7 @@
 
 #include "common/errors.hpp"
 #include "gp/exact_lml.hpp"
+#include "gp/row_storage.hpp"
 
 namespace ilosa::gp {
 
@@ -59,15 +60,10 @@ const kernels::Kernel& ExactGp::kernel() const {
 void ExactGp::ensure_capacity(Eigen::Index n) {
   const Eigen::Index capacity = X_.rows();
   if (n <= capacity) return;
-  const Eigen::Index grown = std::max<Eigen::Index>({n, 2 * capacity, 16});
-  auto grow_rows = [&](Eigen::MatrixXd& m) {
-    Eigen::MatrixXd bigger(grown, m.cols());
-    bigger.topRows(n_) = m.topRows(n_);
-    m.swap(bigger);
-  };
-  grow_rows(X_);
-  grow_rows(Y_);
-  grow_rows(alpha_);
+  const Eigen::Index grown = grown_capacity(n, capacity);
+  grow_rows(X_, grown, n_);
+  grow_rows(Y_, grown, n_);
+  grow_rows(alpha_, grown, n_);
   Eigen::MatrixXd inverse(grown, grown);
   inverse.topLeftCorner(n_, n_) = K_inverse_.topLeftCorner(n_, n_);
   K_inverse_.swap(inverse);

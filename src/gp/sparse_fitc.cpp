@@ -6,6 +6,7 @@
 #include "common/errors.hpp"
 #include "gp/exact_gp.hpp"
 #include "gp/exact_lml.hpp"
+#include "gp/row_storage.hpp"
 #include "gp/sparse_inducing.hpp"
 
 namespace ilosa::gp {
@@ -40,17 +41,10 @@ const kernels::Kernel& SparseFitc::kernel() const {
 void SparseFitc::ensure_capacity(Eigen::Index n) {
   const Eigen::Index capacity = X_.rows();
   if (n <= capacity) return;
-  const Eigen::Index grown = std::max<Eigen::Index>({n, 2 * capacity, 16});
-  auto grow_rows = [&](Eigen::MatrixXd& m) {
-    Eigen::MatrixXd bigger(grown, m.cols());
-    bigger.topRows(n_) = m.topRows(n_);
-    m.swap(bigger);
-  };
-  grow_rows(X_);
-  grow_rows(Y_);
-  Eigen::VectorXd bigger(grown);
-  bigger.head(n_) = lambda_.head(n_);
-  lambda_.swap(bigger);
+  const Eigen::Index grown = grown_capacity(n, capacity);
+  grow_rows(X_, grown, n_);
+  grow_rows(Y_, grown, n_);
+  grow_rows(lambda_, grown, n_);
 }
 
 void SparseFitc::whitened_cross(Eigen::Index start, Eigen::Index rows, Eigen::MatrixXd& Kfu,

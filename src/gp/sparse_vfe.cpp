@@ -8,6 +8,7 @@
 #include "common/errors.hpp"
 #include "gp/exact_gp.hpp"
 #include "gp/exact_lml.hpp"
+#include "gp/row_storage.hpp"
 #include "gp/sparse_inducing.hpp"
 
 namespace ilosa::gp {
@@ -65,14 +66,9 @@ const kernels::Kernel& SparseVfe::kernel() const {
 void SparseVfe::ensure_capacity(Eigen::Index n) {
   const Eigen::Index capacity = X_.rows();
   if (n <= capacity) return;
-  const Eigen::Index grown = std::max<Eigen::Index>({n, 2 * capacity, 16});
-  auto grow_rows = [&](Eigen::MatrixXd& m) {
-    Eigen::MatrixXd bigger(grown, m.cols());
-    bigger.topRows(n_) = m.topRows(n_);
-    m.swap(bigger);
-  };
-  grow_rows(X_);
-  grow_rows(Y_);
+  const Eigen::Index grown = grown_capacity(n, capacity);
+  grow_rows(X_, grown, n_);
+  grow_rows(Y_, grown, n_);
 }
 
 void SparseVfe::fit(const kernels::Kernel& kernel, const Eigen::Ref<const Eigen::MatrixXd>& X,

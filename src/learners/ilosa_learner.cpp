@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "common/errors.hpp"
+#include "gp/row_storage.hpp"
 #include "kernels/kernel_registry.hpp"
 #include "learners/orientation.hpp"
 
@@ -31,14 +32,6 @@ HyperparameterTrainingOptions training_options(const LearnerConfig& config) {
   options.seed = config.optimizer_seed;
   options.jitter = config.gp_jitter;
   return options;
-}
-
-// Grows the rows of `m` to at least `rows`, keeping the first `keep` rows.
-void grow_rows(Eigen::MatrixXd& m, Eigen::Index rows, Eigen::Index keep) {
-  if (m.rows() >= rows) return;
-  Eigen::MatrixXd bigger(rows, m.cols());
-  bigger.topRows(keep) = m.topRows(keep);
-  m.swap(bigger);
 }
 
 }  // namespace
@@ -246,13 +239,11 @@ void IlosaLearner::clip_targets(Eigen::Ref<Eigen::MatrixXd> Y) const {
 void IlosaLearner::add_point(const Eigen::Vector3d& x, const Eigen::Ref<const Eigen::VectorXd>& y) {
   const Eigen::Index nearest = nearest_;
   if (n_ + 1 > positions_.rows()) {
-    const Eigen::Index capacity = std::max<Eigen::Index>(2 * n_, 16);
-    grow_rows(positions_, capacity, n_);
-    grow_rows(Y_, capacity, n_);
-    grow_rows(orientations_, capacity, n_);
-    Eigen::VectorXd gripper(capacity);
-    gripper.head(n_) = gripper_.head(n_);
-    gripper_.swap(gripper);
+    const Eigen::Index capacity = gp::grown_capacity(n_ + 1, positions_.rows());
+    gp::grow_rows(positions_, capacity, n_);
+    gp::grow_rows(Y_, capacity, n_);
+    gp::grow_rows(orientations_, capacity, n_);
+    gp::grow_rows(gripper_, capacity, n_);
     k_star_.resize(capacity);
     solved_w_.resize(capacity);
     w_.resize(capacity);
