@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <vector>
 
 #include "common/errors.hpp"
 
@@ -64,6 +65,19 @@ PlaneSection plane_of_least_spread(const Eigen::MatrixXd& points) {
   Eigen::Index fixed = 0;
   spread.minCoeff(&fixed);
   return plane_fixing(static_cast<int>(fixed), mean(fixed));
+}
+
+PlaneSection plane_through_median(const Eigen::MatrixXd& points, int fixed_axis) {
+  require(points.rows() > 0 && points.cols() == 3 && points.allFinite(),
+          "plane_through_median: needs finite N x 3 points, got ", points.rows(), " x ",
+          points.cols());
+  require(fixed_axis >= 0 && fixed_axis < 3, "plane_through_median: axis must be 0, 1 or 2, got ",
+          fixed_axis);
+  std::vector<double> values(points.col(fixed_axis).data(),
+                             points.col(fixed_axis).data() + points.rows());
+  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), middle, values.end());
+  return plane_fixing(fixed_axis, *middle);
 }
 
 PlaneWindow padded_window(const PlaneSection& plane, const Eigen::MatrixXd& points, double fraction,

@@ -33,6 +33,9 @@ struct PlaneSection {
 PlaneSection parse_plane(const std::string& text, const std::string& field);
 /// The plane through the mean of `points` (N × 3, N ≥ 1) normal to their axis of least spread.
 PlaneSection plane_of_least_spread(const Eigen::MatrixXd& points);
+/// The plane normal to `fixed_axis` (0, 1, 2) through the median of `points` along it, e.g. the
+/// board of a wiping task, where the samples in contact outnumber those of the approach.
+PlaneSection plane_through_median(const Eigen::MatrixXd& points, int fixed_axis);
 
 /// The plotted window: the points' box on the plane plus `fraction` of its size (at least
 /// `min_pad_m`) on every side.

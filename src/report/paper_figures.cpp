@@ -7,6 +7,7 @@
 
 #include "common/csv_table.hpp"
 #include "common/errors.hpp"
+#include "experiments/metrics.hpp"
 #include "learners/model_file.hpp"
 #include "report/learner_plane.hpp"
 #include "viz/figure.hpp"
@@ -84,8 +85,9 @@ struct View {
   PlaneWindow window;
 };
 
+// The plane is normal to `normal_axis` if given, else to the points' axis of least spread.
 View view_of(const std::vector<const learners::IlosaLearner*>& learners,
-             const Eigen::MatrixXd& extra_points) {
+             const Eigen::MatrixXd& extra_points, std::optional<int> normal_axis = std::nullopt) {
   Eigen::Index total = extra_points.rows();
   for (const auto* l : learners) total += l->size();
   Eigen::MatrixXd all(total, 3);
@@ -97,7 +99,7 @@ View view_of(const std::vector<const learners::IlosaLearner*>& learners,
   }
   all.bottomRows(extra_points.rows()) = extra_points;
   View view;
-  view.plane = plane_of_least_spread(all);
+  view.plane = normal_axis ? plane_through_median(all, *normal_axis) : plane_of_least_spread(all);
   view.window = padded_window(view.plane, all);
   return view;
 }
@@ -212,7 +214,8 @@ std::vector<FigureRecord> unplug_figures(const PaperSuiteResult& suite,
 FigureRecord rollout_field_figure(const PaperSuiteResult& suite, const std::string& key,
                                   const std::string& group, FigureRecord record,
                                   std::unique_ptr<viz::Figure> (*make)(const viz::FieldPanel&),
-                                  bool split_loops, const std::string& report_dir) {
+                                  bool per_loop, std::optional<int> normal_axis,
+                                  const std::string& report_dir) {
   const auto run = first_run(suite, key, group);
   if (!run) {
     record.skipped = "no successful " + key + " '" + group + "' run in this suite";
@@ -224,28 +227,14 @@ FigureRecord rollout_field_figure(const PaperSuiteResult& suite, const std::stri
     return record;
   }
   const Rollout rollout = evaluation_rollout(*run);
-  const View view = view_of({learner.get()}, rollout.position_m);
+  const View view = view_of({learner.get()}, rollout.position_m, normal_axis);
   viz::FieldPanel panel = field_panel(sample(*learner, view), view.plane.describe());
   add_rollout(panel, rollout, view.plane, "evaluation roll-out");
-  if (split_loops && !panel.trajectories.empty()) {
-    // The wiping task reports when each loop started and ended: one trajectory per loop.
+  if (per_loop && !panel.trajectories.empty()) {
+    // One trajectory per loop, split as the runner's consistency metric splits them.
     std::vector<viz::Trajectory> loops;
-    for (int k = 0;; ++k) {
-      const auto& m = run->record->metrics;
-      const auto start = m.find("loop_" + std::to_string(k) + "_start_s");
-      const auto end = m.find("loop_" + std::to_string(k) + "_end_s");
-      if (start == m.end() || end == m.end()) break;
-      std::vector<Eigen::Index> rows;
-      for (Eigen::Index i = 0; i < rollout.time_s.size(); ++i) {
-        if (rollout.time_s(i) >= start->second && rollout.time_s(i) <= end->second)
-          rows.push_back(i);
-      }
-      if (rows.size() < 2) continue;
-      Eigen::MatrixXd p(static_cast<Eigen::Index>(rows.size()), 3);
-      for (std::size_t r = 0; r < rows.size(); ++r)
-        p.row(static_cast<Eigen::Index>(r)) = rollout.position_m.row(rows[r]);
-      loops.push_back(
-          {view.plane.project(p), "loop " + std::to_string(k + 1), std::nullopt, false});
+    for (const Eigen::MatrixXd& loop : experiments::split_loops(panel.trajectories[0].points)) {
+      loops.push_back({loop, "loop " + std::to_string(loops.size() + 1), std::nullopt, false});
     }
     if (!loops.empty()) panel.trajectories = loops;
   }
@@ -310,7 +299,7 @@ std::vector<FigureRecord> render_paper_figures(const PaperSuiteResult& suite,
        "Fig. 4: attractor force field of the box-pushing skill, with the evaluation roll-out "
        "and its stiffness ellipses.",
        "", ""},
-      &viz::make_push_box_field_figure, false, report_dir));
+      &viz::make_push_box_field_figure, false, std::nullopt, report_dir));
   out.push_back(contact_loss_figure(suite, report_dir));
   out.push_back(rollout_field_figure(
       suite, "C", "free",
@@ -318,14 +307,14 @@ std::vector<FigureRecord> render_paper_figures(const PaperSuiteResult& suite,
        "Fig. 6: attractor force field of the wiping skill, with the evaluation roll-out and its "
        "stiffness ellipses.",
        "", ""},
-      &viz::make_wiping_field_figure, false, report_dir));
+      &viz::make_wiping_field_figure, false, 2, report_dir));  // on the board (z)
   out.push_back(rollout_field_figure(
       suite, "C", "obstacle",
       {"fig7-obstacle-loops",
        "Fig. 7: wiping field after the obstacle correction, with the loops of the evaluation "
        "roll-out.",
        "", ""},
-      &viz::make_obstacle_field_figure, true, report_dir));
+      &viz::make_obstacle_field_figure, true, 2, report_dir));
   return out;
 }
 

@@ -18,6 +18,10 @@ TEST(LearnerPlane, PlaneOfLeastSpreadAndParsing) {
   EXPECT_EQ(plane.axes[0], 0);
   EXPECT_EQ(plane.axes[1], 1);
   EXPECT_EQ(parse_plane("y=0.1", "--plane").fixed_axis, 1);
+  const PlaneSection board = plane_through_median(points, 2);
+  EXPECT_EQ(board.fixed_axis, 2);
+  EXPECT_DOUBLE_EQ(board.value_m, 0.3);
+  EXPECT_THROW(plane_through_median(points, 3), InvalidInput);
   EXPECT_THROW(parse_plane("w=1", "--plane"), InvalidInput);
   EXPECT_THROW(parse_plane("z=abc", "--plane"), InvalidInput);
 }
