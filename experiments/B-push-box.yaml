@@ -12,6 +12,9 @@ task:
 teacher: {profile: expert, demonstrations: 1}
 learner:
   preset: default
+  # ℓ ≤ 0.1 m as in the authors' 2022 code (the reference ℓ ≤ 0.2 m is where every trained
+  # kernel ends on these 25–30 cm paths; docs/experiments.md compares both)
+  attractor_kernel: ilosa-2022
   update_rule: pseudo-inverse
   optimizer_restarts: 5
 interaction: {max_correction_rounds: 3, duration_s: 10}

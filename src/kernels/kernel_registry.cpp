@@ -23,6 +23,13 @@ struct Registry {
   std::map<std::string, std::string> presets{
       {"ilosa", kIlosaPresetSpec},
       // The null-space GP of the reference code: the same form, ℓ ∈ [0.025, 0.1] m.
+      // The attractor kernel of the authors' later public code (ILoSA.py of the TERI project,
+      // 2022): the reference form with ℓ ∈ [0.025, 0.1] m instead of [0.025, 0.2] m. On the
+      // 25–30 cm paths of the paper's tasks every trained reference kernel sits on ℓ = 0.2 m,
+      // so the bound, not the data, sets how far a correction reaches (docs/experiments.md).
+      {"ilosa-2022",
+       "const(value=0.01,bounds=[0.0005,0.04])*rbf(ard,length_scale=0.1,bounds=[0.025,0.1])"
+       "+white(noise=0.00025,bounds=[0.0001,0.0005])"},
       {"ilosa-nullspace",
        "const(value=0.01,bounds=[0.0005,0.04])*rbf(ard,length_scale=0.05,bounds=[0.025,0.1])"
        "+white(noise=0.00025,bounds=[0.0001,0.0005])"},

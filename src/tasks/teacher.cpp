@@ -29,6 +29,16 @@ constexpr double kAcrossMotionCosine = 0.5;
 /// Pressing below this fraction of a region's force is too light; from the firm one on, enough.
 constexpr double kLightPressFraction = 0.5;
 constexpr double kFirmPressFraction = 0.8;
+/// A person pushes the knob further the longer the robot does not give: a push (the stall push,
+/// the press on the board) builds up from zero to full deflection over this time, as the hand's
+/// pull builds up in a demonstration. (Started at full deflection, Eq. 5 turns the whole push
+/// into stiffness where the attractor distance is small, e.g. at the seated plug: 2000 N/m ×
+/// 1 cm = 20 N never pulls out a 30 N detent.)
+constexpr double kPushBuildUpS = 1.0;
+/// A correction of a deviation is a short tap of the knob: every policy tick with input moves the
+/// attractor by u·Δ_lim (Eq. 4), so a knob held for a reaction time (15 ticks) would ask for
+/// 15 times the correction; a person who has seen that flicks it.
+constexpr double kTapS = 0.05;
 
 /// The person's wrist holding the tool's orientation while dragging the arm: a rotational
 /// spring-damper about the intended orientation (the hand force itself is control::TeacherHand).
@@ -95,6 +105,15 @@ double precision_factor(const TaskIntent& intent, const Eigen::Vector3d& p_W) {
   }
   return factor;
 }
+
+/// Whether a region's force acts across the motion there (pressing on a board) rather than
+/// along it (pulling, pushing, inserting).
+bool across_motion(const ForceRegion& region, const PathPoint& on_path) {
+  return std::abs(on_path.tangent_W.dot(region.direction_W)) < kAcrossMotionCosine;
+}
+
+/// The stretch of a periodic path one loop long (its loops overlap in space).
+double loop_window_s(const TaskIntent& intent) { return intent.duration_s() / intent.loops; }
 
 }  // namespace
 
@@ -213,6 +232,10 @@ void ScriptedTeacher::begin_episode() {
   stall_since_s_ = -1.0;
   light_since_s_ = -1.0;
   goal_was_in_reach_ = false;
+  tap_u_.setZero();
+  tap_until_s_ = -1.0;
+  watch_until_s_ = -1.0;
+  deviated_since_s_ = -1.0;
 }
 
 TeleopInput ScriptedTeacher::perceive(const control::RobotState& state,
@@ -241,11 +264,43 @@ TeleopInput ScriptedTeacher::perceive(const control::RobotState& state,
   const bool at_end = in_last_loop && (p - path_end).norm() < 0.5 * intent_.goal_tolerance_m;
   const bool finished = progress.success || at_end;
 
-  // Off the path: push back towards it.
-  const Eigen::Vector3d deviation = closest.p_W_m - p;
-  if (deviation.norm() > profile_.deviation_tolerance_m) in.u = profile_.gain_per_m * deviation;
+  // Off the path: push back towards it, when the deviation matters for the task (beyond the
+  // profile's tolerance and the task's own goal tolerance: a plug carried to a goal within 3 cm
+  // is not steered on a centimetre) and lasts (for the person's patience: the recoil after the
+  // plug gives is not fought). A person knows their input arrives late and judges where the
+  // robot will be by then (its position plus its velocity times the delay): a robot already
+  // moving back onto the path is not pushed on, so person and robot do not oscillate.
+  const Eigen::Vector3d anticipated = p + profile_.reaction_delay_s * state.V_WE.head<3>();
+  const PathPoint anticipated_closest =
+      intent_.loops == 1
+          ? intent_.closest_point(anticipated)
+          : intent_.closest_point(anticipated, path_time_s_ - 0.2 * loop_window_s(intent_),
+                                  path_time_s_ + 0.6 * loop_window_s(intent_));
+  // The correction is a tap (kTapS), then the person watches what it did before tapping again
+  // (the move-and-wait strategy of people operating with a delay, Ferrell 1965): the next
+  // decision waits until the robot's answer to the tap's end has been seen (the tap reaches the
+  // device one reaction time after the decision, its effect is seen one more after that).
+  const Eigen::Vector3d deviation = anticipated_closest.p_W_m - anticipated;
+  const double tolerance_m = std::max(profile_.deviation_tolerance_m, intent_.goal_tolerance_m);
+  if (deviation.norm() <= tolerance_m) {
+    deviated_since_s_ = -1.0;
+  } else if (deviated_since_s_ < 0.0) {
+    deviated_since_s_ = state.time_s;
+  }
+  const double tau = profile_.reaction_delay_s;
+  if (state.time_s < tap_until_s_) {
+    in.u = tap_u_;
+  } else if (state.time_s >= watch_until_s_ && deviated_since_s_ >= 0.0 &&
+             state.time_s - deviated_since_s_ >= profile_.patience_s) {
+    tap_u_ = profile_.gain_per_m * deviation;
+    tap_until_s_ = state.time_s + kTapS;
+    watch_until_s_ = state.time_s + kTapS + 2.0 * tau;
+    in.u = tap_u_;
+  }
 
-  // Stalled before the end: push on, along the force the task needs where it needs one.
+  // Stalled before the end: push on, along the force the task needs where it needs one along
+  // the motion (the plug that does not come out is pulled); where the force is across the motion
+  // (the sponge pressed on the board) the robot is pushed on along the path.
   if (speed < kStallSpeedMps && !finished) {
     if (stall_since_s_ < 0.0) stall_since_s_ = state.time_s;
   } else if (speed > 2.0 * kStallSpeedMps || finished) {
@@ -253,21 +308,22 @@ TeleopInput ScriptedTeacher::perceive(const control::RobotState& state,
   }
   if (stall_since_s_ >= 0.0 && state.time_s - stall_since_s_ >= profile_.patience_s) {
     Eigen::Vector3d direction = Eigen::Vector3d::Zero();
-    if (const ForceRegion* region = intent_.force_region_at(p)) {
-      direction = region->direction_W;
+    const ForceRegion* stall_region = intent_.force_region_at(p);
+    if (stall_region != nullptr && !across_motion(*stall_region, closest)) {
+      direction = stall_region->direction_W;
     } else {
       const Eigen::Vector3d ahead = intent_.position_at(closest.time_s + 0.5) - p;
       if (ahead.norm() > 1e-6) direction = ahead.normalized();
     }
-    in.u += profile_.push_input * direction;
+    const double pushing_s = state.time_s - stall_since_s_ - profile_.patience_s;
+    in.u += profile_.push_input * std::min(1.0, pushing_s / kPushBuildUpS) * direction;
   }
 
   // Pressing too lightly where the task needs force across the motion (the sponge on the
   // board): push along the force after patience. Force along the motion (pulling, pushing a
   // box, inserting) is left to the stall rule: a person does not push on into a vanished box.
   const ForceRegion* region = intent_.force_region_at(p);
-  const bool across = region != nullptr &&
-                      std::abs(closest.tangent_W.dot(region->direction_W)) < kAcrossMotionCosine;
+  const bool across = region != nullptr && across_motion(*region, closest);
   // The contact's force on the TCP, negated: what the robot applies along the region's direction.
   const double applied_n =
       region != nullptr ? -progress.contact_force_W_n.dot(region->direction_W) : 0.0;
@@ -277,7 +333,8 @@ TeleopInput ScriptedTeacher::perceive(const control::RobotState& state,
     light_since_s_ = -1.0;
   }
   if (light_since_s_ >= 0.0 && state.time_s - light_since_s_ >= profile_.patience_s) {
-    in.u += profile_.push_input * region->direction_W;
+    const double pressing_s = state.time_s - light_since_s_ - profile_.patience_s;
+    in.u += profile_.push_input * std::min(1.0, pressing_s / kPushBuildUpS) * region->direction_W;
   }
 
   if (!in.u.isZero()) {

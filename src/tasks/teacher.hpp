@@ -107,6 +107,10 @@ class ScriptedTeacher {
   double stall_since_s_ = -1.0;
   double light_since_s_ = -1.0;
   bool goal_was_in_reach_ = false;
+  Eigen::Vector3d tap_u_ = Eigen::Vector3d::Zero();  // the deviation tap being given
+  double tap_until_s_ = -1.0;                        // the tap is held until then
+  double watch_until_s_ = -1.0;                      // no new tap before then
+  double deviated_since_s_ = -1.0;                   // off the path since then
 };
 
 }  // namespace ilosa::tasks

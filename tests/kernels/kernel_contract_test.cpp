@@ -39,7 +39,7 @@ INSTANTIATE_TEST_SUITE_P(
         ContractCase{"const(value=1,bounds=[0.1,10])*rbf(ard,length_scale=0.5,bounds=[0.2,3])"
                      "+white(noise=0.01,bounds=[0.001,0.1])",
                      3},
-        ContractCase{"ilosa", 3},
+        ContractCase{"ilosa", 3}, ContractCase{"ilosa-2022", 3},
         ContractCase{"const*matern32(ard,bounds=[0.2,3])+white(noise=0.01,bounds=[0.001,1])", 2},
         ContractCase{"(rbf(bounds=[0.2,3])+matern52(bounds=[0.2,3]))*(const(bounds=[0.5,2])+white("
                      "noise=0.1,bounds=[0.01,1]))",

@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "common/errors.hpp"
@@ -114,13 +115,18 @@ std::vector<TeleopInput> stuck_plug_inputs(const TeacherProfile& profile, std::u
 
 TEST(ScriptedTeacher, AStuckPlugIsPulledAlongThePullAxisAfterPatienceAndDelay) {
   const TeacherProfile expert = teacher_profile("expert");  // patience 0.5 s, delay 0.15 s
-  const std::vector<TeleopInput> inputs = stuck_plug_inputs(expert, 5, 1.5);
+  const std::vector<TeleopInput> inputs = stuck_plug_inputs(expert, 5, 2.5);
   const double first = expert.patience_s + expert.reaction_delay_s;
+  const double build_up_s = 1.0;  // the push grows from zero to full deflection in 1 s
   for (std::size_t k = 0; k < inputs.size(); ++k) {
     const double t = 0.01 * static_cast<double>(k);
     if (t < first - 0.015) {
       EXPECT_FALSE(inputs[k].active()) << "t = " << t;
-    } else if (t > first + 0.015) {
+    } else if (t < first + build_up_s) {
+      // Building up: at most the ramp's value plus 4 sigma of the expert's noise (0.03).
+      EXPECT_LE(inputs[k].u.z(), (t - first + 0.015) / build_up_s + 0.12) << "t = " << t;
+      EXPECT_LT(inputs[k].u.head<2>().norm(), 0.2) << "t = " << t;
+    } else if (t > first + build_up_s + 0.015) {
       EXPECT_GT(inputs[k].u.z(), 0.8) << "t = " << t;
       EXPECT_LT(inputs[k].u.head<2>().norm(), 0.2) << "t = " << t;
       EXPECT_FALSE(inputs[k].goal_pressed);
@@ -152,10 +158,11 @@ TEST(ScriptedTeacher, ADeviationIsPushedBackAndTheGoalButtonPressedOnceAtTheGoal
   ScriptedTeacher teacher(*task, calm, 1);
   teacher.begin_episode();
   const TaskIntent intent = task->intent(0);
-  // Moving along the path but 5 cm off it along −x: pushed back along +x after the delay.
+  // Moving along the path but 5 cm off it along −x: after the patience (0.5 s) and the delay
+  // (0.15 s), pushed back along +x.
   const Eigen::Vector3d on_path = intent.position_at(0.8 * intent.duration_s());
   TeleopInput in;
-  for (int k = 0; k < 30; ++k) {
+  for (int k = 0; k < 67; ++k) {
     in = teacher.feedback(
         at(0.01 * k, on_path - Eigen::Vector3d(0.05, 0, 0), Eigen::Vector3d(0, 0.1, 0)),
         TaskProgress{});
@@ -164,11 +171,57 @@ TEST(ScriptedTeacher, ADeviationIsPushedBackAndTheGoalButtonPressedOnceAtTheGoal
   EXPECT_EQ(in.u.y(), 0.0);
   // At rest at the path's end: one press, after the delay.
   int presses = 0;
-  for (int k = 30; k < 200; ++k) {
+  for (int k = 67; k < 250; ++k) {
     presses +=
         teacher.feedback(at(0.01 * k, intent.path.back().p_WE_m), TaskProgress{}).goal_pressed;
   }
   EXPECT_EQ(presses, 1);
+}
+
+TEST(ScriptedTeacher, ADeviationIsCorrectedByATapThenWatched) {
+  // Move and wait: once the deviation has lasted the patience (0.5 s), a 50 ms tap reaches the
+  // device one delay (0.15 s) later; no new tap until its effect was seen (tap + 2 delays).
+  const auto task = make_task("unplug");
+  TeacherProfile calm = teacher_profile("expert");  // delay 0.15 s
+  calm.input_noise = 0.0;
+  ScriptedTeacher teacher(*task, calm, 1);
+  teacher.begin_episode();
+  const TaskIntent intent = task->intent(0);
+  const Eigen::Vector3d on_path = intent.position_at(0.8 * intent.duration_s());
+  for (int k = 0; k < 150; ++k) {
+    const double t = 0.01 * k;
+    const TeleopInput in = teacher.feedback(
+        at(t, on_path - Eigen::Vector3d(0.05, 0, 0), Eigen::Vector3d(0, 0.1, 0)), TaskProgress{});
+    // Decisions at 0.5 s and 0.5 + 0.05 + 0.3 = 0.85 s, each on the device 0.15 s later.
+    const bool tap = (t > 0.655 && t < 0.695) || (t > 1.005 && t < 1.045);
+    const bool quiet = t < 0.645 || (t > 0.705 && t < 0.995) || (t > 1.055 && t < 1.345);
+    if (tap) {
+      EXPECT_NEAR(in.u.x(), 1.0, 1e-12) << "t = " << t;
+    }
+    if (quiet) {
+      EXPECT_FALSE(in.active()) << "t = " << t;
+    }
+  }
+}
+
+TEST(ScriptedTeacher, ARobotMovingBackOntoThePathIsNotPushed) {
+  // 3 cm off the path but coming back at 0.2 m/s (a first-order return): where the robot will
+  // be when an input would arrive (0.15 s later) is on the path, so the person does not push.
+  const auto task = make_task("unplug");
+  TeacherProfile calm = teacher_profile("expert");
+  calm.input_noise = 0.0;
+  ScriptedTeacher teacher(*task, calm, 1);
+  teacher.begin_episode();
+  const TaskIntent intent = task->intent(0);
+  const Eigen::Vector3d on_path = intent.position_at(0.8 * intent.duration_s());
+  for (int k = 0; k < 40; ++k) {
+    const double t = 0.01 * k;
+    const double off_m = 0.03 * std::exp(-t / 0.15);  // a first-order return, 0.15 s
+    const Eigen::Vector3d p = on_path - Eigen::Vector3d(off_m, 0, 0);
+    const Eigen::Vector3d v(off_m / 0.15, 0.0, 0.0);
+    const TeleopInput in = teacher.feedback(at(t, p, v), TaskProgress{});
+    EXPECT_FALSE(in.active()) << "t = " << t;
+  }
 }
 
 /// Moves along the wipe-board intent's loops (on the path, at its speed) pressing with
@@ -199,12 +252,70 @@ TEST(ScriptedTeacher, PressingTooLightlyOnTheBoardIsPushedDownAfterPatience) {
   const double first = expert.patience_s + expert.reaction_delay_s;
   for (std::size_t k = 0; k < light.size(); ++k) {
     const double t = 0.01 * static_cast<double>(k);
+    const double build_up_s = 1.0;  // the press grows from zero to full deflection in 1 s
     if (t < first - 0.015) {
       EXPECT_EQ(light[k].u.z(), 0.0) << "t = " << t;
-    } else if (t > first + 0.015) {
+    } else if (t < first + build_up_s - 0.015) {
+      EXPECT_LE(light[k].u.z(), 0.0) << "t = " << t;
+      EXPECT_GE(light[k].u.z(), -(t - first + 0.015) / build_up_s) << "t = " << t;
+    } else if (t > first + build_up_s + 0.015) {
       EXPECT_LT(light[k].u.z(), -0.9) << "t = " << t;
     }
     EXPECT_EQ(firm[k].u.z(), 0.0) << "t = " << t;
+  }
+}
+
+TEST(ScriptedTeacher, ARobotStalledOnTheBoardIsPushedAlongThePathNotIntoTheBoard) {
+  // Pressing firmly but standing still where the loop should go on: the stall push follows the
+  // path (in the board's plane), since the board's force is across the motion.
+  const auto task = make_task("wipe-board");
+  TeacherProfile calm = teacher_profile("expert");
+  calm.input_noise = 0.0;
+  ScriptedTeacher teacher(*task, calm, 1);
+  teacher.begin_episode();
+  const TaskIntent intent = task->intent(0);
+  const double on_board_s = intent.path[1].time_s + 0.3;
+  const Eigen::Vector3d p = intent.position_at(on_board_s);
+  const Eigen::Vector3d ahead =
+      (intent.position_at(on_board_s + 0.5) - p).normalized();  // the teacher's look-ahead
+  TaskProgress progress;
+  progress.contact_force_W_n = Eigen::Vector3d(0, 0, 20.0);  // firm: no light-press push
+  TeleopInput in;
+  for (int k = 0; k < 250; ++k) in = teacher.feedback(at(0.01 * k, p), progress);
+  ASSERT_TRUE(in.active());
+  EXPECT_GT(in.u.normalized().dot(ahead), 0.99);
+  EXPECT_EQ(in.u.z(), 0.0);
+}
+
+TEST(ScriptedTeacher, ADeviationWithinTheTasksToleranceOrBrieferThanPatienceIsLeftAlone) {
+  // unplug's goal tolerance is 3 cm: a person carrying the plug there does not steer it on 2 cm
+  // (beyond the expert's own 1 cm); and a 5 cm swing that is over within 0.4 s (the recoil when
+  // the plug gives) is not fought (patience 0.5 s).
+  const auto task = make_task("unplug");
+  TeacherProfile calm = teacher_profile("expert");
+  calm.input_noise = 0.0;
+  const TaskIntent intent = task->intent(0);
+  const Eigen::Vector3d on_path = intent.position_at(0.8 * intent.duration_s());
+  {
+    ScriptedTeacher teacher(*task, calm, 1);
+    teacher.begin_episode();
+    for (int k = 0; k < 200; ++k) {
+      const TeleopInput in = teacher.feedback(
+          at(0.01 * k, on_path - Eigen::Vector3d(0.02, 0, 0), Eigen::Vector3d(0, 0.1, 0)),
+          TaskProgress{});
+      EXPECT_FALSE(in.active()) << "k = " << k;
+    }
+  }
+  {
+    ScriptedTeacher teacher(*task, calm, 1);
+    teacher.begin_episode();
+    for (int k = 0; k < 200; ++k) {
+      const double off_m = k < 40 ? 0.05 : 0.0;
+      const TeleopInput in = teacher.feedback(
+          at(0.01 * k, on_path - Eigen::Vector3d(off_m, 0, 0), Eigen::Vector3d(0, 0.1, 0)),
+          TaskProgress{});
+      EXPECT_FALSE(in.active()) << "k = " << k;
+    }
   }
 }
 
