@@ -76,14 +76,16 @@ class ScriptedTeacher {
   /// the intended path back to its start (the random stream goes on).
   void begin_episode();
   /// The input at this policy tick (call it every tick with increasing time). The person sees
-  /// the state now and acts reaction_delay_s later: deviation from the intended path beyond the
-  /// tolerance is pushed back (u = gain · deviation); a robot stalled away from the goal for
-  /// longer than patience_s is pushed along the intended direction (inside a force region, along
-  /// the force the task needs: the plug that does not come out is pulled); where the task needs
+  /// the state now and acts reaction_delay_s later: a deviation from the intended path beyond
+  /// max(the profile's tolerance, the task's goal tolerance) that has lasted patience_s is
+  /// corrected by a 50 ms tap (u = gain · deviation of the anticipated position), then watched;
+  /// a robot stalled away from the goal for longer than patience_s is pushed along the intended
+  /// direction (inside a force region along the motion, along the force the task needs: the plug
+  /// that does not come out is pulled), the push building up over 1 s; where the task needs
   /// force across the motion (pressing on a board) and the robot applies less than half of it
-  /// (from progress.contact_force_W_n) for longer than patience_s, the person pushes along it;
-  /// noise is added while acting, then the dead-band. The goal button is pressed once when the
-  /// robot arrives at rest within half the goal tolerance.
+  /// (from progress.contact_force_W_n) for longer than patience_s, the person presses along it,
+  /// building up likewise; noise is added while acting, then the dead-band. The goal button is
+  /// pressed once when the robot arrives at rest within half the goal tolerance.
   TeleopInput feedback(const control::RobotState& state, const TaskProgress& progress);
 
   const TeacherProfile& profile() const { return profile_; }
