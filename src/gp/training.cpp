@@ -29,7 +29,8 @@ class NegativeLogMarginalLikelihood final : public hyperopt::Objective {
   double evaluate(const Eigen::VectorXd& log_theta, Eigen::VectorXd& gradient) override {
     kernel_->set_log_hyperparameters(log_theta);
     try {
-      const double lml = exact_log_marginal_likelihood(*kernel_, X_, Y_, jitter_, &gradient_);
+      const double lml = exact_log_marginal_likelihood(*kernel_, X_, Y_, jitter_, &gradient_,
+                                                       nullptr, &workspace_);
       gradient = -gradient_;
       return std::isfinite(lml) ? -lml : std::numeric_limits<double>::infinity();
     } catch (const NumericalError&) {
@@ -42,6 +43,7 @@ class NegativeLogMarginalLikelihood final : public hyperopt::Objective {
   Eigen::Ref<const Eigen::MatrixXd> X_, Y_;
   JitterOptions jitter_;
   Eigen::VectorXd gradient_;
+  ExactLmlWorkspace workspace_;  // the N × N buffers, reused by every evaluation of this start
 };
 
 /// The negated objective of a named regressor (sparse-vfe: Titsias's bound; sparse-fitc: the

@@ -8,4 +8,5 @@ ilosa_add_library(kernels
     kernel_arguments.cpp
     kernel_spec_lexer.cpp
     kernel_registry.cpp
+    scaled_distance_form.cpp
   PUBLIC_DEPS ilosa::common Eigen3::Eigen)

@@ -51,6 +51,17 @@ class DistanceKernel : public Kernel {
 
   bool ard() const { return ard_; }
   const Eigen::VectorXd& length_scales() const { return length_scale_; }
+  /// The length scale of input dimension d (the one shared value when isotropic).
+  double length_scale_of(Eigen::Index d) const { return length_scale_(ard_ ? d : 0); }
+  /// True if f has parameters beyond the length scales (rq's α).
+  bool has_shape_parameters() const { return !shape_parameters().empty(); }
+  /// f(r²) into k and, if dk_dr2 is not null, f'(r²), element-wise: the profile alone, for
+  /// callers that form the scaled distances themselves (gp's fused training objective).
+  /// `k` may alias `r2`.
+  void evaluate_profile(const Eigen::Ref<const Eigen::ArrayXd>& r2, Eigen::Ref<Eigen::ArrayXd> k,
+                        Eigen::Ref<Eigen::ArrayXd>* dk_dr2) const {
+    profile(r2, k, dk_dr2);
+  }
 
  protected:
   DistanceKernel(std::string name, bool ard, const ParameterSetting& length_scale);

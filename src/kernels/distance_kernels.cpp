@@ -63,9 +63,11 @@ void Matern32Kernel::profile(const Eigen::Ref<const Eigen::ArrayXd>& r2,
                              Eigen::Ref<Eigen::ArrayXd>* dk_dr2) const {
   const double s3 = std::sqrt(3.0);
   if (dk_dr2) {
-    // df/dr = −3 r e^{−√3 r}, so df/dr² = −(3/2) e^{−√3 r}: finite at r = 0.
-    *dk_dr2 = -1.5 * (-s3 * r2.sqrt()).exp();
-    k = (1.0 + s3 * r2.sqrt()) * (-s3 * r2.sqrt()).exp();
+    // df/dr = −3 r e^{−√3 r}, so df/dr² = −(3/2) e^{−√3 r}: finite at r = 0. The exponential
+    // is computed once (k may alias r2: each entry is read before it is written).
+    *dk_dr2 = (-s3 * r2.sqrt()).exp();
+    k = (1.0 + s3 * r2.sqrt()) * *dk_dr2;
+    *dk_dr2 *= -1.5;
   } else {
     k = (1.0 + s3 * r2.sqrt()) * (-s3 * r2.sqrt()).exp();
   }
