@@ -8,7 +8,8 @@ step for 1.5x its duration, stopping within 0.5 mm of the goal (the origin). The
 computed here with the definitions of docs/lasa.md, for both (ours also from its metrics.json:
 the two implementations are cross-checked on our reproductions).
 
-scikit-learn runs with one BLAS thread; its fit time is reported as wall and CPU time, ours as
+scikit-learn runs with one BLAS thread (--sklearn-blas-threads N or "default" for OpenBLAS's own
+choice; keep a separate --sklearn-cache per setting: the cache key does not include it); its fit time is reported as wall and CPU time, ours as
 wall time of `ilosa lasa` (fit_seconds, restarts on --threads) and CPU time (fit_cpu_seconds).
 
 scikit-learn takes 90-140 s per shape: --sklearn-cache FILE keeps its results (JSON, keyed by
@@ -26,8 +27,23 @@ import sys
 import tempfile
 import time
 
-os.environ["OPENBLAS_NUM_THREADS"] = "1"
-os.environ["OMP_NUM_THREADS"] = "1"
+
+
+def blas_threads_from_argv():
+    """--sklearn-blas-threads N|default, read before numpy loads OpenBLAS (which reads the
+    environment once): 1 unless given; "default" leaves OpenBLAS its own choice (one per core)."""
+    for i, a in enumerate(sys.argv):
+        if a == "--sklearn-blas-threads" and i + 1 < len(sys.argv):
+            return sys.argv[i + 1]
+        if a.startswith("--sklearn-blas-threads="):
+            return a.split("=", 1)[1]
+    return "1"
+
+
+BLAS_THREADS = blas_threads_from_argv()
+if BLAS_THREADS != "default":
+    os.environ["OPENBLAS_NUM_THREADS"] = BLAS_THREADS
+    os.environ["OMP_NUM_THREADS"] = BLAS_THREADS
 
 import numpy as np  # noqa: E402
 import threadpoolctl  # noqa: E402
@@ -176,6 +192,8 @@ def main():
                              "instead of running ours again")
     parser.add_argument("--scipy-tolerances", action="store_true",
                         help="run ours with scikit-learn's stopping rules (ftol 2.2e-9, gtol 1e-5)")
+    parser.add_argument("--sklearn-blas-threads", default="1",
+                        help='BLAS threads of scikit-learn: a number or "default" (read before numpy loads)')
     parser.add_argument("--cached-only", action="store_true",
                         help="skip the shapes without scikit-learn results in --sklearn-cache")
     args = parser.parse_args()
@@ -184,8 +202,9 @@ def main():
         with open(args.sklearn_cache) as f:
             cache = json.load(f)
     rows = []
-    with threadpoolctl.threadpool_limits(1):
-        print("python BLAS:", "; ".join(f"{i['internal_api']} {i.get('version')} ({i['num_threads']} thread)"
+    limit = None if BLAS_THREADS == "default" else int(BLAS_THREADS)
+    with threadpoolctl.threadpool_limits(limit):
+        print("python BLAS:", "; ".join(f"{i['internal_api']} {i.get('version')} ({i['num_threads']} threads)"
                                         for i in threadpoolctl.threadpool_info()), flush=True)
         header = (f"{'shape':>8} | {'DTW mm sk':>9} {'ours':>7} | {'SEA mm2 sk':>10} {'ours':>8} | "
                   f"{'Vrms sk':>7} {'ours':>7} | {'end mm sk':>9} {'ours':>6} | {'fit s sk':>8} {'cpu':>7} "

@@ -8,6 +8,9 @@
 // Data: data/lasa/Angle.csv, the recipe's subsample (samples 100, 110, …, 990 of each of the 7
 // demonstrations), at a θ near Angle's optimum (the evaluations of a fit are spread over many
 // θ, but the cost hardly depends on θ: it is dominated by the O(N³) LAPACK calls).
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
 #include <string>
 
 #include <benchmark/benchmark.h>
@@ -16,6 +19,8 @@
 #include "gp/exact_lml.hpp"
 #include "gp/large_buffers.hpp"
 #include "kernels/kernel_registry.hpp"
+#include "lasa/dynamical_system.hpp"
+#include "lasa/lasa_config.hpp"
 #include "lasa/shape_data.hpp"
 
 namespace {
@@ -60,17 +65,32 @@ double cube() {
   return n * n * n;
 }
 
-// The whole objective: what each L-BFGS evaluation costs.
+// The whole objective: what each L-BFGS evaluation costs (with the training's reused
+// workspace; BM_ObjectiveReference: the kernel-interface path every kernel can take).
 void BM_Objective(benchmark::State& state) {
   const auto& p = problem();
   Eigen::VectorXd gradient;
+  ilosa::gp::ExactLmlWorkspace workspace;
   for (auto _ : state) {
-    const double lml = ilosa::gp::exact_log_marginal_likelihood(*p.kernel, p.X, p.Y, {}, &gradient);
+    const double lml = ilosa::gp::exact_log_marginal_likelihood(*p.kernel, p.X, p.Y, {}, &gradient,
+                                                                nullptr, &workspace);
     benchmark::DoNotOptimize(lml);
   }
   set_counters(state, cube());
 }
 BENCHMARK(BM_Objective)->Unit(benchmark::kMillisecond);
+
+void BM_ObjectiveReference(benchmark::State& state) {
+  const auto& p = problem();
+  Eigen::VectorXd gradient;
+  for (auto _ : state) {
+    const double lml =
+        ilosa::gp::exact_log_marginal_likelihood_reference(*p.kernel, p.X, p.Y, {}, &gradient);
+    benchmark::DoNotOptimize(lml);
+  }
+  set_counters(state, cube());
+}
+BENCHMARK(BM_ObjectiveReference)->Unit(benchmark::kMillisecond);
 
 void BM_ObjectiveValueOnly(benchmark::State& state) {
   const auto& p = problem();
@@ -153,6 +173,33 @@ void BM_GradientContraction(benchmark::State& state) {
   set_counters(state, 0);
 }
 BENCHMARK(BM_GradientContraction)->Unit(benchmark::kMillisecond);
+
+// One shape's whole fit as `ilosa lasa` runs it (20 restarts on Arg threads): wall time per
+// iteration; counters: CPU seconds, objective evaluations (in all and per start), the LML.
+void BM_FitShape(benchmark::State& state) {
+  const auto& p = problem();
+  ilosa::lasa::LasaConfig config;
+  config.threads = static_cast<int>(state.range(0));
+  const ilosa::lasa::TrainingSet set{p.X, p.Y};
+  double cpu = 0, evaluations = 0, lml = 0;
+  for (auto _ : state) {
+    const auto learned = ilosa::lasa::learn_dynamical_system(set, config);
+    cpu += learned.fit_cpu_seconds;
+    evaluations += learned.training.evaluations;
+    lml = learned.training.log_marginal_likelihood;
+    if (std::getenv("LASA_BENCH_STARTS")) {
+      for (const auto& s : learned.training.starts.starts)
+        std::fprintf(stderr, "start: %d evaluations, -LML %.10g, x %s\n", s.evaluations, s.value,
+                     ilosa::kernels::format_number(s.x(1)).c_str());
+    }
+  }
+  const double runs = static_cast<double>(state.iterations());
+  state.counters["cpu_s"] = cpu / runs;
+  state.counters["evaluations"] = evaluations / runs;
+  state.counters["per_start"] = evaluations / runs / (config.restarts + 1);
+  state.counters["lml"] = lml;
+}
+BENCHMARK(BM_FitShape)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
 
