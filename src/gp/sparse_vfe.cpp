@@ -1,7 +1,12 @@
 #include "gp/sparse_vfe.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <vector>
 
 #include <Eigen/Cholesky>
 
@@ -11,7 +16,70 @@
 #include "gp/row_storage.hpp"
 #include "gp/sparse_inducing.hpp"
 
+// BLAS level 1–3 entry points used on the data passes and the append (Debian: OpenBLAS).
+extern "C" {
+void dtrsm_(const char* side, const char* uplo, const char* transa, const char* diag, const int* m,
+            const int* n, const double* alpha, const double* a, const int* lda, double* b,
+            const int* ldb);
+void dsyrk_(const char* uplo, const char* trans, const int* n, const int* k, const double* alpha,
+            const double* a, const int* lda, const double* beta, double* c, const int* ldc);
+void dsyr_(const char* uplo, const int* n, const double* alpha, const double* x, const int* incx,
+           double* a, const int* lda);
+void dsymv_(const char* uplo, const int* n, const double* alpha, const double* a, const int* lda,
+            const double* x, const int* incx, const double* beta, double* y, const int* incy);
+void dtrsv_(const char* uplo, const char* trans, const char* diag, const int* n, const double* a,
+            const int* lda, double* x, const int* incx);
+}
+
 namespace ilosa::gp {
+namespace {
+
+// The data passes split the chunks of X over a fixed number of partial sums ("slots"), chunk c
+// into slot c mod S with S = min(kSlots, chunks): each slot adds its chunks in increasing order
+// and the slots are added in slot order, whatever thread computed them. The sums therefore do
+// not depend on the number of threads (bit for bit, given a single-threaded BLAS).
+constexpr Eigen::Index kSlots = 16;
+
+Eigen::Index slot_count(Eigen::Index n, Eigen::Index chunk_rows) {
+  return std::min<Eigen::Index>(kSlots,
+                                std::max<Eigen::Index>(1, (n + chunk_rows - 1) / chunk_rows));
+}
+
+/// Calls body(slot, worker) for every slot, on `threads` workers (the caller is worker 0) taking
+/// slots in turn; rethrows the first exception once every worker has stopped.
+template <class Body>
+void for_each_slot(int threads, Eigen::Index slots, Body&& body) {
+  const int workers = static_cast<int>(std::min<Eigen::Index>(std::max(threads, 1), slots));
+  if (workers == 1) {
+    for (Eigen::Index s = 0; s < slots; ++s) body(s, 0);
+    return;
+  }
+  std::atomic<Eigen::Index> next{0};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  auto run = [&](int worker) {
+    try {
+      for (Eigen::Index s = next++; s < slots; s = next++) body(s, worker);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(error_mutex);
+      if (!error) error = std::current_exception();
+      next = slots;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < workers; ++t) pool.emplace_back(run, t);
+  run(0);
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
+/// A full symmetric copy of the matrix whose lower triangle is valid.
+Eigen::MatrixXd symmetric_from_lower(const Eigen::MatrixXd& lower) {
+  Eigen::MatrixXd full = lower.selfadjointView<Eigen::Lower>();
+  return full;
+}
+
+}  // namespace
 
 void SparseVfeOptions::validate() const {
   jitter.validate();
@@ -24,6 +92,7 @@ void SparseVfeOptions::validate() const {
     require(inducing_inputs.allFinite(), "sparse-vfe: inducing_inputs must be finite");
   }
   require(chunk_rows >= 1, "sparse-vfe: chunk_rows must be at least 1, got ", chunk_rows);
+  require(threads >= 1 && threads <= 256, "sparse-vfe: threads must be in [1, 256], got ", threads);
 }
 
 SparseVfe::SparseVfe(SparseVfeOptions options) : options_(std::move(options)) {
@@ -52,6 +121,7 @@ SparseVfe::SparseVfe(const SparseVfe& other)
       k_(other.k_),
       v_(other.v_),
       u_(other.u_),
+      beta_step_(other.beta_step_),
       dk_dx_(other.dk_dx_) {}
 
 std::unique_ptr<Regressor> SparseVfe::clone() const {
@@ -102,17 +172,39 @@ void SparseVfe::fit(const kernels::Kernel& kernel, const Eigen::Ref<const Eigen:
   Y_.topRows(Y.rows()) = Y;
   n_ = X.rows();
 
-  const double sigma = std::sqrt(noise_);
-  AAt_.setZero(m, m);
-  w_.setZero(m, Y.cols());
-  Eigen::MatrixXd Kfu, A;
-  for (Eigen::Index start = 0; start < n_; start += options_.chunk_rows) {
-    const Eigen::Index rows = std::min(options_.chunk_rows, n_ - start);
-    kernel_->cross(X.middleRows(start, rows), Z_, Kfu);
-    A = Kfu.transpose() / sigma;
-    lower_triangular_solve_in_place(L_, A);  // BLAS: the O(M² · rows) parts of the fit
-    symmetric_rank_update(A, AAt_);
-    w_.noalias() += A * Y.middleRows(start, rows) / sigma;
+  // The O(N M²) pass: per chunk K_fu, Aᵀ = K_fu L⁻ᵀ/σ (dtrsm from the right, no transpose),
+  // A Aᵀ (dsyrk) and w = A Y/σ, summed per slot (for_each_slot) and then over the slots.
+  const double inv_sigma = 1.0 / std::sqrt(noise_);
+  const Eigen::Index chunk = options_.chunk_rows, slots = slot_count(n_, chunk);
+  std::vector<Eigen::MatrixXd> slot_AAt(static_cast<std::size_t>(slots)),
+      slot_w(static_cast<std::size_t>(slots));
+  const int workers = static_cast<int>(std::min<Eigen::Index>(options_.threads, slots));
+  std::vector<std::unique_ptr<kernels::Kernel>> worker_kernels(static_cast<std::size_t>(workers));
+  for (auto& k : worker_kernels) k = kernel_->clone();
+  std::vector<Eigen::MatrixXd> worker_Kfu(static_cast<std::size_t>(workers));
+  const int mi = static_cast<int>(m);
+  for_each_slot(options_.threads, slots, [&](Eigen::Index slot, int worker) {
+    const auto& kernel = *worker_kernels[static_cast<std::size_t>(worker)];
+    Eigen::MatrixXd& At = worker_Kfu[static_cast<std::size_t>(worker)];
+    Eigen::MatrixXd& AAt = slot_AAt[static_cast<std::size_t>(slot)];
+    Eigen::MatrixXd& w = slot_w[static_cast<std::size_t>(slot)];
+    AAt.setZero(m, m);
+    w.setZero(m, Y.cols());
+    const double one = 1.0;
+    for (Eigen::Index start = slot * chunk; start < n_; start += slots * chunk) {
+      const Eigen::Index rows = std::min(chunk, n_ - start);
+      const int ri = static_cast<int>(rows);
+      kernel.cross(X.middleRows(start, rows), Z_, At);
+      dtrsm_("R", "L", "T", "N", &ri, &mi, &inv_sigma, L_.data(), &mi, At.data(), &ri);
+      dsyrk_("L", "T", &mi, &ri, &one, At.data(), &ri, &one, AAt.data(), &mi);
+      w.noalias() += At.transpose() * (inv_sigma * Y.middleRows(start, rows));
+    }
+  });
+  AAt_ = slot_AAt[0];
+  w_ = slot_w[0];
+  for (Eigen::Index s = 1; s < slots; ++s) {
+    AAt_ += slot_AAt[static_cast<std::size_t>(s)];
+    w_ += slot_w[static_cast<std::size_t>(s)];
   }
   AAt_.triangularView<Eigen::StrictlyUpper>() = AAt_.transpose();
   trace_AAt_ = AAt_.trace();
@@ -128,21 +220,26 @@ void SparseVfe::fit(const kernels::Kernel& kernel, const Eigen::Ref<const Eigen:
   k_.resize(m);
   v_.resize(m);
   u_.resize(m);
+  beta_step_.resize(Y.cols());
   dk_dx_.resize(m, X.cols());
   update_predictor();
 }
 
 void SparseVfe::update_predictor() {
   const Eigen::Index m = Z_.rows();
-  beta_.noalias() = B_inverse_ * w_;
-  L_.triangularView<Eigen::Lower>().transpose().solveInPlace(beta_);
+  update_beta();
   // C = L⁻ᵀ (I − B⁻¹) L⁻¹, symmetric.
-  Eigen::MatrixXd T = Eigen::MatrixXd::Identity(m, m) - B_inverse_;
+  Eigen::MatrixXd T = Eigen::MatrixXd::Identity(m, m) - symmetric_from_lower(B_inverse_);
   L_.triangularView<Eigen::Lower>().transpose().solveInPlace(T);
   C_ = T.transpose();
   L_.triangularView<Eigen::Lower>().transpose().solveInPlace(C_);
   T = 0.5 * (C_ + C_.transpose());
   C_.swap(T);
+}
+
+void SparseVfe::update_beta() {
+  beta_.noalias() = B_inverse_.selfadjointView<Eigen::Lower>() * w_;
+  L_.triangularView<Eigen::Lower>().transpose().solveInPlace(beta_);
 }
 
 Eigen::MatrixXd SparseVfe::cross_times(const Eigen::Ref<const Eigen::MatrixXd>& R) const {
@@ -181,7 +278,7 @@ void SparseVfe::predict(const Eigen::Ref<const Eigen::MatrixXd>& X_star, BatchPr
   kernel_->cross(X_star, Z_, K_star);  // count × M
   out.mean.noalias() = K_star * beta_;
   Eigen::MatrixXd V;
-  V.noalias() = K_star * C_;
+  V.noalias() = K_star * C_.selfadjointView<Eigen::Lower>();
   const Eigen::VectorXd explained = (K_star.array() * V.array()).rowwise().sum();
   out.latent_variance = (kernel_->prior_variance() - explained.array()).max(0.0).matrix();
   out.noisy_variance = out.latent_variance.array() + noise_;
@@ -202,7 +299,8 @@ void SparseVfe::predict(const Eigen::Ref<const Eigen::MatrixXd>& X_star, BatchPr
 double SparseVfe::log_marginal_likelihood() const {
   ILOSA_DEMAND(kernel_ != nullptr);
   const double n = static_cast<double>(n_), p = static_cast<double>(Y_.cols());
-  const double explained = (w_.array() * (B_inverse_ * w_).array()).sum();
+  const Eigen::MatrixXd Bw = B_inverse_.selfadjointView<Eigen::Lower>() * w_;
+  const double explained = (w_.array() * Bw.array()).sum();
   return -0.5 * n * p * std::log(2.0 * M_PI * noise_) - 0.5 * p * log_det_B_ -
          0.5 * y_squared_ / noise_ + 0.5 * explained -
          0.5 * p / noise_ * (n * kernel_->prior_variance() - noise_ * trace_AAt_);
@@ -215,11 +313,12 @@ SparseVfe::GradientWeights SparseVfe::gradient_weights() const {
   // K_uu⁻¹ K_uf α = L⁻ᵀ (w − (B − I) B⁻¹ w) = L⁻ᵀ B⁻¹ w = β: no pass over the data.
   g.V_alpha = beta_;
   // W_uu = −½ (Vα)(Vα)ᵀ + (P/2)(C − L⁻ᵀ A Aᵀ L⁻¹).
-  Eigen::MatrixXd whitened = AAt_;
+  Eigen::MatrixXd whitened = symmetric_from_lower(AAt_);
   L_.triangularView<Eigen::Lower>().transpose().solveInPlace(whitened);
   Eigen::MatrixXd VVt = whitened.transpose();
   L_.triangularView<Eigen::Lower>().transpose().solveInPlace(VVt);
-  g.W_uu = 0.5 * p * (C_ - 0.5 * (VVt + VVt.transpose()));
+  g.C = symmetric_from_lower(C_);
+  g.W_uu = 0.5 * p * (g.C - 0.5 * (VVt + VVt.transpose()));
   g.W_uu.noalias() -= 0.5 * g.V_alpha * g.V_alpha.transpose();
   return g;
 }
@@ -228,13 +327,14 @@ void SparseVfe::cross_weights(const GradientWeights& g, Eigen::Index start, Eige
                               const Eigen::MatrixXd& Kfu, Eigen::MatrixXd& alpha,
                               Eigen::MatrixXd& W_uf) const {
   const double p = static_cast<double>(Y_.cols());
+  // α = (Y − K_fu β)/σ² and W_uf = β αᵀ + (P/σ²) C K_uf: the one O(M² · rows) product of the
+  // gradient goes through BLAS dgemm.
   alpha = Y_.middleRows(start, rows);
   alpha.noalias() -= Kfu * beta_;
   alpha /= noise_;
   W_uf.resize(Z_.rows(), rows);
   W_uf.noalias() = g.V_alpha * alpha.transpose();
-  // The one O(M² · rows) product of the gradient: through BLAS.
-  multiply_transposed(p / noise_, C_, Kfu, 1.0, W_uf);
+  multiply_transposed(p / noise_, g.C, Kfu, 1.0, W_uf);
 }
 
 Eigen::VectorXd SparseVfe::log_marginal_likelihood_gradient() const {
@@ -247,20 +347,43 @@ Eigen::VectorXd SparseVfe::log_marginal_likelihood_gradient() const {
 
   // The gram contraction of W_uu also carries tr(W_uu) ∂σ², which K_uu (a cross matrix) does
   // not have.
-  Eigen::VectorXd gradient(num), part(num);
+  Eigen::VectorXd gradient(num);
   kernel_->contract_gram_gradients(Z_, g.W_uu, gradient);
   gradient -= g.W_uu.trace() * d_noise;
 
-  // W_uf is contracted chunk by chunk with ∂K_uf: one pass over the M·b pairs of each chunk.
-  Eigen::MatrixXd Kfu, alpha, W_uf;
+  // W_uf is contracted chunk by chunk with ∂K_uf (one pass over the M·b pairs of each chunk),
+  // the chunks summed per slot and the slots in order, as in fit().
+  const Eigen::Index chunk = options_.chunk_rows, slots = slot_count(n_, chunk);
+  const int workers = static_cast<int>(std::min<Eigen::Index>(options_.threads, slots));
+  std::vector<std::unique_ptr<kernels::Kernel>> worker_kernels(static_cast<std::size_t>(workers));
+  for (auto& k : worker_kernels) k = kernel_->clone();
+  struct Scratch {
+    Eigen::MatrixXd Kfu, alpha, W_uf;
+    Eigen::VectorXd part;
+  };
+  std::vector<Scratch> scratch(static_cast<std::size_t>(workers));
+  std::vector<Eigen::VectorXd> slot_gradient(static_cast<std::size_t>(slots));
+  std::vector<double> slot_alpha_squared(static_cast<std::size_t>(slots), 0.0);
+  for_each_slot(options_.threads, slots, [&](Eigen::Index slot, int worker) {
+    const auto& kernel = *worker_kernels[static_cast<std::size_t>(worker)];
+    Scratch& w = scratch[static_cast<std::size_t>(worker)];
+    Eigen::VectorXd& sum = slot_gradient[static_cast<std::size_t>(slot)];
+    double& alpha_squared = slot_alpha_squared[static_cast<std::size_t>(slot)];
+    sum.setZero(num);
+    w.part.resize(num);
+    for (Eigen::Index start = slot * chunk; start < n_; start += slots * chunk) {
+      const Eigen::Index rows = std::min(chunk, n_ - start);
+      kernel.cross(X_.middleRows(start, rows), Z_, w.Kfu);
+      cross_weights(g, start, rows, w.Kfu, w.alpha, w.W_uf);
+      alpha_squared += w.alpha.squaredNorm();
+      kernel.contract_cross_gradients(Z_, X_.middleRows(start, rows), w.W_uf, w.part);
+      sum += w.part;
+    }
+  });
   double alpha_squared = 0;
-  for (Eigen::Index start = 0; start < n_; start += options_.chunk_rows) {
-    const Eigen::Index rows = std::min(options_.chunk_rows, n_ - start);
-    kernel_->cross(X_.middleRows(start, rows), Z_, Kfu);
-    cross_weights(g, start, rows, Kfu, alpha, W_uf);
-    alpha_squared += alpha.squaredNorm();
-    kernel_->contract_cross_gradients(Z_, X_.middleRows(start, rows), W_uf, part);
-    gradient += part;
+  for (Eigen::Index s = 0; s < slots; ++s) {
+    gradient += slot_gradient[static_cast<std::size_t>(s)];
+    alpha_squared += slot_alpha_squared[static_cast<std::size_t>(s)];
   }
 
   const double trace_T = static_cast<double>(m) - B_inverse_.trace();
@@ -314,28 +437,34 @@ void SparseVfe::append(const Eigen::Ref<const Eigen::VectorXd>& x,
   X_.row(n_) = x.transpose();
   Y_.row(n_) = y.transpose();
   ++n_;
-  const double sigma = std::sqrt(noise_);
+  // O(M²) and allocation-free: only the lower triangles of A Aᵀ, B⁻¹ and C are kept (dsyr
+  // updates, dsymv/dtrsv reads), so each M × M matrix is streamed once or twice.
+  const double inv_sigma = 1.0 / std::sqrt(noise_);
+  const int m = static_cast<int>(Z_.rows()), one_step = 1;
+  const double one = 1.0, zero = 0.0;
   // a = L⁻¹ k_u / σ is the new column of A.
   kernel_->cross_point(x, Z_, k_, nullptr);
-  k_ /= sigma;
-  L_.triangularView<Eigen::Lower>().solveInPlace(k_);
+  k_ *= inv_sigma;
+  dtrsv_("L", "N", "N", &m, L_.data(), &m, k_.data(), &one_step);
   const auto& a = k_;
-  AAt_.noalias() += a * a.transpose();
+  dsyr_("L", &m, &one, a.data(), &one_step, AAt_.data(), &m);
   trace_AAt_ += a.squaredNorm();
   // Sherman–Morrison: (B + a aᵀ)⁻¹ = B⁻¹ − u uᵀ / s, u = B⁻¹ a, s = 1 + aᵀ u ≥ 1.
-  u_.noalias() = B_inverse_ * a;
+  dsymv_("L", &m, &one, B_inverse_.data(), &m, a.data(), &one_step, &zero, u_.data(), &one_step);
   const double s = 1.0 + a.dot(u_);
   // With w' = w + a yᵀ/σ and B'⁻¹a = u/s: B'⁻¹w' = B⁻¹w + (u/s)(yᵀ/σ − uᵀw), so β = L⁻ᵀB⁻¹w
   // changes by g (yᵀ/σ − uᵀw)/s with g = L⁻ᵀ u.
-  const Eigen::RowVectorXd beta_step = (y.transpose() / sigma - u_.transpose() * w_) / s;
-  w_.noalias() += a * y.transpose() / sigma;
+  beta_step_.noalias() = u_.transpose() * w_;
+  beta_step_ = (inv_sigma * y.transpose() - beta_step_) / s;
+  w_.noalias() += a * (inv_sigma * y.transpose());
   y_squared_ += y.squaredNorm();
-  B_inverse_.noalias() -= (u_ / s) * u_.transpose();
+  const double minus_inv_s = -1.0 / s, inv_s = 1.0 / s;
+  dsyr_("L", &m, &minus_inv_s, u_.data(), &one_step, B_inverse_.data(), &m);
   log_det_B_ += std::log(s);
   // C = L⁻ᵀ (I − B⁻¹) L⁻¹ grows by g gᵀ / s.
-  L_.triangularView<Eigen::Lower>().transpose().solveInPlace(u_);
-  C_.noalias() += (u_ / s) * u_.transpose();
-  beta_.noalias() += u_ * beta_step;
+  dtrsv_("L", "T", "N", &m, L_.data(), &m, u_.data(), &one_step);
+  dsyr_("L", &m, &inv_s, u_.data(), &one_step, C_.data(), &m);
+  beta_.noalias() += u_ * beta_step_;
 }
 
 void SparseVfe::add_to_targets(const Eigen::Ref<const Eigen::MatrixXd>& dY) {
@@ -349,8 +478,7 @@ void SparseVfe::add_to_targets(const Eigen::Ref<const Eigen::MatrixXd>& dY) {
   w_ += dw;
   Y_.topRows(n_) += dY;
   y_squared_ = Y_.topRows(n_).squaredNorm();
-  beta_.noalias() = B_inverse_ * w_;
-  L_.triangularView<Eigen::Lower>().transpose().solveInPlace(beta_);
+  update_beta();
 }
 
 void SparseVfe::add_rank_one_to_targets(const Eigen::Ref<const Eigen::VectorXd>& w,
@@ -364,8 +492,7 @@ void SparseVfe::add_rank_one_to_targets(const Eigen::Ref<const Eigen::VectorXd>&
   w_.noalias() += g * e.transpose();
   Y_.topRows(n_).noalias() += w * e.transpose();
   y_squared_ = Y_.topRows(n_).squaredNorm();
-  beta_.noalias() = B_inverse_ * w_;
-  L_.triangularView<Eigen::Lower>().transpose().solveInPlace(beta_);
+  update_beta();
 }
 
 void SparseVfe::add_to_target_row(Eigen::Index i, const Eigen::Ref<const Eigen::VectorXd>& dy) {
@@ -379,8 +506,7 @@ void SparseVfe::add_to_target_row(Eigen::Index i, const Eigen::Ref<const Eigen::
   y_squared_ -= Y_.row(i).squaredNorm();
   Y_.row(i) += dy.transpose();
   y_squared_ += Y_.row(i).squaredNorm();
-  beta_.noalias() = B_inverse_ * w_;
-  L_.triangularView<Eigen::Lower>().transpose().solveInPlace(beta_);
+  update_beta();
 }
 
 void SparseVfe::mean_weights(const Eigen::Ref<const Eigen::VectorXd>& x,
@@ -389,7 +515,7 @@ void SparseVfe::mean_weights(const Eigen::Ref<const Eigen::VectorXd>& x,
   Eigen::VectorXd t(Z_.rows());
   kernel_->cross_point(x, Z_, t, nullptr);
   L_.triangularView<Eigen::Lower>().solveInPlace(t);
-  t = (B_inverse_ * t).eval();
+  t = (B_inverse_.selfadjointView<Eigen::Lower>() * t).eval();
   L_.triangularView<Eigen::Lower>().transpose().solveInPlace(t);
   t /= noise_;
   Eigen::MatrixXd Kfu;

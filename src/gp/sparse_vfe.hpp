@@ -43,7 +43,11 @@ struct SparseVfeOptions {
   JitterOptions jitter;
   /// Rows of X processed at once by fit and the gradient (bounds the scratch memory to
   /// O(chunk · M)).
-  Eigen::Index chunk_rows = 1024;
+  Eigen::Index chunk_rows = 512;
+  /// Threads of the O(N M²) passes of fit() and log_marginal_likelihood_gradient() (each calls
+  /// BLAS, so the BLAS library should be single-threaded: set_blas_threads(1)). The result does
+  /// not depend on it: the chunks are summed in a fixed order (docs/sparse-gp.md).
+  int threads = 1;
   void validate() const;
 };
 
@@ -98,10 +102,13 @@ class SparseVfe final : public Regressor {
   Eigen::MatrixXd cross_times(const Eigen::Ref<const Eigen::MatrixXd>& R) const;
   /// β and C from L, B⁻¹ and w.
   void update_predictor();
+  /// β alone, after w changed.
+  void update_beta();
   /// The shared parts of both gradients: V α = K_uu⁻¹ K_uf α, which equals β (docs/sparse-gp.md),
   /// and W_uu.
   struct GradientWeights {
     Eigen::MatrixXd V_alpha, W_uu;
+    Eigen::MatrixXd C;  // C_ as a full symmetric matrix
   };
   GradientWeights gradient_weights() const;
   /// For the rows [start, start + rows) of X, given their K_fu block: α = (Y − K_fu β)/σ² and
@@ -114,20 +121,23 @@ class SparseVfe final : public Regressor {
   std::unique_ptr<kernels::Kernel> kernel_;
   FactorizationReport report_;
   Eigen::Index n_ = 0;
-  Eigen::MatrixXd X_, Y_;      // data with spare rows for appends
-  Eigen::MatrixXd Z_;          // M × D
-  Eigen::MatrixXd L_;          // lower Cholesky factor of K_uu + jitter
-  double noise_ = 0;           // σ²
+  Eigen::MatrixXd X_, Y_;  // data with spare rows for appends
+  Eigen::MatrixXd Z_;      // M × D
+  Eigen::MatrixXd L_;      // lower Cholesky factor of K_uu + jitter
+  double noise_ = 0;       // σ²
+  // A Aᵀ, B⁻¹ and C are symmetric; only their lower triangles are kept up to date (an append
+  // updates those alone).
   Eigen::MatrixXd AAt_;        // A Aᵀ
-  Eigen::MatrixXd B_inverse_;  // (I + A Aᵀ)⁻¹, full symmetric
+  Eigen::MatrixXd B_inverse_;  // (I + A Aᵀ)⁻¹
   double log_det_B_ = 0;
   Eigen::MatrixXd w_;     // A Y / σ, M × P
   double y_squared_ = 0;  // ‖Y‖²_F
   double trace_AAt_ = 0;
   Eigen::MatrixXd beta_;  // M × P
-  Eigen::MatrixXd C_;     // K_uu⁻¹ − Σ⁻¹, full symmetric
+  Eigen::MatrixXd C_;     // K_uu⁻¹ − Σ⁻¹
   // Workspace of predict_point and append.
   mutable Eigen::VectorXd k_, v_, u_;
+  Eigen::RowVectorXd beta_step_;  // P
   mutable Eigen::MatrixXd dk_dx_;
 };
 

@@ -37,6 +37,22 @@ TEST(SparseVfePredictPoint, AllocatesNothingInSteadyState) {
   }
 }
 
+// An append within the reserved rows (no database growth) touches the heap neither.
+TEST(SparseVfeAppend, AllocatesNothingWithinTheReservedRows) {
+  if (ILOSA_UNDER_ASAN) GTEST_SKIP() << "malloc is AddressSanitizer's in this build";
+  Eigen::MatrixXd X = Eigen::MatrixXd::Random(300, 3) * 0.3;
+  Eigen::MatrixXd Y = Eigen::MatrixXd::Random(300, 3) * 0.01;
+  SparseVfeOptions options;
+  options.inducing = 40;
+  SparseVfe gp(options);
+  gp.fit(*kernels::make_kernel("ilosa"), X, Y);
+  const Eigen::Vector3d x(0.1, -0.05, 0.02), y(0.01, 0.0, -0.01);
+  gp.append(x, y);  // grows the database to twice its rows and sizes the kernel's scratch
+  const long before = malloc_calls.load();
+  for (int i = 0; i < 100; ++i) gp.append(x, y);
+  EXPECT_EQ(malloc_calls.load() - before, 0);
+}
+
 TEST(SparseFitcPredictPoint, AllocatesNothingInSteadyState) {
   if (ILOSA_UNDER_ASAN) GTEST_SKIP() << "malloc is AddressSanitizer's in this build";
   Eigen::MatrixXd X = Eigen::MatrixXd::Random(300, 3) * 0.3;

@@ -246,6 +246,28 @@ TEST(SparseVfe, AppendsEqualARefit) {
   EXPECT_TRUE(ilosa::testing::MatricesNear(grown.targets(), d.Y, 0));
 }
 
+// The data passes are split over threads with a fixed summation order (16 slots of chunks), so
+// the bound, its gradients and the predictor do not depend on the thread count. Asserted to
+// 1e-13 relative (bit-equality is expected with a single-threaded BLAS, but not part of the
+// contract), on 37 chunks (more than the 16 slots, the last chunk short).
+TEST(SparseVfe, ResultsDoNotDependOnTheThreadCount) {
+  const Data d = demonstration(300, 14);
+  const auto kernel = kernels::make_kernel(kKernel);
+  SparseVfeOptions options;
+  options.inducing = 20;
+  options.chunk_rows = 8;
+  SparseVfe one(options);
+  one.fit(*kernel, d.X, d.Y);
+  for (int threads : {2, 3}) {
+    options.threads = threads;
+    SparseVfe many(options);
+    many.fit(*kernel, d.X, d.Y);
+    expect_same(many, one, 1e-13);
+    EXPECT_TRUE(ilosa::testing::MatricesNear(many.inducing_inputs_gradient(),
+                                             one.inducing_inputs_gradient(), 1e-13, 1e-13));
+  }
+}
+
 TEST(SparseVfe, TargetCorrectionsEqualARefit) {
   const Data d = demonstration(70, 11);
   const auto kernel = kernels::make_kernel(kKernel);
