@@ -35,26 +35,29 @@ double peak_memory_bytes() {
   return static_cast<double>(usage.ru_maxrss) * 1024.0;
 }
 
-ilosa::gp::SparseVfeOptions options(int m) {
-  // One BLAS thread: a control step's M × M product is far too small to split, and the machine
-  // is shared.
+ilosa::gp::SparseVfeOptions options(int m, int threads = 1) {
+  // One BLAS thread: a control step's M × M product is far too small to split, and the data
+  // passes split the work over their own `threads` (each calling the single-threaded BLAS).
   ilosa::gp::set_blas_threads(1);
   ilosa::gp::SparseVfeOptions o;
   o.inducing = m;
+  o.threads = threads;
   o.selection = "subsample";
   return o;
 }
 
-// One evaluation of the training objective: fit at θ, the bound and its θ-gradient.
+// One evaluation of the training objective: fit at θ, the bound and its θ-gradient, with
+// range(2) threads for the data passes.
 void BM_SparseVfeObjective(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0)), m = static_cast<int>(state.range(1));
+  const int threads = static_cast<int>(state.range(2));
   ilosa::gp::retain_large_buffers();
   Eigen::MatrixXd X, Y;
   ilosa::bench::benchmark_trajectory(n, X, Y);
   const auto kernel = ilosa::kernels::make_kernel(kKernel);
   ilosa::gp::SparseVfe gp(options(m));
   gp.fit(*kernel, X, Y);
-  ilosa::gp::SparseVfeOptions fixed = options(m);
+  ilosa::gp::SparseVfeOptions fixed = options(m, threads);
   fixed.inducing_inputs = gp.inducing_inputs();
   ilosa::gp::SparseVfe trial(fixed);
   for (auto _ : state) {
@@ -66,21 +69,29 @@ void BM_SparseVfeObjective(benchmark::State& state) {
   }
   state.counters["peak_memory_bytes"] = peak_memory_bytes();
 }
-BENCHMARK(BM_SparseVfeObjective)->Args({100000, 256})->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_SparseVfeObjective)
+    ->ArgsProduct({{100000}, {256}, {1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3)
+    ->UseRealTime();
 
-// Fit alone (the part of the objective without the gradient).
+// Fit alone (the part of the objective without the gradient), range(2) threads.
 void BM_SparseVfeFit(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0)), m = static_cast<int>(state.range(1));
   Eigen::MatrixXd X, Y;
   ilosa::bench::benchmark_trajectory(n, X, Y);
   const auto kernel = ilosa::kernels::make_kernel(kKernel);
-  ilosa::gp::SparseVfe gp(options(m));
+  ilosa::gp::SparseVfe gp(options(m, static_cast<int>(state.range(2))));
   for (auto _ : state) {
     gp.fit(*kernel, X, Y);
     benchmark::ClobberMemory();
   }
 }
-BENCHMARK(BM_SparseVfeFit)->Args({100000, 256})->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_SparseVfeFit)
+    ->ArgsProduct({{100000}, {256}, {1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3)
+    ->UseRealTime();
 
 // One control step: mean (3 outputs), latent and noisy variance, variance gradient.
 void BM_SparseVfeStep(benchmark::State& state) {

@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include "gp/dense_cholesky.hpp"
+#include "gp/large_buffers.hpp"
 #include "gp/sparse_vfe.hpp"
 #include "kernels/kernel_registry.hpp"
 #include "trajectory.hpp"
@@ -56,6 +57,7 @@ Problem& problem() {
 // 0 kernel cross, 1 transpose + trsm, 2 syrk, 3 gemm C·K_uf, 4 contract_cross_gradients,
 // 5 everything of the current objective in one loop (fit + gradient passes).
 void BM_Part(benchmark::State& state) {
+  ilosa::gp::retain_large_buffers();
   ilosa::gp::set_blas_threads(static_cast<int>(state.range(1)));
   const int which = static_cast<int>(state.range(0));
   Problem& p = problem();
@@ -101,7 +103,7 @@ void BM_Part(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Part)
-    ->ArgsProduct({{0, 1, 2, 3, 4, 5, 6, 7}, {1}, {256, 1024, 4096}})
+    ->ArgsProduct({{0, 1, 2, 3, 4, 5, 6, 7}, {1}, {512}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
 

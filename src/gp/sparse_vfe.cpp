@@ -197,7 +197,9 @@ void SparseVfe::fit(const kernels::Kernel& kernel, const Eigen::Ref<const Eigen:
       kernel.cross(X.middleRows(start, rows), Z_, At);
       dtrsm_("R", "L", "T", "N", &ri, &mi, &inv_sigma, L_.data(), &mi, At.data(), &ri);
       dsyrk_("L", "T", &mi, &ri, &one, At.data(), &ri, &one, AAt.data(), &mi);
-      w.noalias() += At.transpose() * (inv_sigma * Y.middleRows(start, rows));
+      // Each entry of A Y is one contiguous dot product: a lazy product reads Aᵀ once, where a
+      // packed product would first copy it.
+      w.noalias() += inv_sigma * At.transpose().lazyProduct(Y.middleRows(start, rows));
     }
   });
   AAt_ = slot_AAt[0];
@@ -330,7 +332,8 @@ void SparseVfe::cross_weights(const GradientWeights& g, Eigen::Index start, Eige
   // α = (Y − K_fu β)/σ² and W_uf = β αᵀ + (P/σ²) C K_uf: the one O(M² · rows) product of the
   // gradient goes through BLAS dgemm.
   alpha = Y_.middleRows(start, rows);
-  alpha.noalias() -= Kfu * beta_;
+  // K_fu β column by column of K_fu (P ≪ M): no packed copy of the rows × M block.
+  for (Eigen::Index j = 0; j < Kfu.cols(); ++j) alpha.noalias() -= Kfu.col(j) * beta_.row(j);
   alpha /= noise_;
   W_uf.resize(Z_.rows(), rows);
   W_uf.noalias() = g.V_alpha * alpha.transpose();
