@@ -23,8 +23,6 @@ void dtrsm_(const char* side, const char* uplo, const char* transa, const char* 
             const int* ldb);
 void dsyrk_(const char* uplo, const char* trans, const int* n, const int* k, const double* alpha,
             const double* a, const int* lda, const double* beta, double* c, const int* ldc);
-void dsyr_(const char* uplo, const int* n, const double* alpha, const double* x, const int* incx,
-           double* a, const int* lda);
 void dsymv_(const char* uplo, const int* n, const double* alpha, const double* a, const int* lda,
             const double* x, const int* incx, const double* beta, double* y, const int* incy);
 void dtrsv_(const char* uplo, const char* trans, const char* diag, const int* n, const double* a,
@@ -111,6 +109,8 @@ SparseVfe::SparseVfe(const SparseVfe& other)
       L_(other.L_),
       noise_(other.noise_),
       AAt_(other.AAt_),
+      pending_(other.pending_),
+      pending_count_(other.pending_count_),
       B_inverse_(other.B_inverse_),
       log_det_B_(other.log_det_B_),
       w_(other.w_),
@@ -211,6 +211,8 @@ void SparseVfe::fit(const kernels::Kernel& kernel, const Eigen::Ref<const Eigen:
   AAt_.triangularView<Eigen::StrictlyUpper>() = AAt_.transpose();
   trace_AAt_ = AAt_.trace();
   y_squared_ = Y.squaredNorm();
+  pending_.resize(m, kPendingColumns);
+  pending_count_ = 0;
   Eigen::MatrixXd LB = AAt_ + Eigen::MatrixXd::Identity(m, m);
   if (!cholesky_in_place(LB.data(), static_cast<int>(m), static_cast<int>(m)))
     throw NumericalError("sparse-vfe: I + A Aᵀ is not positive definite (non-finite kernel?)");
@@ -315,7 +317,10 @@ SparseVfe::GradientWeights SparseVfe::gradient_weights() const {
   // K_uu⁻¹ K_uf α = L⁻ᵀ (w − (B − I) B⁻¹ w) = L⁻ᵀ B⁻¹ w = β: no pass over the data.
   g.V_alpha = beta_;
   // W_uu = −½ (Vα)(Vα)ᵀ + (P/2)(C − L⁻ᵀ A Aᵀ L⁻¹).
-  Eigen::MatrixXd whitened = symmetric_from_lower(AAt_);
+  Eigen::MatrixXd whitened = AAt_;
+  if (pending_count_ > 0)
+    symmetric_rank_update(pending_.leftCols(pending_count_), whitened);  // appended columns
+  whitened = symmetric_from_lower(whitened);
   L_.triangularView<Eigen::Lower>().transpose().solveInPlace(whitened);
   Eigen::MatrixXd VVt = whitened.transpose();
   L_.triangularView<Eigen::Lower>().transpose().solveInPlace(VVt);
@@ -440,8 +445,9 @@ void SparseVfe::append(const Eigen::Ref<const Eigen::VectorXd>& x,
   X_.row(n_) = x.transpose();
   Y_.row(n_) = y.transpose();
   ++n_;
-  // O(M²) and allocation-free: only the lower triangles of A Aᵀ, B⁻¹ and C are kept (dsyr
-  // updates, dsymv/dtrsv reads), so each M × M matrix is streamed once or twice.
+  // O(M²) and allocation-free: only the lower triangles of B⁻¹ and C are kept, read by
+  // dsymv/dtrsv and updated in one sweep over their columns (the rank-one updates fused), so
+  // that each M × M triangle is streamed once.
   const double inv_sigma = 1.0 / std::sqrt(noise_);
   const int m = static_cast<int>(Z_.rows()), one_step = 1;
   const double one = 1.0, zero = 0.0;
@@ -450,24 +456,34 @@ void SparseVfe::append(const Eigen::Ref<const Eigen::VectorXd>& x,
   k_ *= inv_sigma;
   dtrsv_("L", "N", "N", &m, L_.data(), &m, k_.data(), &one_step);
   const auto& a = k_;
-  dsyr_("L", &m, &one, a.data(), &one_step, AAt_.data(), &m);
   trace_AAt_ += a.squaredNorm();
   // Sherman–Morrison: (B + a aᵀ)⁻¹ = B⁻¹ − u uᵀ / s, u = B⁻¹ a, s = 1 + aᵀ u ≥ 1.
   dsymv_("L", &m, &one, B_inverse_.data(), &m, a.data(), &one_step, &zero, u_.data(), &one_step);
-  const double s = 1.0 + a.dot(u_);
+  const double s = 1.0 + a.dot(u_), inv_s = 1.0 / s;
   // With w' = w + a yᵀ/σ and B'⁻¹a = u/s: B'⁻¹w' = B⁻¹w + (u/s)(yᵀ/σ − uᵀw), so β = L⁻ᵀB⁻¹w
   // changes by g (yᵀ/σ − uᵀw)/s with g = L⁻ᵀ u.
   beta_step_.noalias() = u_.transpose() * w_;
-  beta_step_ = (inv_sigma * y.transpose() - beta_step_) / s;
+  beta_step_ = (inv_sigma * y.transpose() - beta_step_) * inv_s;
   w_.noalias() += a * (inv_sigma * y.transpose());
   y_squared_ += y.squaredNorm();
-  const double minus_inv_s = -1.0 / s, inv_s = 1.0 / s;
-  dsyr_("L", &m, &minus_inv_s, u_.data(), &one_step, B_inverse_.data(), &m);
   log_det_B_ += std::log(s);
-  // C = L⁻ᵀ (I − B⁻¹) L⁻¹ grows by g gᵀ / s.
-  dtrsv_("L", "T", "N", &m, L_.data(), &m, u_.data(), &one_step);
-  dsyr_("L", &m, &inv_s, u_.data(), &one_step, C_.data(), &m);
-  beta_.noalias() += u_ * beta_step_;
+  auto& g = v_;
+  g = u_;
+  dtrsv_("L", "T", "N", &m, L_.data(), &m, g.data(), &one_step);
+  // A Aᵀ += a aᵀ is only needed by the gradient: the columns wait in pending_ and are added
+  // kPendingColumns at a time by one dsyrk.
+  pending_.col(pending_count_++) = a;
+  if (pending_count_ == kPendingColumns) {
+    symmetric_rank_update(pending_, AAt_);
+    pending_count_ = 0;
+  }
+  // B⁻¹ −= u uᵀ/s, C = L⁻ᵀ (I − B⁻¹) L⁻¹ += g gᵀ/s (lower triangles).
+  for (Eigen::Index j = 0; j < m; ++j) {
+    const Eigen::Index below = m - j;
+    B_inverse_.col(j).tail(below) -= (inv_s * u_(j)) * u_.tail(below);
+    C_.col(j).tail(below) += (inv_s * g(j)) * g.tail(below);
+  }
+  beta_.noalias() += g * beta_step_;
 }
 
 void SparseVfe::add_to_targets(const Eigen::Ref<const Eigen::MatrixXd>& dY) {

@@ -127,7 +127,10 @@ class SparseVfe final : public Regressor {
   double noise_ = 0;       // σ²
   // A Aᵀ, B⁻¹ and C are symmetric; only their lower triangles are kept up to date (an append
   // updates those alone).
-  Eigen::MatrixXd AAt_;        // A Aᵀ
+  Eigen::MatrixXd AAt_;  // A Aᵀ without the pending columns
+  static constexpr Eigen::Index kPendingColumns = 32;
+  Eigen::MatrixXd pending_;  // M × kPendingColumns: appended columns a not yet in AAt_
+  Eigen::Index pending_count_ = 0;
   Eigen::MatrixXd B_inverse_;  // (I + A Aᵀ)⁻¹
   double log_det_B_ = 0;
   Eigen::MatrixXd w_;     // A Y / σ, M × P

@@ -231,14 +231,16 @@ void expect_same(const SparseVfe& a, const SparseVfe& b, double tolerance) {
   EXPECT_EQ(a.size(), b.size());
 }
 
+// 75 appends: A Aᵀ takes the appended columns 32 at a time, so this covers two flushes and 11
+// pending columns.
 TEST(SparseVfe, AppendsEqualARefit) {
-  const Data d = demonstration(90, 10);
+  const Data d = demonstration(135, 10);
   const auto kernel = kernels::make_kernel(kKernel);
   SparseVfeOptions options;
   options.inducing = 15;
   SparseVfe grown(options);
   grown.fit(*kernel, d.X.topRows(60), d.Y.topRows(60));
-  for (int i = 60; i < 90; ++i) grown.append(d.X.row(i).transpose(), d.Y.row(i).transpose());
+  for (int i = 60; i < 135; ++i) grown.append(d.X.row(i).transpose(), d.Y.row(i).transpose());
   SparseVfe refit(with_inducing(grown.inducing_inputs()));
   refit.fit(*kernel, d.X, d.Y);
   expect_same(grown, refit, 1e-9);
