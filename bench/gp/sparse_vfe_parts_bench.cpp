@@ -1,7 +1,9 @@
 // The parts of one sparse-vfe objective + gradient evaluation at N = 100 000, M = 256, each
-// timed alone over the whole data in chunks (as the regressor does them), to see where the time
-// goes: kernel cross matrix, whitening trsm, syrk, the gradient's M × M by M × N product, and
-// the contraction with ∂K_uf/∂θ.
+// timed alone over the whole data in chunks of 512 rows on one thread (as SparseVfe does them),
+// to see where the time goes. Fit pass: kernel cross matrix K_fu, whitening Aᵀ = K_fu L⁻ᵀ/σ
+// (dtrsm from the right), A Aᵀ (dsyrk), w = A Y/σ. Gradient pass: K_fu again, α and β αᵀ, the
+// M × M by M × N product C K_uf (dgemm), the contraction with ∂K_uf/∂θ. Part 7 is the whitening
+// as the previous version did it (transpose copy, then dtrsm from the left), for comparison.
 //
 //   build/release/bench/gp/sparse_vfe_parts_bench
 #include <benchmark/benchmark.h>
@@ -16,9 +18,6 @@ extern "C" {
 void dtrsm_(const char* side, const char* uplo, const char* transa, const char* diag, const int* m,
             const int* n, const double* alpha, const double* a, const int* lda, double* b,
             const int* ldb);
-void dtrmm_(const char* side, const char* uplo, const char* transa, const char* diag, const int* m,
-            const int* n, const double* alpha, const double* a, const int* lda, double* b,
-            const int* ldb);
 void dsyrk_(const char* uplo, const char* trans, const int* n, const int* k, const double* alpha,
             const double* a, const int* lda, const double* beta, double* c, const int* ldc);
 }
@@ -30,7 +29,7 @@ constexpr const char* kKernel =
     "+white(noise=0.0001,bounds=[0.0001,0.0005])";
 
 struct Problem {
-  Eigen::MatrixXd X, Y, Z, L, C;
+  Eigen::MatrixXd X, Y, Z, L, C, beta;
   std::unique_ptr<ilosa::kernels::Kernel> kernel;
   Problem(int n, int m) {
     ilosa::bench::benchmark_trajectory(n, X, Y);
@@ -45,7 +44,8 @@ struct Problem {
     kernel->cross(Z, Z, Kuu);
     ilosa::gp::factorize_with_jitter(Kuu, {}, L);
     L.triangularView<Eigen::StrictlyUpper>().setZero();
-    C = Eigen::MatrixXd::Identity(m, m) * 1e-3;
+    C = Eigen::MatrixXd::Identity(m, m) * 1e-3;  // only the arithmetic matters here
+    beta = Eigen::MatrixXd::Constant(m, Y.cols(), 1e-3);
   }
 };
 
@@ -54,58 +54,67 @@ Problem& problem() {
   return p;
 }
 
-// 0 kernel cross, 1 transpose + trsm, 2 syrk, 3 gemm C·K_uf, 4 contract_cross_gradients,
-// 5 everything of the current objective in one loop (fit + gradient passes).
 void BM_Part(benchmark::State& state) {
   ilosa::gp::retain_large_buffers();
-  ilosa::gp::set_blas_threads(static_cast<int>(state.range(1)));
+  ilosa::gp::set_blas_threads(1);
   const int which = static_cast<int>(state.range(0));
   Problem& p = problem();
-  const Eigen::Index n = p.X.rows(), m = p.Z.rows(), chunk = state.range(2);
-  Eigen::MatrixXd Kfu, A, AAt = Eigen::MatrixXd::Zero(m, m),
-                          W = Eigen::MatrixXd::Constant(m, chunk, 1e-3);
-  Eigen::MatrixXd Linv = p.L.triangularView<Eigen::Lower>().solve(Eigen::MatrixXd::Identity(m, m));
-  const int mi = static_cast<int>(m), bi = static_cast<int>(chunk);
-  const double one = 1.0;
+  const Eigen::Index n = p.X.rows(), m = p.Z.rows(), chunk = 512;
+  Eigen::MatrixXd Kfu, At, AAt = Eigen::MatrixXd::Zero(m, m), w = Eigen::MatrixXd::Zero(m, 3);
+  Eigen::MatrixXd W = Eigen::MatrixXd::Constant(m, chunk, 1e-3), alpha;
   Eigen::VectorXd part(p.kernel->num_hyperparameters());
-  // Precomputed inputs of the later parts so that each is timed alone.
+  const int mi = static_cast<int>(m);
+  const double one = 1.0;
+  // The inputs of the later parts, precomputed so that each part is timed alone.
   p.kernel->cross(p.X.topRows(chunk), p.Z, Kfu);
-  W.leftCols(chunk) = Kfu.transpose() * 1e-3;
-  A = Kfu.transpose();
+  At = Kfu;
   for (auto _ : state) {
     for (Eigen::Index start = 0; start < n; start += chunk) {
       const Eigen::Index rows = std::min(chunk, n - start);
-      if (which == 0) p.kernel->cross(p.X.middleRows(start, rows), p.Z, Kfu);
-      if (which == 1) {
-        A = Kfu.transpose();
-        ilosa::gp::lower_triangular_solve_in_place(p.L, A);
-      }
-      if (which == 2) ilosa::gp::symmetric_rank_update(A, AAt);
-      if (which == 3) ilosa::gp::multiply_transposed(1.0, p.C, Kfu, 0.0, W);
-      if (which == 4)
-        p.kernel->contract_cross_gradients(p.Z, p.X.middleRows(start, rows), W.leftCols(rows),
-                                           part);
-      if (which == 5) {
-        A = Kfu;
-        dtrsm_("R", "L", "T", "N", &bi, &mi, &one, p.L.data(), &mi, A.data(), &bi);
-      }
-      if (which == 6) {
-        A = Kfu;
-        dtrmm_("R", "L", "T", "N", &bi, &mi, &one, Linv.data(), &mi, A.data(), &bi);
-      }
-      if (which == 7) {
-        dsyrk_("L", "T", &mi, &bi, &one, Kfu.data(), &bi, &one, AAt.data(), &mi);
+      const int ri = static_cast<int>(rows);
+      const auto Xc = p.X.middleRows(start, rows);
+      const auto Yc = p.Y.middleRows(start, rows);
+      const auto Kc = Kfu.topRows(rows);
+      switch (which) {
+        case 0:
+          p.kernel->cross(Xc, p.Z, Kfu);
+          break;
+        case 1:
+          At = Kfu;
+          dtrsm_("R", "L", "T", "N", &ri, &mi, &one, p.L.data(), &mi, At.data(), &ri);
+          break;
+        case 2:
+          dsyrk_("L", "T", &mi, &ri, &one, At.data(), &ri, &one, AAt.data(), &mi);
+          break;
+        case 3:
+          w.noalias() += At.topRows(rows).transpose().lazyProduct(Yc);
+          break;
+        case 4:
+          alpha = Yc;
+          for (Eigen::Index j = 0; j < m; ++j) alpha.noalias() -= Kc.col(j) * p.beta.row(j);
+          W.leftCols(rows).noalias() = p.beta * alpha.transpose();
+          break;
+        case 5:
+          ilosa::gp::multiply_transposed(1.0, p.C, Kc, 1.0, W.leftCols(rows));
+          break;
+        case 6:
+          p.kernel->contract_cross_gradients(p.Z, Xc, W.leftCols(rows), part);
+          break;
+        case 7: {
+          Eigen::MatrixXd A = Kc.transpose();
+          ilosa::gp::lower_triangular_solve_in_place(p.L, A);
+          benchmark::DoNotOptimize(A.data());
+          break;
+        }
       }
     }
     benchmark::DoNotOptimize(AAt.data());
+    benchmark::DoNotOptimize(w.data());
     benchmark::DoNotOptimize(W.data());
     benchmark::DoNotOptimize(part.data());
   }
 }
-BENCHMARK(BM_Part)
-    ->ArgsProduct({{0, 1, 2, 3, 4, 5, 6, 7}, {1}, {512}})
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(3);
+BENCHMARK(BM_Part)->DenseRange(0, 7)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 
