@@ -21,7 +21,7 @@ void InducingPosterior::factor_B(const char* who) {
 }
 
 void InducingPosterior::update_beta() {
-  beta.noalias() = B_inverse * w;
+  beta.noalias() = B_inverse.selfadjointView<Eigen::Lower>() * w;
   L.triangularView<Eigen::Lower>().transpose().solveInPlace(beta);
 }
 
@@ -29,7 +29,8 @@ void InducingPosterior::update_predictor() {
   const Eigen::Index m = Z.rows();
   update_beta();
   // C = L⁻ᵀ (I − B⁻¹) L⁻¹, symmetrised.
-  Eigen::MatrixXd T = Eigen::MatrixXd::Identity(m, m) - B_inverse;
+  Eigen::MatrixXd T = B_inverse.selfadjointView<Eigen::Lower>();
+  T = Eigen::MatrixXd::Identity(m, m) - T;
   L.triangularView<Eigen::Lower>().transpose().solveInPlace(T);
   C = T.transpose();
   L.triangularView<Eigen::Lower>().transpose().solveInPlace(C);
@@ -42,24 +43,35 @@ void InducingPosterior::size_workspace(Eigen::Index dimension) {
   k.resize(m);
   v.resize(m);
   u.resize(m);
+  g.resize(m);
+  step.resize(w.cols());
   dk_dx.resize(m, dimension);
 }
 
 void InducingPosterior::append_column(Eigen::Ref<Eigen::VectorXd> a,
                                       const Eigen::Ref<const Eigen::VectorXd>& y_s) {
-  AAt.noalias() += a * a.transpose();
+  // Allocation-free, on the lower triangles only (as SparseVfe::append): one dsymv, one
+  // triangular solve and one fused sweep of the three rank-one updates.
+  const Eigen::Index m = Z.rows();
   // (B + a aᵀ)⁻¹ = B⁻¹ − u uᵀ / s, u = B⁻¹ a, s = 1 + aᵀ u ≥ 1. With w' = w + a y_sᵀ and
   // B'⁻¹a = u/s: B'⁻¹w' = B⁻¹w + (u/s)(y_sᵀ − uᵀw), so β changes by g (y_sᵀ − uᵀw)/s, g = L⁻ᵀu.
-  u.noalias() = B_inverse * a;
-  const double s = 1.0 + a.dot(u);
-  const Eigen::RowVectorXd beta_step = (y_s.transpose() - u.transpose() * w) / s;
+  symmetric_matrix_vector(B_inverse.data(), static_cast<int>(m), static_cast<int>(m), a.data(),
+                          u.data());
+  const double s = 1.0 + a.dot(u), inv_s = 1.0 / s;
+  step.noalias() = u.transpose() * w;
+  step = (y_s.transpose() - step) * inv_s;
   w.noalias() += a * y_s.transpose();
-  B_inverse.noalias() -= (u / s) * u.transpose();
   log_det_B += std::log(s);
-  // C = L⁻ᵀ (I − B⁻¹) L⁻¹ grows by g gᵀ / s.
-  L.triangularView<Eigen::Lower>().transpose().solveInPlace(u);
-  C.noalias() += (u / s) * u.transpose();
-  beta.noalias() += u * beta_step;
+  g = u;
+  L.triangularView<Eigen::Lower>().transpose().solveInPlace(g);
+  // A Aᵀ += a aᵀ, B⁻¹ −= u uᵀ/s, C = L⁻ᵀ (I − B⁻¹) L⁻¹ += g gᵀ/s.
+  for (Eigen::Index j = 0; j < m; ++j) {
+    const Eigen::Index below = m - j;
+    AAt.col(j).tail(below) += a(j) * a.tail(below);
+    B_inverse.col(j).tail(below) -= (inv_s * u(j)) * u.tail(below);
+    C.col(j).tail(below) += (inv_s * g(j)) * g.tail(below);
+  }
+  beta.noalias() += g * step;
 }
 
 void InducingPosterior::predict_point(const kernels::Kernel& kernel, double noise,
@@ -87,7 +99,7 @@ void InducingPosterior::predict(const kernels::Kernel& kernel, double noise,
   kernel.cross(X_star, Z, K_star);  // count × M
   out.mean.noalias() = K_star * beta;
   Eigen::MatrixXd V;
-  V.noalias() = K_star * C;
+  V.noalias() = K_star * C.selfadjointView<Eigen::Lower>();
   const Eigen::VectorXd explained = (K_star.array() * V.array()).rowwise().sum();
   out.latent_variance = (kernel.prior_variance() - explained.array()).max(0.0).matrix();
   out.noisy_variance = out.latent_variance.array() + noise;
@@ -110,7 +122,7 @@ void InducingPosterior::whitened_weights(const kernels::Kernel& kernel,
                                          Eigen::Ref<Eigen::VectorXd> out) const {
   kernel.cross_point(x, Z, k, nullptr);
   L.triangularView<Eigen::Lower>().solveInPlace(k);
-  out.noalias() = B_inverse * k;
+  out.noalias() = B_inverse.selfadjointView<Eigen::Lower>() * k;
 }
 
 }  // namespace ilosa::gp

@@ -131,7 +131,8 @@ void SparseFitc::predict(const Eigen::Ref<const Eigen::MatrixXd>& X_star, BatchP
 double SparseFitc::log_marginal_likelihood() const {
   ILOSA_DEMAND(kernel_ != nullptr);
   const double n = static_cast<double>(n_), p = static_cast<double>(Y_.cols());
-  const double explained = (post_.w.array() * (post_.B_inverse * post_.w).array()).sum();
+  const Eigen::MatrixXd Bw = post_.B_inverse.selfadjointView<Eigen::Lower>() * post_.w;
+  const double explained = (post_.w.array() * Bw.array()).sum();
   return -0.5 * n * p * std::log(2.0 * M_PI) - 0.5 * p * (post_.log_det_B + sum_log_lambda_) -
          0.5 * (target_energy_ - explained);
 }
@@ -156,7 +157,7 @@ Eigen::VectorXd SparseFitc::log_marginal_likelihood_gradient() const {
     const Eigen::Index rows = std::min(options_.chunk_rows, n_ - start);
     whitened_cross(start, rows, Kfu, V);
     const auto lambda = lambda_.segment(start, rows).array();
-    T.noalias() = post_.B_inverse * V;
+    T.noalias() = post_.B_inverse.selfadjointView<Eigen::Lower>() * V;
     alpha = Y_.middleRows(start, rows);
     alpha.noalias() -= Kfu * post_.beta;
     alpha.array().colwise() /= lambda;
@@ -177,7 +178,8 @@ Eigen::VectorXd SparseFitc::log_marginal_likelihood_gradient() const {
   post_.L.triangularView<Eigen::Lower>().transpose().solveInPlace(D);
   Eigen::MatrixXd W_uu = D.transpose();
   post_.L.triangularView<Eigen::Lower>().transpose().solveInPlace(W_uu);
-  W_uu = (0.25 * (W_uu + W_uu.transpose()) + 0.5 * p * post_.C).eval();
+  const Eigen::MatrixXd C = post_.C.selfadjointView<Eigen::Lower>();
+  W_uu = (0.25 * (W_uu + W_uu.transpose()) + 0.5 * p * C).eval();
   W_uu.noalias() -= 0.5 * post_.beta * post_.beta.transpose();
   // K_uu is a cross matrix: its gram contraction's tr(W_uu) ∂σ² is removed.
   kernel_->contract_gram_gradients(post_.Z, W_uu, part);
