@@ -231,19 +231,43 @@ void expect_same(const SparseVfe& a, const SparseVfe& b, double tolerance) {
   EXPECT_EQ(a.size(), b.size());
 }
 
+// 75 appends: A Aᵀ takes the appended columns 32 at a time, so this covers two flushes and 11
+// pending columns.
 TEST(SparseVfe, AppendsEqualARefit) {
-  const Data d = demonstration(90, 10);
+  const Data d = demonstration(135, 10);
   const auto kernel = kernels::make_kernel(kKernel);
   SparseVfeOptions options;
   options.inducing = 15;
   SparseVfe grown(options);
   grown.fit(*kernel, d.X.topRows(60), d.Y.topRows(60));
-  for (int i = 60; i < 90; ++i) grown.append(d.X.row(i).transpose(), d.Y.row(i).transpose());
+  for (int i = 60; i < 135; ++i) grown.append(d.X.row(i).transpose(), d.Y.row(i).transpose());
   SparseVfe refit(with_inducing(grown.inducing_inputs()));
   refit.fit(*kernel, d.X, d.Y);
   expect_same(grown, refit, 1e-9);
   EXPECT_TRUE(ilosa::testing::MatricesNear(grown.inputs(), d.X, 0));
   EXPECT_TRUE(ilosa::testing::MatricesNear(grown.targets(), d.Y, 0));
+}
+
+// The data passes are split over threads with a fixed summation order (16 slots of chunks), so
+// the bound, its gradients and the predictor do not depend on the thread count. Asserted to
+// 1e-13 relative (bit-equality is expected with a single-threaded BLAS, but not part of the
+// contract), on 37 chunks (more than the 16 slots, the last chunk short).
+TEST(SparseVfe, ResultsDoNotDependOnTheThreadCount) {
+  const Data d = demonstration(300, 14);
+  const auto kernel = kernels::make_kernel(kKernel);
+  SparseVfeOptions options;
+  options.inducing = 20;
+  options.chunk_rows = 8;
+  SparseVfe one(options);
+  one.fit(*kernel, d.X, d.Y);
+  for (int threads : {2, 3}) {
+    options.threads = threads;
+    SparseVfe many(options);
+    many.fit(*kernel, d.X, d.Y);
+    expect_same(many, one, 1e-13);
+    EXPECT_TRUE(ilosa::testing::MatricesNear(many.inducing_inputs_gradient(),
+                                             one.inducing_inputs_gradient(), 1e-13, 1e-13));
+  }
 }
 
 TEST(SparseVfe, TargetCorrectionsEqualARefit) {
