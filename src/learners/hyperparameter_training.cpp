@@ -2,9 +2,27 @@
 
 #include "common/errors.hpp"
 #include "gp/exact_lml.hpp"
+#include "gp/sparse_inducing.hpp"
 #include "gp/training.hpp"
 
 namespace ilosa::learners {
+namespace {
+
+// The inducing inputs the trainer would choose: from the initial kernel, by the configured rule.
+Eigen::MatrixXd inducing_inputs_for(const HyperparameterTrainingOptions& options,
+                                    const kernels::Kernel& kernel,
+                                    const Eigen::Ref<const Eigen::MatrixXd>& X) {
+  const auto& sparse = options.regressor_options.sparse;
+  if (sparse.inducing_inputs.size() > 0) return sparse.inducing_inputs;
+  return gp::gather_rows(X,
+                         gp::select_inducing_indices(sparse.selection, kernel, X, sparse.inducing));
+}
+
+}  // namespace
+
+bool is_inducing_regressor(const std::string& name) {
+  return name == "sparse-vfe" || name == "sparse-fitc";
+}
 
 HyperparameterTrainingSummary train_hyperparameters(kernels::Kernel& kernel,
                                                     const Eigen::Ref<const Eigen::MatrixXd>& X,
@@ -12,6 +30,20 @@ HyperparameterTrainingSummary train_hyperparameters(kernels::Kernel& kernel,
                                                     const HyperparameterTrainingOptions& options) {
   HyperparameterTrainingSummary summary;
   summary.optimizer = options.optimizer;
+  const bool inducing = is_inducing_regressor(options.regressor);
+  if (options.optimizer == "none" && options.regressor != "exact") {
+    // The regressor's own objective at the spec's θ (sparse: with the inducing inputs it picks).
+    gp::RegressorOptions regressor_options = options.regressor_options;
+    if (inducing)
+      regressor_options.sparse.inducing_inputs = inducing_inputs_for(options, kernel, X);
+    const auto gp = gp::make_regressor(options.regressor, regressor_options);
+    gp->fit(kernel, X, Y);
+    summary.log_marginal_likelihood = gp->log_marginal_likelihood();
+    summary.inducing_inputs = regressor_options.sparse.inducing_inputs;
+    summary.message = "kept the kernel spec's hyper-parameters (optimizer 'none'; " +
+                      options.regressor + " objective)";
+    return summary;
+  }
   if (options.optimizer == "none") {
     gp::JitterOptions jitter;
     jitter.initial_jitter = options.jitter;
@@ -25,12 +57,17 @@ HyperparameterTrainingSummary train_hyperparameters(kernels::Kernel& kernel,
   training.restarts = options.restarts;
   training.seed = options.seed;
   training.jitter.initial_jitter = options.jitter;
+  if (inducing) {
+    training.regressor = options.regressor;
+    training.sparse = options.regressor_options.sparse;
+  }
   const gp::TrainingResult result = gp::train_hyperparameters(kernel, X, Y, training);
   if (!result.usable())
     throw NumericalError("hyper-parameter training with '" + options.optimizer +
                          "' failed: " + result.message);
   kernel.set_log_hyperparameters(result.kernel->log_hyperparameters());
   summary.optimized = true;
+  summary.inducing_inputs = result.inducing_inputs;
   summary.log_marginal_likelihood = result.log_marginal_likelihood;
   summary.message = "trained with " + options.optimizer + " (" + std::to_string(options.restarts) +
                     " restarts, " + std::to_string(result.evaluations) + " evaluations, " +

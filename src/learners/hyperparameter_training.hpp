@@ -6,10 +6,17 @@
 // Backends come from gp::train_hyperparameters (gp/training.hpp, on the hyperopt registry:
 // "nlopt-lbfgs", "ceres-lbfgs"); "none" keeps the kernel spec's values. An unknown backend is an
 // InvalidInput error listing the known ones; a run with no usable result is a NumericalError.
+//
+// The objective follows the regressor: "sparse-vfe" maximises Titsias's bound and "sparse-fitc"
+// the FITC evidence, with inducing inputs chosen once from the initial kernel (returned, so that
+// the learner fits with the same ones); "exact" and "compact" maximise the exact log marginal
+// likelihood (for "compact" that is the same function of θ as its own, evaluated densely: the
+// trainer has no sparse-factor objective, so training a compact learner costs O(N³)).
 #include <string>
 
 #include <Eigen/Core>
 
+#include "gp/regressor_registry.hpp"
 #include "kernels/kernel.hpp"
 
 namespace ilosa::learners {
@@ -22,6 +29,10 @@ struct HyperparameterTrainingOptions {
   unsigned seed = 0;
   /// Diagonal jitter of the kernel matrix.
   double jitter = 1e-10;
+  /// The regressor whose objective is maximised (gp::regressor_names()).
+  std::string regressor = "exact";
+  /// Its options (sparse: M and the selection; their jitter is `jitter`).
+  gp::RegressorOptions regressor_options;
 };
 
 struct HyperparameterTrainingSummary {
@@ -29,7 +40,13 @@ struct HyperparameterTrainingSummary {
   std::string optimizer;               ///< the backend used ("none")
   double log_marginal_likelihood = 0;  ///< at the final θ
   std::string message;
+  /// sparse-vfe, sparse-fitc: the M × D inducing inputs of the objective (fit with these);
+  /// empty for the other regressors.
+  Eigen::MatrixXd inducing_inputs;
 };
+
+/// Whether the regressor works with inducing inputs (sparse-vfe, sparse-fitc).
+bool is_inducing_regressor(const std::string& name);
 
 /// Trains `kernel` in place on (X, Y) and reports what happened.
 HyperparameterTrainingSummary train_hyperparameters(kernels::Kernel& kernel,

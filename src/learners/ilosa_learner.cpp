@@ -5,7 +5,10 @@
 #include <cmath>
 
 #include "common/errors.hpp"
+#include "gp/regressor_registry.hpp"
 #include "gp/row_storage.hpp"
+#include "gp/sparse_fitc.hpp"
+#include "gp/sparse_vfe.hpp"
 #include "kernels/kernel_registry.hpp"
 #include "learners/orientation.hpp"
 
@@ -14,10 +17,29 @@ namespace {
 
 constexpr Eigen::Index kOutputs = 6;  // Δx (3), then ΔK (3)
 
-gp::ExactGpOptions gp_options(const LearnerConfig& config) {
-  gp::ExactGpOptions options;
-  options.jitter.initial_jitter = config.gp_jitter;
+// Every regressor's options from the config; sparse ones take `inducing_inputs` if given.
+gp::RegressorOptions regressor_options(const LearnerConfig& config,
+                                       const Eigen::MatrixXd& inducing_inputs = {}) {
+  gp::RegressorOptions options;
+  options.exact.jitter.initial_jitter = config.gp_jitter;
+  options.sparse.inducing = config.inducing;
+  options.sparse.selection = config.inducing_selection;
+  options.sparse.jitter.initial_jitter = config.gp_jitter;
+  options.sparse.inducing_inputs = inducing_inputs;
+  options.compact.jitter = config.gp_jitter;
   return options;
+}
+
+std::unique_ptr<gp::Regressor> make_gp(const LearnerConfig& config,
+                                       const Eigen::MatrixXd& inducing_inputs = {}) {
+  return gp::make_regressor(config.regressor, regressor_options(config, inducing_inputs));
+}
+
+// The inducing inputs a fitted sparse regressor uses (empty for the others).
+Eigen::MatrixXd inducing_inputs_of(const gp::Regressor& gp) {
+  if (const auto* vfe = dynamic_cast<const gp::SparseVfe*>(&gp)) return vfe->inducing_inputs();
+  if (const auto* fitc = dynamic_cast<const gp::SparseFitc*>(&gp)) return fitc->inducing_inputs();
+  return {};
 }
 
 const LearnerConfig& validated(const LearnerConfig& config) {
@@ -31,6 +53,8 @@ HyperparameterTrainingOptions training_options(const LearnerConfig& config) {
   options.restarts = config.optimizer_restarts;
   options.seed = config.optimizer_seed;
   options.jitter = config.gp_jitter;
+  options.regressor = config.regressor;
+  options.regressor_options = regressor_options(config);
   return options;
 }
 
@@ -41,7 +65,7 @@ IlosaLearner::IlosaLearner(LearnerConfig config)
       force_split_(force_split_from_string(config_.force_split)),
       rule_(make_update_rule(config_.update_rule, {config_.clip_pseudo_inverse})),
       stabilizer_(make_stabilizer(config_.stabilizer)),
-      policy_gp_(gp_options(config_)) {}
+      policy_gp_(make_gp(config_)) {}
 
 IlosaLearner::IlosaLearner(LearnerConfig config, const LearnerState& state)
     : IlosaLearner(std::move(config)) {
@@ -52,11 +76,12 @@ IlosaLearner::IlosaLearner(LearnerConfig config, const LearnerState& state)
   Y_ << state.attractor_targets_m, state.stiffness_targets;
   orientations_ = state.orientations;
   gripper_ = state.gripper_width_m;
-  fit_policy(*kernels::make_kernel(state.attractor_kernel_spec));
+  fit_policy(*kernels::make_kernel(state.attractor_kernel_spec), state.inducing_inputs_m);
   if (!state.nullspace_kernel_spec.empty()) {
     nullspace_positions_ = state.nullspace_positions_m;
     nullspace_joints_ = state.nullspace_joints_rad;
-    fit_nullspace(*kernels::make_kernel(state.nullspace_kernel_spec));
+    fit_nullspace(*kernels::make_kernel(state.nullspace_kernel_spec),
+                  state.nullspace_inducing_inputs_m);
   }
   stabilizer_->set_gain(state.stabilizer_gain);
   counters_ = state.counters;
@@ -82,40 +107,48 @@ HyperparameterTrainingSummary IlosaLearner::train(const TrainingSet& data) {
   Y_ << data.attractor_targets_m, data.stiffness_targets;  // kept as demonstrated, not clipped
   orientations_ = data.orientations;
   gripper_ = data.gripper_width_m;
-  fit_policy(*kernel);
-  stabilizer_->calibrate(policy_gp_, config_.max_stabilizing_force_n);
+  fit_policy(*kernel, summary.inducing_inputs);
+  stabilizer_->calibrate(*policy_gp_, config_.max_stabilizing_force_n);
   nullspace_gp_.reset();
   if (data.nullspace_positions_m.rows() > 0) {
     nullspace_positions_ = data.nullspace_positions_m;
     nullspace_joints_ = data.nullspace_joints_rad;
     auto nullspace_kernel = kernels::make_kernel(config_.nullspace_kernel);
     nullspace_kernel->bind_input_dimension(3);
-    train_hyperparameters(*nullspace_kernel, nullspace_positions_, nullspace_joints_,
-                          training_options(config_));
-    fit_nullspace(*nullspace_kernel);
+    const auto nullspace_summary = train_hyperparameters(
+        *nullspace_kernel, nullspace_positions_, nullspace_joints_, training_options(config_));
+    fit_nullspace(*nullspace_kernel, nullspace_summary.inducing_inputs);
   }
   counters_ = {};
   return summary;
 }
 
-void IlosaLearner::fit_policy(const kernels::Kernel& kernel) {
-  policy_gp_.fit(kernel, positions_.topRows(n_), Y_.topRows(n_));
-  kernel_ = policy_gp_.kernel().clone();
-  prediction_ = policy_gp_.make_point_prediction();
-  const Eigen::Index capacity = std::max(positions_.rows(), n_);
-  k_star_.resize(capacity);
-  solved_w_.resize(capacity);
-  w_.resize(capacity);
-  dY_.resize(capacity, kOutputs);
-  unclipped_.resize(capacity, kOutputs);
-  clipped_rows_.reserve(static_cast<std::size_t>(capacity));
+void IlosaLearner::fit_policy(const kernels::Kernel& kernel,
+                              const Eigen::MatrixXd& inducing_inputs) {
+  policy_gp_ = make_gp(config_, inducing_inputs);
+  policy_gp_->fit(kernel, positions_.topRows(n_), Y_.topRows(n_));
+  exact_policy_ = dynamic_cast<gp::ExactGp*>(policy_gp_.get());
+  kernel_ = policy_gp_->kernel().clone();
+  prediction_ = policy_gp_->make_point_prediction();
+  resize_workspaces(std::max(positions_.rows(), n_));
   extra_row_.resize(kOutputs);
   new_target_.resize(kOutputs);
   have_prediction_ = false;
 }
 
-void IlosaLearner::fit_nullspace(const kernels::Kernel& kernel) {
-  nullspace_gp_ = std::make_unique<gp::ExactGp>(gp_options(config_));
+void IlosaLearner::resize_workspaces(Eigen::Index capacity) {
+  k_star_.resize(capacity);
+  solved_w_.resize(capacity);
+  w_.resize(capacity);
+  if (!exact_policy_) mean_weights_.resize(capacity);
+  dY_.resize(capacity, kOutputs);
+  unclipped_.resize(capacity, kOutputs);
+  clipped_rows_.reserve(static_cast<std::size_t>(capacity));
+}
+
+void IlosaLearner::fit_nullspace(const kernels::Kernel& kernel,
+                                 const Eigen::MatrixXd& inducing_inputs) {
+  nullspace_gp_ = make_gp(config_, inducing_inputs);
   nullspace_gp_->fit(kernel, nullspace_positions_, nullspace_joints_);
   nullspace_prediction_ = nullspace_gp_->make_point_prediction();
 }
@@ -128,7 +161,7 @@ Command IlosaLearner::make_command() const {
 }
 
 void IlosaLearner::predict_at(const Eigen::Vector3d& x) {
-  policy_gp_.predict_point(x, prediction_);
+  policy_gp_->predict_point(x, prediction_);
   auto k = k_star_.head(n_);
   kernel_->cross_point(x, positions_.topRows(n_), k, nullptr);
   k.maxCoeff(&nearest_);
@@ -149,7 +182,7 @@ void IlosaLearner::command(const Eigen::Vector3d& x, const Eigen::Vector4d& curr
                            Command& out) {
   ILOSA_DEMAND(trained());
   predict_at(x);
-  const double prior = policy_gp_.kernel().prior_variance() + policy_gp_.observation_noise();
+  const double prior = policy_gp_->kernel().prior_variance() + policy_gp_->observation_noise();
   out.variance = prediction_.noisy_variance;
   out.prior_variance = prior;
   out.predicted_attractor_distance_m = predicted_distance_;
@@ -206,8 +239,8 @@ CorrectionResult IlosaLearner::correct(const Eigen::Vector3d& x, const Eigen::Ve
         input, predicted_distance_, unshaped_stiffness_, config_.attractor_distance_limit_m,
         config_.mean_stiffness_n_per_m + config_.stiffness_comparison_tolerance_n_per_m);
   }
-  const double noise = policy_gp_.observation_noise();
-  const double prior = policy_gp_.kernel().prior_variance() + noise;
+  const double noise = policy_gp_->observation_noise();
+  const double prior = policy_gp_->kernel().prior_variance() + noise;
   const bool uncertain =
       (prediction_.noisy_variance - noise) / (prior - noise) > config_.add_point_threshold;
   new_target_ << result.increments.attractor_distance_m, result.increments.stiffness_n_per_m;
@@ -244,14 +277,9 @@ void IlosaLearner::add_point(const Eigen::Vector3d& x, const Eigen::Ref<const Ei
     gp::grow_rows(Y_, capacity, n_);
     gp::grow_rows(orientations_, capacity, n_);
     gp::grow_rows(gripper_, capacity, n_);
-    k_star_.resize(capacity);
-    solved_w_.resize(capacity);
-    w_.resize(capacity);
-    dY_.resize(capacity, kOutputs);
-    unclipped_.resize(capacity, kOutputs);
-    clipped_rows_.reserve(static_cast<std::size_t>(capacity));
+    resize_workspaces(capacity);
   }
-  policy_gp_.append(x, y);
+  policy_gp_->append(x, y);
   positions_.row(n_) = x.transpose();
   Y_.row(n_) = y.transpose();
   // A new point keeps the orientation and gripper width of the sample it was most like.
@@ -261,9 +289,15 @@ void IlosaLearner::add_point(const Eigen::Vector3d& x, const Eigen::Ref<const Ei
 }
 
 void IlosaLearner::change_targets(const Eigen::Ref<const Eigen::VectorXd>& epsilon) {
-  const double prior = policy_gp_.kernel().prior_variance() + policy_gp_.observation_noise();
-  // A(ξ, x)ᵀ = (K + σn² I)⁻¹k*: the policy GP computed it in the step at x (predict_at).
-  const CorrectionContext context{k_star_.head(n_), policy_gp_.last_weights(), prior};
+  const double prior = policy_gp_->kernel().prior_variance() + policy_gp_->observation_noise();
+  // A(ξ, x)ᵀ = c(x) with μ(x) = c(x)ᵀY. The exact GP computed it, (K + σn² I)⁻¹k*, in the step
+  // at x (predict_at); the others compute it here (sparse: O(N M), compact: one sparse solve).
+  if (!exact_policy_) policy_gp_->mean_weights(last_x_, mean_weights_.head(n_));
+  const CorrectionContext context{k_star_.head(n_),
+                                  exact_policy_
+                                      ? exact_policy_->last_weights()
+                                      : Eigen::Ref<const Eigen::VectorXd>(mean_weights_.head(n_)),
+                                  prior};
   auto dY = dY_.topRows(n_);
   auto w = w_.head(n_);
   const bool rank_one = rule_->target_direction(context, w);
@@ -281,7 +315,7 @@ void IlosaLearner::change_targets(const Eigen::Ref<const Eigen::VectorXd>& epsil
   if (!rank_one) {
     dY -= Y;
     Y += dY;
-    policy_gp_.add_to_targets(dY);
+    policy_gp_->add_to_targets(dY);
     return;
   }
   // Describe each output column's change in the cheapest of three ways:
@@ -320,11 +354,12 @@ void IlosaLearner::change_targets(const Eigen::Ref<const Eigen::VectorXd>& epsil
   dY -= Y;
   Y += dY;
   if (!rank_one_epsilon.isZero()) {
+    // A rule's solved direction K⁻¹w comes from the exact GP's K⁻¹k*: only the exact GP has it.
     auto K_inverse_w = solved_w_.head(n_);
-    if (rule_->solved_direction(context, K_inverse_w)) {
-      policy_gp_.add_solved_rank_one_to_targets(w, K_inverse_w, rank_one_epsilon);
+    if (exact_policy_ && rule_->solved_direction(context, K_inverse_w)) {
+      exact_policy_->add_solved_rank_one_to_targets(w, K_inverse_w, rank_one_epsilon);
     } else {
-      policy_gp_.add_rank_one_to_targets(w, rank_one_epsilon);  // α += K⁻¹w εᵀ: one product
+      policy_gp_->add_rank_one_to_targets(w, rank_one_epsilon);  // exact: α += K⁻¹w εᵀ
     }
   }
   for (const Eigen::Index j : clipped_rows_) {
@@ -332,7 +367,7 @@ void IlosaLearner::change_targets(const Eigen::Ref<const Eigen::VectorXd>& epsil
     for (Eigen::Index c = 0; c < kOutputs; ++c) {
       if (general[c]) extra_row_(c) = 0;
     }
-    policy_gp_.add_to_target_row(j, extra_row_);
+    policy_gp_->add_to_target_row(j, extra_row_);
   }
   if (any_general) {
     auto general_change = unclipped;  // reused as workspace: the general columns of dY only
@@ -343,7 +378,7 @@ void IlosaLearner::change_targets(const Eigen::Ref<const Eigen::VectorXd>& epsil
         general_change.col(c).setZero();
       }
     }
-    policy_gp_.add_to_targets(general_change);  // skips the zero columns
+    policy_gp_->add_to_targets(general_change);  // the exact GP skips the zero columns
   }
 }
 
@@ -355,7 +390,8 @@ Eigen::Vector4d IlosaLearner::sample_orientation(Eigen::Index i) const {
 LearnerState IlosaLearner::state() const {
   require(trained(), "state: the learner is not trained");
   LearnerState s;
-  s.attractor_kernel_spec = policy_gp_.kernel().to_string();
+  s.attractor_kernel_spec = policy_gp_->kernel().to_string();
+  s.inducing_inputs_m = inducing_inputs_of(*policy_gp_);
   s.positions_m = positions_.topRows(n_);
   s.attractor_targets_m = Y_.topRows(n_).leftCols(3);
   s.stiffness_targets = Y_.topRows(n_).rightCols(3);
@@ -366,6 +402,7 @@ LearnerState IlosaLearner::state() const {
     s.nullspace_kernel_spec = nullspace_gp_->kernel().to_string();
     s.nullspace_positions_m = nullspace_positions_;
     s.nullspace_joints_rad = nullspace_joints_;
+    s.nullspace_inducing_inputs_m = inducing_inputs_of(*nullspace_gp_);
   }
   s.counters = counters_;
   return s;

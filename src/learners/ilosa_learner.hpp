@@ -11,8 +11,15 @@
 //
 // The attractor and stiffness GPs share inputs and the attractor GP's trained kernel (the
 // public code trains the stiffness GP's kernel from there too, on zero targets, and lands on the
-// same optimum), so they are held as one exact GP with 6 outputs: Δx (3), then ΔK (3).
+// same optimum), so they are held as one GP with 6 outputs: Δx (3), then ΔK (3).
 // command() then correct() at the same x reuse one prediction, as the control loop does.
+//
+// The GPs are gp::Regressors made by name from the registry (config.regressor: exact,
+// sparse-vfe, sparse-fitc, compact), so every registered regressor works in the learner. The
+// update rules need the mean weights c(x) with μ(x) = c(x)ᵀY (Regressor::mean_weights); the exact
+// GP computes them, K⁻¹k*, in every control step, so for it the learner keeps a typed pointer and
+// reads them (and applies a kernel-scaled change as an O(N P) solved rank-one update) instead of
+// recomputing: the exact path costs what it did before the interface.
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,6 +27,7 @@
 #include <Eigen/Core>
 
 #include "gp/exact_gp.hpp"
+#include "gp/regressor.hpp"
 #include "learners/demonstration.hpp"
 #include "learners/feedback_interpretation.hpp"
 #include "learners/hyperparameter_training.hpp"
@@ -82,6 +90,11 @@ struct LearnerState {
   std::string nullspace_kernel_spec;      ///< empty without a null-space GP
   Eigen::MatrixXd nullspace_positions_m;  ///< M × 3
   Eigen::MatrixXd nullspace_joints_rad;   ///< M × J
+  /// sparse-vfe, sparse-fitc: the inducing inputs of the policy and null-space GPs (M × 3), so
+  /// that a restored learner fits with the same ones; empty for the other regressors (and in
+  /// old model files, where the regressor then chooses them again by its selection rule).
+  Eigen::MatrixXd inducing_inputs_m;
+  Eigen::MatrixXd nullspace_inducing_inputs_m;
   LearnerCounters counters;
   /// Sizes agree, values are finite, quaternions are unit; InvalidInput naming the field.
   void validate() const;
@@ -108,12 +121,14 @@ class IlosaLearner {
   CorrectionResult correct(const Eigen::Vector3d& x, const Eigen::Vector3d& input,
                            bool goal_pressed);
 
-  bool trained() const { return policy_gp_.size() > 0; }
+  bool trained() const { return policy_gp_->size() > 0; }
   Eigen::Index size() const { return n_; }
   const LearnerConfig& config() const { return config_; }
   const LearnerCounters& counters() const { return counters_; }
   double stabilizer_gain() const { return stabilizer_->gain(); }
-  const kernels::Kernel& attractor_kernel() const { return policy_gp_.kernel(); }
+  const kernels::Kernel& attractor_kernel() const { return policy_gp_->kernel(); }
+  /// The policy GP (attractor and stiffness outputs), e.g. for its name or inducing inputs.
+  const gp::Regressor& policy_regressor() const { return *policy_gp_; }
   bool has_nullspace() const { return nullspace_gp_ != nullptr; }
   /// The orientation (w, x, y, z) stored with database sample i.
   Eigen::Vector4d sample_orientation(Eigen::Index i) const;
@@ -121,8 +136,9 @@ class IlosaLearner {
   LearnerState state() const;
 
  private:
-  void fit_policy(const kernels::Kernel& kernel);
-  void fit_nullspace(const kernels::Kernel& kernel);
+  void fit_policy(const kernels::Kernel& kernel, const Eigen::MatrixXd& inducing_inputs);
+  void fit_nullspace(const kernels::Kernel& kernel, const Eigen::MatrixXd& inducing_inputs);
+  void resize_workspaces(Eigen::Index capacity);
   void predict_at(const Eigen::Vector3d& x);
   void add_point(const Eigen::Vector3d& x, const Eigen::Ref<const Eigen::VectorXd>& y);
   void change_targets(const Eigen::Ref<const Eigen::VectorXd>& epsilon);
@@ -138,10 +154,11 @@ class IlosaLearner {
   Eigen::Index n_ = 0;
   Eigen::MatrixXd positions_, Y_, orientations_;
   Eigen::VectorXd gripper_;
-  gp::ExactGp policy_gp_;
+  std::unique_ptr<gp::Regressor> policy_gp_;
+  gp::ExactGp* exact_policy_ = nullptr;      // policy_gp_ if it is the exact GP (its K⁻¹k*)
   std::unique_ptr<kernels::Kernel> kernel_;  // the policy kernel, for k* (own scratch)
 
-  std::unique_ptr<gp::ExactGp> nullspace_gp_;
+  std::unique_ptr<gp::Regressor> nullspace_gp_;
   Eigen::MatrixXd nullspace_positions_, nullspace_joints_;
 
   // The last prediction (at last_x_) and workspaces.
@@ -151,7 +168,7 @@ class IlosaLearner {
   gp::PointPrediction prediction_, nullspace_prediction_;
   Eigen::Vector3d predicted_distance_, predicted_increment_, unshaped_stiffness_;
   Eigen::Index nearest_ = 0;
-  Eigen::VectorXd k_star_, w_, solved_w_;
+  Eigen::VectorXd k_star_, w_, solved_w_, mean_weights_;
   Eigen::MatrixXd dY_, unclipped_;
   Eigen::VectorXd extra_row_;
   std::vector<Eigen::Index> clipped_rows_;

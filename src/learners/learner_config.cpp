@@ -2,7 +2,13 @@
 
 #include <cmath>
 
+#include <algorithm>
+#include <string>
+#include <vector>
+
 #include "common/errors.hpp"
+#include "gp/regressor_registry.hpp"
+#include "gp/sparse_inducing.hpp"
 
 namespace ilosa::learners {
 namespace {
@@ -24,6 +30,18 @@ void require_positive(double value, const char* field) {
 void require_open_unit(double value, const char* field) {
   require_finite(value, field);
   require(value > 0 && value < 1, "learner config: ", field, " must be in (0, 1), got ", value);
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+void require_one_of(const std::string& value, const std::vector<std::string>& names,
+                    const char* field) {
+  require(std::find(names.begin(), names.end(), value) != names.end(), "learner config: ", field,
+          " must be one of ", joined(names), ", got '", value, "'");
 }
 
 }  // namespace
@@ -76,6 +94,9 @@ void LearnerConfig::validate() const {
           "'");
   require(!attractor_kernel.empty(), "learner config: attractor_kernel must not be empty");
   require(!nullspace_kernel.empty(), "learner config: nullspace_kernel must not be empty");
+  require_one_of(regressor, gp::regressor_names(), "regressor");
+  require(inducing >= 1, "learner config: inducing must be >= 1, got ", inducing);
+  require_one_of(inducing_selection, gp::inducing_selection_names(), "inducing_selection");
   require_positive(gp_jitter, "gp_jitter");
   require(!optimizer.empty(), "learner config: optimizer must not be empty");
   require(optimizer_restarts >= 0, "learner config: optimizer_restarts must be >= 0, got ",

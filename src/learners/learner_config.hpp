@@ -76,6 +76,16 @@ struct LearnerConfig {
   std::string attractor_kernel = "ilosa";
   /// Kernel spec or preset of the null-space GP.
   std::string nullspace_kernel = "ilosa-nullspace";
+  /// The regressor of the policy and null-space GPs by name (gp/regressor_registry.hpp):
+  /// "exact", "sparse-vfe", "sparse-fitc" or "compact" (which needs a compactly supported
+  /// attractor and null-space kernel, e.g. a wendland leaf).
+  std::string regressor = "exact";
+  /// M, the inducing inputs of sparse-vfe and sparse-fitc (capped at the database size);
+  /// ignored by the others.
+  int inducing = 256;
+  /// How sparse-vfe and sparse-fitc choose them: "subsample" (evenly along the demonstrations)
+  /// or "greedy-variance" (gp/sparse_inducing.hpp).
+  std::string inducing_selection = "subsample";
   /// Diagonal jitter added to every GP's kernel matrix (scikit-learn's alpha).
   double gp_jitter = 1e-10;
   /// Hyper-parameter optimiser backend by name, or "none" to keep the kernel spec's values.

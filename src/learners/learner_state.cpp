@@ -1,4 +1,5 @@
 #include <cmath>
+#include <utility>
 
 #include "common/errors.hpp"
 #include "learners/ilosa_learner.hpp"
@@ -48,6 +49,12 @@ void LearnerState::validate() const {
     require(nullspace_positions_m.size() == 0 && nullspace_joints_rad.size() == 0,
             "learner state: null-space data without a null-space kernel");
   }
+  for (const auto& [z, field] :
+       {std::pair{&inducing_inputs_m, "inducing_inputs"},
+        std::pair{&nullspace_inducing_inputs_m, "nullspace_inducing_inputs"}})
+    if (z->size() > 0) require_shape(*z, z->rows(), 3, field);
+  require(nullspace_kernel_spec.empty() ? nullspace_inducing_inputs_m.size() == 0 : true,
+          "learner state: null-space inducing inputs without a null-space kernel");
   require(counters.feedback_steps >= 0 && counters.modifications >= 0 && counters.additions >= 0 &&
               counters.goal_labels >= 0 &&
               counters.modifications + counters.additions == counters.feedback_steps &&

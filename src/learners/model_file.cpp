@@ -118,7 +118,10 @@ json model_to_json(const IlosaLearner& learner) {
                         {"theta", vector_to_json(kernel->log_hyperparameters())},
                         {"positions", matrix_to_json(s.nullspace_positions_m)},
                         {"joints", matrix_to_json(s.nullspace_joints_rad)}};
+    if (s.nullspace_inducing_inputs_m.size() > 0)
+      doc["nullspace"]["inducing_inputs"] = matrix_to_json(s.nullspace_inducing_inputs_m);
   }
+  if (s.inducing_inputs_m.size() > 0) doc["inducing_inputs"] = matrix_to_json(s.inducing_inputs_m);
   doc["counters"] = {{"feedback_steps", s.counters.feedback_steps},
                      {"modifications", s.counters.modifications},
                      {"additions", s.counters.additions},
@@ -157,7 +160,12 @@ std::unique_ptr<IlosaLearner> model_from_json(const json& doc) {
         matrix_from_json(member(nullspace, "positions", "nullspace"), 3, "nullspace.positions");
     s.nullspace_joints_rad =
         matrix_from_json(member(nullspace, "joints", "nullspace"), -1, "nullspace.joints");
+    if (nullspace.contains("inducing_inputs"))
+      s.nullspace_inducing_inputs_m =
+          matrix_from_json(nullspace["inducing_inputs"], 3, "nullspace.inducing_inputs");
   }
+  if (doc.contains("inducing_inputs"))
+    s.inducing_inputs_m = matrix_from_json(doc["inducing_inputs"], 3, "inducing_inputs");
   const json& c = member(doc, "counters", "document");
   s.counters.feedback_steps = count(member(c, "feedback_steps", "counters"), "feedback_steps");
   s.counters.modifications = count(member(c, "modifications", "counters"), "modifications");

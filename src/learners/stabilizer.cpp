@@ -10,6 +10,19 @@
 namespace ilosa::learners {
 namespace {
 
+// The public code's shift of one length scale per axis is made for the RBF. A Wendland length
+// scale is the support radius: one per axis puts the shifted point outside the support of its
+// sample (Σ flat at the prior, ∇Σ = 0 there for planar data), so a third of it is taken, which
+// keeps the point inside (√3/3 ≈ 0.58 of the support) where the variance rises.
+Eigen::VectorXd calibration_shift(const kernels::Kernel& kernel) {
+  Eigen::VectorXd shift = kernel_length_scales(kernel, 3);
+  for (const auto& h : kernel.hyperparameters())
+    if (h.name.find("length_scale") != std::string::npos &&
+        h.name.find("wendland") != std::string::npos)
+      return shift / 3;
+  return shift;
+}
+
 class VarianceGradientStabilizer final : public Stabilizer {
  public:
   std::string name() const override { return "variance-gradient"; }
@@ -18,7 +31,7 @@ class VarianceGradientStabilizer final : public Stabilizer {
     require(max_force_n > 0, "variance-gradient stabiliser: F_max must be > 0, got ", max_force_n);
     const Eigen::MatrixXd X = gp.inputs();
     require(X.cols() == 3, "variance-gradient stabiliser: needs 3-D inputs, the GP has ", X.cols());
-    const Eigen::VectorXd shift = kernel_length_scales(gp.kernel(), 3);
+    const Eigen::VectorXd shift = calibration_shift(gp.kernel());
     auto prediction = gp.make_point_prediction();
     double alpha = std::numeric_limits<double>::infinity();
     for (Eigen::Index j = 0; j < X.rows(); ++j) {

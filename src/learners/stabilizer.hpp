@@ -5,6 +5,8 @@
 //   with α chosen once after training: α = min_j F_max / |∇Σ(ξ_j + ℓ)|, the gradient evaluated
 //   at every database sample shifted by one length scale per axis (the public code's recipe;
 //   its gradient is twice the true one, so its α is half of ours and the force is the same).
+//   For a Wendland kernel (compact support; its length scale is the support radius) the shift is
+//   a third of the length scale, inside the support.
 //   none:               f_stable = 0.
 //
 // Extension point: derive from Stabilizer, add a line to the registry in stabilizer.cpp.

@@ -80,6 +80,34 @@ TEST(ExperimentsConfig, LearnerPresetAndOverridesAndDisturbance) {
   EXPECT_EQ(again.learner.update_rule, "pseudo-inverse");
 }
 
+TEST(ExperimentsConfig, LearnerRegressorAndInducing) {
+  const RunConfig c =
+      parse_run_config(parse(kBase + "learner: {regressor: sparse-vfe, inducing: 64}\n").run_part);
+  EXPECT_EQ(c.learner.regressor, "sparse-vfe");
+  EXPECT_EQ(c.learner.inducing, 64);
+  EXPECT_EQ(c.learner.inducing_selection, "subsample");
+  EXPECT_EQ(parse_run_config(parse(kBase).run_part).learner.regressor, "exact");
+  // Results record the resolved fields, and they parse back.
+  const nlohmann::json learner = c.to_json()["learner"];
+  EXPECT_EQ(learner["regressor"], "sparse-vfe");
+  EXPECT_EQ(learner["inducing"], 64);
+  EXPECT_EQ(parse_run_config(nlohmann::json{{"task", {{"name", "unplug"}}}, {"learner", learner}})
+                .learner.inducing,
+            64);
+  EXPECT_EQ(error_of(kBase + "learner: {regressor: dense}\n"),
+            "learner.regressor: must be one of compact, exact, sparse-fitc, sparse-vfe, got "
+            "'dense'");
+  EXPECT_EQ(error_of(kBase + "learner: {regressor: sparse-vfe, inducing: 0}\n"),
+            "learner.inducing: must be >= 1, got 0");
+  EXPECT_EQ(error_of(kBase + "learner: {inducing: 6.5}\n"),
+            "learner.inducing: must be an integer, got 6.5");
+  EXPECT_EQ(error_of(kBase + "learner: {inducing_selection: random}\n"),
+            "learner.inducing_selection: must be one of greedy-variance, subsample, got 'random'");
+  EXPECT_EQ(error_of(kBase + "sweep: {learner.regressor: [exact, sparse-vfa]}\n"),
+            "sweep.learner.regressor[1].learner.regressor: must be one of compact, exact, "
+            "sparse-fitc, sparse-vfe, got 'sparse-vfa'");
+}
+
 TEST(ExperimentsConfig, ErrorsNameTheFieldPathAndTheValue) {
   EXPECT_EQ(error_of(kBase + "variants: {prior-off: {learner: {add_point_threshold: 1.5}}}\n"),
             "variants.prior-off.learner.add_point_threshold: must be in (0, 1), got 1.5");

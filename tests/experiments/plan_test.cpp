@@ -53,6 +53,23 @@ TEST(ExperimentsPlan, ExpandsVariantsTimesSweepTimesSeedsInOneOrder) {
   for (std::size_t i = 0; i < runs.size(); ++i) EXPECT_EQ(again[i].id(), runs[i].id());
 }
 
+TEST(ExperimentsPlan, SweepsListRegressors) {
+  const auto e = parse_experiment(
+      parse_yaml("name: r\ntask: {name: unplug}\nlearner: {inducing: 32}\n"
+                 "sweep: {learner.regressor: [exact, sparse-vfe, sparse-fitc, compact]}\n",
+                 "r.yaml"),
+      "r.yaml");
+  const auto runs = plan_runs(e);
+  ASSERT_EQ(runs.size(), 4u);
+  std::set<std::string> regressors;
+  for (const auto& run : runs) {
+    regressors.insert(run.config.learner.regressor);
+    EXPECT_EQ(run.config.learner.inducing, 32);
+  }
+  EXPECT_EQ(regressors, (std::set<std::string>{"compact", "exact", "sparse-fitc", "sparse-vfe"}));
+  EXPECT_EQ(runs[0].id(), "default+regressor=exact/seed-1");
+}
+
 TEST(ExperimentsPlan, ShardsPartitionThePlan) {
   const auto runs = plan_runs(sweep_experiment());
   std::multiset<std::string> seen;

@@ -92,6 +92,36 @@ TEST(ConfigIo, UnknownKeysAndWrongTypesAreErrors) {
   EXPECT_THROW(config_from_json(nlohmann::json{{"add_point_threshold", 2.0}}), InvalidInput);
 }
 
+TEST(ConfigIo, RegressorKeysReadFromYamlAndJson) {
+  const LearnerConfig defaults;
+  EXPECT_EQ(defaults.regressor, "exact");
+  EXPECT_EQ(defaults.inducing, 256);
+  EXPECT_EQ(defaults.inducing_selection, "subsample");
+  const std::string path = testing::temp_path("learner_config_regressor_test.yaml");
+  std::ofstream(path)
+      << "regressor: sparse-vfe\ninducing: 64\ninducing_selection: greedy-variance\n";
+  const LearnerConfig c = read_config_file(path);
+  EXPECT_EQ(c.regressor, "sparse-vfe");
+  EXPECT_EQ(c.inducing, 64);
+  EXPECT_EQ(c.inducing_selection, "greedy-variance");
+  EXPECT_EQ(config_to_json(config_from_json(config_to_json(c))), config_to_json(c));
+  std::ofstream(path) << "regressor: sparse-vfe\ninducing: lots\n";
+  EXPECT_THAT([&] { read_config_file(path); },
+              ::testing::ThrowsMessage<InvalidInput>(
+                  HasSubstr("inducing has a value of the wrong type: 'lots'")));
+  EXPECT_THAT(
+      [&] {
+        config_from_json(nlohmann::json{{"regressor", "dense"}});
+      },
+      ::testing::ThrowsMessage<InvalidInput>(HasSubstr(
+          "regressor must be one of compact, exact, sparse-fitc, sparse-vfe, got 'dense'")));
+  EXPECT_THAT(
+      [&] {
+        config_from_json(nlohmann::json{{"inducing", -3}});
+      },
+      ::testing::ThrowsMessage<InvalidInput>(HasSubstr("inducing must be >= 1, got -3")));
+}
+
 TEST(ConfigIo, ReadsYamlOverAPreset) {
   const std::string path = testing::temp_path("learner_config_test.yaml");
   std::ofstream(path) << "update_rule: pseudo-inverse\nmax_stabilizing_force_n: 15\n";
