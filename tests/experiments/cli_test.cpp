@@ -104,6 +104,25 @@ TEST(ExperimentsCli, QuickRunOfInsertPlugWithAnotherSeed) {
   expect_summary(out, {"default"});
 }
 
+// The regressor ablation's quick mode: the exact and the sparse-vfe learner (M = 16) on unplug.
+TEST(ExperimentsCli, QuickRunOfTheRegressorAblation) {
+  const std::string out = temp_dir("cli_regressors");
+  ASSERT_EQ(run("run " + kConfigs + "ablation-unplug-regressors.yaml --quick --out " + out), 0);
+  for (const char* regressor : {"exact", "sparse-vfe"}) {
+    const std::string dir = out + "/" + regressor + "/seed-1";
+    expect_run_files(dir, {"released"});
+    EXPECT_EQ(read_json(dir + "/metrics.json")["config"]["learner"]["regressor"], regressor);
+    if (!fs::exists(dir + "/model.json")) continue;  // see expect_run_files
+    const auto model = read_json(dir + "/model.json");
+    EXPECT_EQ(model["config"]["regressor"], regressor);
+    EXPECT_EQ(model.contains("inducing_inputs"), std::string(regressor) == "sparse-vfe");
+    if (model.contains("inducing_inputs")) {
+      EXPECT_EQ(model["inducing_inputs"].size(), 16u);
+    }
+  }
+  expect_summary(out, {"exact", "sparse-vfe"});
+}
+
 TEST(ExperimentsCli, ShardedSweepMergesToTheWholeSweep) {
   const std::string dir = temp_dir("cli_sweep");
   // Two tiny groups (a sweep over the stabiliser) of the quick unplug config, one per shard.

@@ -2,6 +2,7 @@
 // the data the sparse learners command what the exact one does; after corrections with every
 // update rule each learner predicts what a learner refitted to its databases predicts; and a
 // saved model of each loads into the same learner.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -186,6 +187,34 @@ TEST(LearnerRegressors, CorrectionsWithEveryRuleEqualARefit) {
       IlosaLearner refit(config, t.learner.state());
       expect_same_commands(t.learner, refit, {1e-9, 1e-6, 1e-12, 1e-8}, what);
     }
+  }
+}
+
+// Training maximises the regressor's objective: for sparse-vfe its bound with the inducing inputs
+// the trainer chose, which the fitted learner then uses (the summary's value is the bound of
+// a SparseVfe fitted with them); compact trains on the exact likelihood of its kernel.
+TEST(LearnerRegressors, TrainingUsesTheRegressorsObjectiveAndItsInducingInputs) {
+  for (const std::string& regressor : gp::regressor_names()) {
+    LearnerConfig config = config_for(regressor, 12);
+    config.optimizer = "nlopt-lbfgs";
+    config.optimizer_restarts = 1;
+    IlosaLearner learner(config);
+    const TrainingSet data = build_training_set({testing::arc_demonstration(40)}, 2);
+    const auto summary = learner.train(data);
+    EXPECT_TRUE(summary.optimized) << regressor;
+    EXPECT_TRUE(std::isfinite(summary.log_marginal_likelihood)) << regressor;
+    const bool sparse = regressor == "sparse-vfe" || regressor == "sparse-fitc";
+    ASSERT_EQ(summary.inducing_inputs.rows(), sparse ? 12 : 0) << regressor;
+    EXPECT_EQ(learner.state().inducing_inputs_m, summary.inducing_inputs) << regressor;
+    if (!sparse) continue;
+    gp::RegressorOptions options;
+    options.sparse.inducing_inputs = summary.inducing_inputs;
+    options.sparse.jitter.initial_jitter = config.gp_jitter;
+    const auto fitted = gp::make_regressor(regressor, options);
+    fitted->fit(learner.attractor_kernel(), data.positions_m, data.attractor_targets_m);
+    EXPECT_NEAR(fitted->log_marginal_likelihood(), summary.log_marginal_likelihood,
+                1e-8 * std::abs(summary.log_marginal_likelihood))
+        << regressor;
   }
 }
 
