@@ -4,7 +4,8 @@
 # compact needs a compactly supported kernel: it runs with a Wendland kernel of the preset's
 # prior and noise (support 0.3 m ≈ 3 RBF length scales of 0.1 m), and exact-wendland is the
 # exact GP with that kernel, its reference (the same mean, a smaller variance); their null-space
-# kernels are the Wendland form of ilosa-nullspace. One run each.
+# kernels are the Wendland form of ilosa-nullspace. compact fails on this task until the
+# neighbour-grid probe defect is fixed (docs/experiments.md, "Regressor selection").
 name: ablation-unplug-regressors
 description: regressor (exact, sparse-vfe, sparse-fitc, compact) on unplug
 task:
@@ -17,7 +18,7 @@ learner:
   inducing: 16
 interaction: {max_correction_rounds: 2, duration_s: 10}
 evaluation: {rollouts: 1, duration_s: 10}
-seeds: [1]
+seeds: [1, 2, 3]
 variants:
   exact: {learner: {regressor: exact}}
   sparse-vfe: {learner: {regressor: sparse-vfe}}
@@ -33,6 +34,7 @@ variants:
       attractor_kernel: "const(value=0.01,bounds=[0.0005,0.04])*wendland(ard,length_scale=0.3,bounds=[0.075,0.6])+white(noise=0.00025,bounds=[0.0001,0.0005])"
       nullspace_kernel: "const(value=0.01,bounds=[0.0005,0.04])*wendland(ard,length_scale=0.15,bounds=[0.075,0.3])+white(noise=0.00025,bounds=[0.0001,0.0005])"
 quick:
+  seeds: [1]
   learner: {optimizer_restarts: 1}
   interaction: {max_correction_rounds: 1, duration_s: 6}
   evaluation: {duration_s: 6}
