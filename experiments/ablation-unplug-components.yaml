@@ -1,5 +1,5 @@
-# Ablation on the unplugging task: kernels × update rules × stabilisers (the regressor is not a
-# LearnerConfig field yet: the learner always uses the exact GP). One run per combination.
+# Ablation on the unplugging task: kernels × update rules × stabilisers, with the exact GP (the
+# regressor has its own ablation, ablation-unplug-regressors.yaml). One run per combination.
 name: ablation-unplug-components
 description: kernel x update rule x stabiliser on unplug
 task:
