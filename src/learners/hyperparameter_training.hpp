@@ -11,7 +11,9 @@
 // the FITC evidence, with inducing inputs chosen once from the initial kernel (returned, so that
 // the learner fits with the same ones); "exact" and "compact" maximise the exact log marginal
 // likelihood (for "compact" that is the same function of θ as its own, evaluated densely: the
-// trainer has no sparse-factor objective, so training a compact learner costs O(N³)).
+// trainer has no sparse-factor objective, so training a compact learner costs O(N³)). With
+// "none" a non-exact regressor is fitted once here to report its objective (and, sparse, to fix
+// the inducing inputs the learner then fits with).
 #include <string>
 
 #include <Eigen/Core>
