@@ -4,6 +4,10 @@
 //   BM_Correct/<rule> correct() after command() at the same x (the control loop's order), on
 //                     the path where the GP is certain, so existing targets are changed.
 //
+//   BM_CommandWith/<regressor>, BM_CorrectWith/<regressor>
+//                     the same with config.regressor = sparse-vfe, sparse-fitc (M = 256) or
+//                     compact (a Wendland kernel of support 0.15 m), kernel-scaled rule.
+//
 //   build/release/bench/learners/learners_bench
 #include <cmath>
 #include <map>
@@ -42,12 +46,19 @@ Demonstration spiral(int n) {
   return d;
 }
 
-IlosaLearner& learner_for(const std::string& rule) {
+constexpr const char* kWendlandKernel =
+    "const(value=0.0005,bounds=[0.0005,0.04])*wendland(ard,length_scale=[0.15,0.15,0.15],"
+    "bounds=[0.05,0.4])+white(noise=0.0001,bounds=[0.0001,0.0005])";
+
+IlosaLearner& learner_for(const std::string& rule, const std::string& regressor = "exact") {
   static std::map<std::string, std::unique_ptr<IlosaLearner>> cache;
-  auto& slot = cache[rule];
+  auto& slot = cache[rule + "@" + regressor];
   if (!slot) {
     LearnerConfig config;
-    config.attractor_kernel = kKernel;
+    config.attractor_kernel = regressor == "compact" ? kWendlandKernel : kKernel;
+    if (regressor == "compact") config.nullspace_kernel = kWendlandKernel;
+    config.regressor = regressor;
+    config.inducing = 256;
     config.optimizer = "none";  // the benchmark times the control loop, not training
     config.update_rule = rule.substr(0, rule.find('/'));  // "<rule>[/<instance>]"
     slot = std::make_unique<IlosaLearner>(config);
@@ -65,8 +76,8 @@ std::vector<Eigen::Vector3d> queries() {
   return out;
 }
 
-void BM_Command(benchmark::State& state) {
-  IlosaLearner& learner = learner_for("kernel-scaled");
+void BM_CommandWith(benchmark::State& state, const std::string& regressor) {
+  IlosaLearner& learner = learner_for("kernel-scaled", regressor);
   Command command = learner.make_command();
   const auto xs = queries();
   std::size_t q = 0;
@@ -76,10 +87,12 @@ void BM_Command(benchmark::State& state) {
   }
   state.counters["N"] = static_cast<double>(learner.size());
 }
+void BM_Command(benchmark::State& state) { BM_CommandWith(state, "exact"); }
 BENCHMARK(BM_Command)->Unit(benchmark::kMicrosecond);
 
-void BM_Correct(benchmark::State& state, const std::string& rule) {
-  IlosaLearner& learner = learner_for(rule);
+void BM_CorrectWith(benchmark::State& state, const std::string& rule,
+                    const std::string& regressor) {
+  IlosaLearner& learner = learner_for(rule, regressor);
   Command command = learner.make_command();
   const auto xs = queries();
   std::size_t q = 0;
@@ -99,6 +112,9 @@ void BM_Correct(benchmark::State& state, const std::string& rule) {
   }
   state.counters["N"] = static_cast<double>(learner.size());
   state.counters["points_added"] = static_cast<double>(added);
+}
+void BM_Correct(benchmark::State& state, const std::string& rule) {
+  BM_CorrectWith(state, rule, "exact");
 }
 // The worst case: every correction at a point pushes the same way, so the attractor targets
 // saturate at ±Δ_lim, inputs turn into stiffness changes and clipping touches most rows (then
@@ -125,6 +141,20 @@ BENCHMARK_CAPTURE(BM_CorrectSaturated, pseudo_inverse, std::string("pseudo-inver
 BENCHMARK_CAPTURE(BM_Correct, kernel_scaled, std::string("kernel-scaled"))
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Correct, pseudo_inverse, std::string("pseudo-inverse"))
+    ->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_CAPTURE(BM_CommandWith, sparse_vfe, std::string("sparse-vfe"))
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_CommandWith, sparse_fitc, std::string("sparse-fitc"))
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_CommandWith, compact, std::string("compact"))->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_CorrectWith, sparse_vfe, std::string("kernel-scaled"),
+                  std::string("sparse-vfe"))
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_CorrectWith, sparse_fitc, std::string("kernel-scaled"),
+                  std::string("sparse-fitc"))
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_CorrectWith, compact, std::string("kernel-scaled"), std::string("compact"))
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "common/errors.hpp"
 #include "gp/regressor_registry.hpp"
@@ -140,7 +141,7 @@ void IlosaLearner::resize_workspaces(Eigen::Index capacity) {
   k_star_.resize(capacity);
   solved_w_.resize(capacity);
   w_.resize(capacity);
-  if (!exact_policy_) mean_weights_.resize(capacity);
+  if (!exact_policy_) mean_weights_.setConstant(capacity, std::numeric_limits<double>::quiet_NaN());
   dY_.resize(capacity, kOutputs);
   unclipped_.resize(capacity, kOutputs);
   clipped_rows_.reserve(static_cast<std::size_t>(capacity));
@@ -292,7 +293,9 @@ void IlosaLearner::change_targets(const Eigen::Ref<const Eigen::VectorXd>& epsil
   const double prior = policy_gp_->kernel().prior_variance() + policy_gp_->observation_noise();
   // A(ξ, x)ᵀ = c(x) with μ(x) = c(x)ᵀY. The exact GP computed it, (K + σn² I)⁻¹k*, in the step
   // at x (predict_at); the others compute it here (sparse: O(N M), compact: one sparse solve).
-  if (!exact_policy_) policy_gp_->mean_weights(last_x_, mean_weights_.head(n_));
+  // A rule that does not read them gets NaNs (resize_workspaces), so that a misuse shows.
+  if (!exact_policy_ && rule_->uses_posterior_weights())
+    policy_gp_->mean_weights(last_x_, mean_weights_.head(n_));
   const CorrectionContext context{k_star_.head(n_),
                                   exact_policy_
                                       ? exact_policy_->last_weights()

@@ -52,6 +52,7 @@ class PseudoInverseRule final : public UpdateRule {
 class KernelScaledRule final : public UpdateRule {
  public:
   std::string name() const override { return "kernel-scaled"; }
+  bool uses_posterior_weights() const override { return false; }  // solved_direction: exact only
   bool target_direction(const CorrectionContext& context,
                         Eigen::Ref<Eigen::VectorXd> w) const override {
     w = context.cross_covariance / context.prior_variance;
@@ -73,6 +74,7 @@ class KernelScaledRule final : public UpdateRule {
 class AggregateRule final : public UpdateRule {
  public:
   std::string name() const override { return "aggregate"; }
+  bool uses_posterior_weights() const override { return false; }
   bool always_adds_points() const override { return true; }
   void target_change(const CorrectionContext&, const Eigen::Ref<const Eigen::VectorXd>&,
                      Eigen::Ref<Eigen::MatrixXd> dY) const override {

@@ -36,6 +36,9 @@ class UpdateRule {
   UpdateRule& operator=(const UpdateRule&) = delete;
 
   virtual std::string name() const = 0;
+  /// Whether target_direction()/target_change() read context.posterior_weights. A regressor
+  /// other than the exact GP computes them only for a rule that does (O(N M) for sparse-vfe).
+  virtual bool uses_posterior_weights() const { return true; }
   /// Whether every correction adds a point, certain or not (the aggregation baseline).
   virtual bool always_adds_points() const { return false; }
   /// ILoSA's rules change the targets by a rank-one matrix dY = w εᵀ. Such a rule writes w (N)
@@ -47,7 +50,8 @@ class UpdateRule {
   }
   /// For a rank-one rule whose K⁻¹w the context already determines (w a multiple of k*, whose
   /// (K + σn² I)⁻¹k* is the posterior weights): writes K⁻¹w (N) and returns true, so that the GP
-  /// update costs O(N P) instead of a matrix-vector product.
+  /// update costs O(N P) instead of a matrix-vector product. Called only with the exact GP,
+  /// whose posterior weights are (K + σn² I)⁻¹k*.
   virtual bool solved_direction(const CorrectionContext& /*context*/,
                                 Eigen::Ref<Eigen::VectorXd> /*K_inverse_w*/) const {
     return false;
