@@ -81,7 +81,9 @@ void NeighbourGrid::query(const Eigen::Ref<const Eigen::VectorXd>& x,
   for (int c = 0; c < cells; ++c) {
     int rest = c;
     for (Eigen::Index d = 0; d < D; ++d) {
-      probe(d) = s(d) + static_cast<double>(rest % 3 - 1);
+      // The centre of the neighbouring cell, not s + offset: for s a hair below a cell
+      // boundary (−5e-18) s + 1 rounds to exactly 1.0 and would probe the cell after the next.
+      probe(d) = std::floor(s(d)) + static_cast<double>(rest % 3 - 1) + 0.5;
       rest /= 3;
     }
     const std::int64_t key = key_of(probe);

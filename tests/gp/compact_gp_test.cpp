@@ -42,6 +42,23 @@ TEST(NeighbourGrid, FindsExactlyThePointsInsideTheScaledUnitBall) {
   EXPECT_EQ(grid.size(), 300);
 }
 
+TEST(NeighbourGrid, FindsNeighboursOfAPointAHairBelowACellBoundary) {
+  // A demonstration recorded y = -1.6e-18 m: its scaled coordinate -5e-18 lies in cell -1, and
+  // probing at s + 1 rounded to exactly 1.0 (cell 1), so the neighbours in cell 0 were missed
+  // (the compact GP's K was then not positive definite).
+  Eigen::MatrixXd X(3, 2);
+  X << 0.0, -1.6e-18,  //
+      0.0, 0.1,        // in cell 0 of y (scale 0.3)
+      0.0, -0.1;       // in cell -1
+  NeighbourGrid grid;
+  grid.build(X, Eigen::Vector2d(0.3, 0.3));
+  std::vector<Eigen::Index> found;
+  grid.query(X.row(0).transpose(), found);
+  EXPECT_EQ(found, (std::vector<Eigen::Index>{0, 1, 2}));
+  grid.query(Eigen::Vector2d(0.0, 1e-18), found);  // just above the boundary
+  EXPECT_EQ(found, (std::vector<Eigen::Index>{0, 1, 2}));
+}
+
 TEST(CompactGp, EqualsADenseExactGpWithTheSameWendlandKernel) {
   const Data d = helix(150, 1);
   const auto kernel = kernels::make_kernel(kKernel);
