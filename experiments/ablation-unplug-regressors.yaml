@@ -4,8 +4,8 @@
 # compact needs a compactly supported kernel: it runs with a Wendland kernel of the preset's
 # prior and noise (support 0.3 m ≈ 3 RBF length scales of 0.1 m), and exact-wendland is the
 # exact GP with that kernel, its reference (the same mean, a smaller variance); their null-space
-# kernels are the Wendland form of ilosa-nullspace. compact fails on this task until the
-# neighbour-grid probe defect is fixed (docs/experiments.md, "Regressor selection").
+# kernels are the Wendland form of ilosa-nullspace. The others use the paper configs' kernel
+# (ilosa-2022, ℓ ≤ 0.1 m).
 name: ablation-unplug-regressors
 description: regressor (exact, sparse-vfe, sparse-fitc, compact) on unplug
 task:
@@ -13,6 +13,7 @@ task:
 teacher: {profile: expert, demonstrations: 1}
 learner:
   preset: default
+  attractor_kernel: ilosa-2022
   update_rule: pseudo-inverse
   optimizer_restarts: 3
   inducing: 16
