@@ -3,8 +3,135 @@
 #include <map>
 
 #include "common/errors.hpp"
+#include "kernels/constant_kernels.hpp"
+#include "kernels/distance_kernel.hpp"
 
 namespace ilosa::kernels {
+namespace {
+
+// Fast paths of the cross-covariance methods. They rest on one fact of the kernel contract:
+// K(A, B) of const, white and of any sum or product of those is one number s for every pair
+// (white contributes 0: distinct samples never share noise), so such an operand needs no
+// matrix, and its contraction is Σ W ∘ ∂s = ∂s · Σ W.
+
+/// True if K(A, B) is the same number for every pair of rows.
+bool has_constant_cross(const Kernel& kernel) {
+  if (dynamic_cast<const ConstantKernel*>(&kernel) || dynamic_cast<const WhiteKernel*>(&kernel)) {
+    return true;
+  }
+  const auto* composite = dynamic_cast<const CompositeKernel*>(&kernel);
+  return composite && has_constant_cross(composite->left()) &&
+         has_constant_cross(composite->right());
+}
+
+/// That number s (has_constant_cross(kernel) must hold).
+double constant_cross_value(const Kernel& kernel) {
+  if (const auto* c = dynamic_cast<const ConstantKernel*>(&kernel)) return c->value();
+  if (dynamic_cast<const WhiteKernel*>(&kernel)) return 0.0;
+  if (const auto* sum = dynamic_cast<const SumKernel*>(&kernel)) {
+    return constant_cross_value(sum->left()) + constant_cross_value(sum->right());
+  }
+  const auto& product = dynamic_cast<const ProductKernel&>(kernel);
+  return constant_cross_value(product.left()) * constant_cross_value(product.right());
+}
+
+/// ∂s/∂ log θ_i into out (has_constant_cross(kernel) must hold).
+void constant_cross_gradient(const Kernel& kernel, Eigen::Ref<Eigen::VectorXd> out) {
+  if (const auto* c = dynamic_cast<const ConstantKernel*>(&kernel)) {
+    out(0) = c->value();  // ∂c/∂ log c = c
+    return;
+  }
+  if (dynamic_cast<const WhiteKernel*>(&kernel)) {
+    out(0) = 0.0;
+    return;
+  }
+  const auto& composite = dynamic_cast<const CompositeKernel&>(kernel);
+  const int n_left = composite.left().num_hyperparameters();
+  const int n_right = composite.right().num_hyperparameters();
+  constant_cross_gradient(composite.left(), out.head(n_left));
+  constant_cross_gradient(composite.right(), out.tail(n_right));
+  if (dynamic_cast<const ProductKernel*>(&kernel)) {
+    out.head(n_left) *= constant_cross_value(composite.right());
+    out.tail(n_right) *= constant_cross_value(composite.left());
+  }
+}
+
+double contract_product_and_sum(const ProductKernel& product,
+                                const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                const Eigen::Ref<const Eigen::MatrixXd>& B,
+                                const Eigen::Ref<const Eigen::MatrixXd>& W,
+                                Eigen::Ref<Eigen::VectorXd> out);
+
+/// kernel.contract_cross_gradients(A, B, W, out), returning Σ W ∘ K(A, B) as well: the weight
+/// of a constant factor when `kernel` is the other factor of a product. The distance kernels
+/// get it from their contraction pass, so a product with a constant visits each pair once.
+double contract_and_sum(const Kernel& kernel, const Eigen::Ref<const Eigen::MatrixXd>& A,
+                        const Eigen::Ref<const Eigen::MatrixXd>& B,
+                        const Eigen::Ref<const Eigen::MatrixXd>& W,
+                        Eigen::Ref<Eigen::VectorXd> out) {
+  if (has_constant_cross(kernel)) {
+    constant_cross_gradient(kernel, out);
+    const double s = constant_cross_value(kernel);
+    if (s == 0.0 && out.isZero(0.0)) return 0.0;  // white: nothing depends on W
+    const double weight = W.sum();
+    out *= weight;
+    return s * weight;
+  }
+  if (const auto* distance = dynamic_cast<const DistanceKernel*>(&kernel)) {
+    return distance->contract_cross_gradients_and_sum(A, B, W, out);
+  }
+  if (const auto* sum = dynamic_cast<const SumKernel*>(&kernel)) {
+    const int n_left = sum->left().num_hyperparameters();
+    const double left = contract_and_sum(sum->left(), A, B, W, out.head(n_left));
+    return left +
+           contract_and_sum(sum->right(), A, B, W, out.tail(sum->right().num_hyperparameters()));
+  }
+  if (const auto* product = dynamic_cast<const ProductKernel*>(&kernel)) {
+    return contract_product_and_sum(*product, A, B, W, out);
+  }
+  // A kernel type without a fused pass: its contraction, then its cross matrix.
+  kernel.contract_cross_gradients(A, B, W, out);
+  Eigen::MatrixXd K;
+  kernel.cross(A, B, K);
+  return (W.array() * K.array()).sum();
+}
+
+double contract_product_and_sum(const ProductKernel& product,
+                                const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                const Eigen::Ref<const Eigen::MatrixXd>& B,
+                                const Eigen::Ref<const Eigen::MatrixXd>& W,
+                                Eigen::Ref<Eigen::VectorXd> out) {
+  const Kernel& left = product.left();
+  const Kernel& right = product.right();
+  const int n_left = left.num_hyperparameters(), n_right = right.num_hyperparameters();
+  const bool right_constant = has_constant_cross(right);
+  if (right_constant || has_constant_cross(left)) {
+    // K = s K_o: Σ W ∘ ∂K/∂θ_o = s Σ W ∘ ∂K_o/∂θ_o, Σ W ∘ ∂K/∂θ_s = ∂s Σ W ∘ K_o, and
+    // Σ W ∘ K_o comes with the other operand's contraction: one pass over the pairs.
+    const Kernel& constant = right_constant ? right : left;
+    const Kernel& other = right_constant ? left : right;
+    Eigen::Ref<Eigen::VectorXd> out_constant =
+        right_constant ? out.tail(n_right) : out.head(n_left);
+    Eigen::Ref<Eigen::VectorXd> out_other = right_constant ? out.head(n_left) : out.tail(n_right);
+    const double s = constant_cross_value(constant);
+    const double weight = contract_and_sum(other, A, B, W, out_other);
+    out_other *= s;
+    constant_cross_gradient(constant, out_constant);
+    out_constant *= weight;
+    return s * weight;
+  }
+  // General case: each side contracts against W weighted by the other side's cross matrix.
+  Eigen::MatrixXd weighted;
+  right.cross(A, B, weighted);
+  weighted.array() *= W.array();
+  const double total = contract_and_sum(left, A, B, weighted, out.head(n_left));
+  left.cross(A, B, weighted);
+  weighted.array() *= W.array();
+  right.contract_cross_gradients(A, B, weighted, out.tail(n_right));
+  return total;
+}
+
+}  // namespace
 
 CompositeKernel::CompositeKernel(std::unique_ptr<Kernel> left, std::unique_ptr<Kernel> right)
     : left_(std::move(left)), right_(std::move(right)) {
@@ -109,13 +236,19 @@ void SumKernel::contract_cross_gradients(const Eigen::Ref<const Eigen::MatrixXd>
                                          const Eigen::Ref<const Eigen::MatrixXd>& B,
                                          const Eigen::Ref<const Eigen::MatrixXd>& W,
                                          Eigen::Ref<Eigen::VectorXd> out) const {
-  const int n_left = left_->num_hyperparameters();
-  left_->contract_cross_gradients(A, B, W, out.head(n_left));
-  right_->contract_cross_gradients(A, B, W, out.tail(right_->num_hyperparameters()));
+  contract_and_sum(*this, A, B, W, out);
 }
 
 void SumKernel::cross(const Eigen::Ref<const Eigen::MatrixXd>& A,
                       const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::MatrixXd& K) const {
+  // A constant operand (const, white: 0) is added as a number, not as a matrix.
+  if (has_constant_cross(*right_) || has_constant_cross(*left_)) {
+    const bool right_constant = has_constant_cross(*right_);
+    (right_constant ? left_ : right_)->cross(A, B, K);
+    const double s = constant_cross_value(right_constant ? *right_ : *left_);
+    if (s != 0.0) K.array() += s;
+    return;
+  }
   Eigen::MatrixXd other;
   left_->cross(A, B, K);
   right_->cross(A, B, other);
@@ -198,19 +331,18 @@ void ProductKernel::contract_cross_gradients(const Eigen::Ref<const Eigen::Matri
                                              const Eigen::Ref<const Eigen::MatrixXd>& B,
                                              const Eigen::Ref<const Eigen::MatrixXd>& W,
                                              Eigen::Ref<Eigen::VectorXd> out) const {
-  // As for the gram: each side contracts against W weighted by the other side's cross matrix.
-  const int n_left = left_->num_hyperparameters();
-  Eigen::MatrixXd weighted;
-  right_->cross(A, B, weighted);
-  weighted.array() *= W.array();
-  left_->contract_cross_gradients(A, B, weighted, out.head(n_left));
-  left_->cross(A, B, weighted);
-  weighted.array() *= W.array();
-  right_->contract_cross_gradients(A, B, weighted, out.tail(right_->num_hyperparameters()));
+  contract_and_sum(*this, A, B, W, out);
 }
 
 void ProductKernel::cross(const Eigen::Ref<const Eigen::MatrixXd>& A,
                           const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::MatrixXd& K) const {
+  // A constant operand scales the other one's matrix, as a number.
+  if (has_constant_cross(*right_) || has_constant_cross(*left_)) {
+    const bool right_constant = has_constant_cross(*right_);
+    (right_constant ? left_ : right_)->cross(A, B, K);  // also when s = 0: it checks A and B
+    K.array() *= constant_cross_value(right_constant ? *right_ : *left_);
+    return;
+  }
   Eigen::MatrixXd other;
   left_->cross(A, B, K);
   right_->cross(A, B, other);

@@ -195,10 +195,60 @@ void DistanceKernel::contract_cross_gradients(const Eigen::Ref<const Eigen::Matr
                                               const Eigen::Ref<const Eigen::MatrixXd>& B,
                                               const Eigen::Ref<const Eigen::MatrixXd>& W,
                                               Eigen::Ref<Eigen::VectorXd> out) const {
-  ILOSA_DEMAND(W.rows() == A.rows() && W.cols() == B.rows());
-  Eigen::MatrixXd r2, k, dk_dr2;
-  pair_profile(A, B, r2, k, dk_dr2);
-  contract_pairs(A, B, W, r2, k, dk_dr2, out);
+  contract_cross_gradients_and_sum(A, B, W, out);
+}
+
+double DistanceKernel::contract_cross_gradients_and_sum(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                                        const Eigen::Ref<const Eigen::MatrixXd>& B,
+                                                        const Eigen::Ref<const Eigen::MatrixXd>& W,
+                                                        Eigen::Ref<Eigen::VectorXd> out) const {
+  check_dimension(A.cols(), "the first input matrix");
+  check_dimension(B.cols(), "the second input matrix");
+  ILOSA_DEMAND(W.rows() == A.rows() && W.cols() == B.rows() && A.cols() == B.cols() &&
+               out.size() == num_hyperparameters());
+  const Eigen::Index m = A.rows(), dims = A.cols();
+  // One column of W (one row b of B against all of A) at a time: every buffer is |A| long and
+  // stays in cache, and r², f and f' are formed once per pair as in pair_profile (same order of
+  // operations, so the same values).
+  scratch_scaled_a_.resize(m, dims);
+  scratch_squares_.resize(m, dims);
+  scratch_col_r2_.resize(m);
+  scratch_col_k_.resize(m);
+  scratch_col_dk_.resize(m);
+  const int shapes = static_cast<int>(shape_parameters().size());
+  if (shapes > 0) scratch_col_shape_.resize(m);
+  Eigen::VectorXd inv_l(dims);
+  for (Eigen::Index d = 0; d < dims; ++d) {
+    inv_l(d) = 1.0 / length_scale_(ard_ ? d : 0);
+    scratch_scaled_a_.col(d) = A.col(d).array() * inv_l(d);
+  }
+  Eigen::Ref<Eigen::ArrayXd> dk_ref(scratch_col_dk_);
+  out.setZero();
+  double total = 0;
+  for (Eigen::Index j = 0; j < B.rows(); ++j) {
+    scratch_col_r2_.setZero();
+    for (Eigen::Index d = 0; d < dims; ++d) {
+      scratch_squares_.col(d) = (scratch_scaled_a_.col(d) - B(j, d) * inv_l(d)).square();
+      scratch_col_r2_ += scratch_squares_.col(d);
+    }
+    profile(scratch_col_r2_, scratch_col_k_, &dk_ref);
+    const auto w = W.col(j).array();
+    total += (w * scratch_col_k_).sum();
+    // ∂K/∂ log ℓ_d = −2 f'(r²) Δ_d²/ℓ_d²: fold W ∘ f' once, then one pass per dimension.
+    scratch_col_dk_ *= -2.0 * w;
+    if (ard_) {
+      for (Eigen::Index d = 0; d < dims; ++d) {
+        out(d) += (scratch_col_dk_ * scratch_squares_.col(d)).sum();
+      }
+    } else {
+      out(0) += (scratch_col_dk_ * scratch_col_r2_).sum();
+    }
+    for (int s = 0; s < shapes; ++s) {
+      shape_gradient(s, scratch_col_r2_, scratch_col_k_, scratch_col_shape_);
+      out(num_length_scales() + s) += (w * scratch_col_shape_).sum();
+    }
+  }
+  return total;
 }
 
 void DistanceKernel::contract_pairs(const Eigen::Ref<const Eigen::MatrixXd>& A,

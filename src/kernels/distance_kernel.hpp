@@ -40,6 +40,13 @@ class DistanceKernel : public Kernel {
                                 const Eigen::Ref<const Eigen::MatrixXd>& B,
                                 const Eigen::Ref<const Eigen::MatrixXd>& W,
                                 Eigen::Ref<Eigen::VectorXd> out) const override;
+  /// contract_cross_gradients that also returns Σ W ∘ K(A, B), from the same single pass over
+  /// the pairs: the contraction a constant factor of a product needs (Σ W ∘ ∂(cK)/∂ log c).
+  /// Works column by column of W on scratch buffers (no |A| × |B| temporaries).
+  double contract_cross_gradients_and_sum(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                          const Eigen::Ref<const Eigen::MatrixXd>& B,
+                                          const Eigen::Ref<const Eigen::MatrixXd>& W,
+                                          Eigen::Ref<Eigen::VectorXd> out) const;
   void cross(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::MatrixXd>& B,
              Eigen::MatrixXd& K) const override;
   void cross_point(const Eigen::Ref<const Eigen::VectorXd>& x,
@@ -113,6 +120,10 @@ class DistanceKernel : public Kernel {
   double length_scale_upper_ = 0;
   // Scratch of the single-point path (sized once per N).
   mutable Eigen::ArrayXd scratch_r2_, scratch_dk_;
+  // Scratch of contract_cross_gradients_and_sum: A scaled by 1/ℓ, one column of squared scaled
+  // differences per dimension, and r², f, f', a shape gradient for one column of W.
+  mutable Eigen::ArrayXXd scratch_scaled_a_, scratch_squares_;
+  mutable Eigen::ArrayXd scratch_col_r2_, scratch_col_k_, scratch_col_dk_, scratch_col_shape_;
 };
 
 }  // namespace ilosa::kernels
