@@ -5,6 +5,12 @@
 #include "common/errors.hpp"
 
 namespace ilosa::kernels {
+namespace {
+
+// Below this many rows in A, the column-by-column contraction loops over B's rows instead.
+constexpr Eigen::Index kFewRows = 32;
+
+}  // namespace
 
 DistanceKernel::DistanceKernel(std::string name, bool ard, const ParameterSetting& length_scale)
     : name_(std::move(name)),
@@ -206,6 +212,12 @@ double DistanceKernel::contract_cross_gradients_and_sum(const Eigen::Ref<const E
   check_dimension(B.cols(), "the second input matrix");
   ILOSA_DEMAND(W.rows() == A.rows() && W.cols() == B.rows() && A.cols() == B.cols() &&
                out.size() == num_hyperparameters());
+  if (A.rows() < kFewRows && A.rows() < B.rows()) {
+    // Few rows in A (the compact GP contracts one sample against its neighbours): loop over the
+    // longer side instead, K(A, B) = K(B, A)ᵀ; the squared differences are the same numbers.
+    const Eigen::MatrixXd W_transposed = W.transpose();
+    return contract_cross_gradients_and_sum(B, A, W_transposed, out);
+  }
   const Eigen::Index m = A.rows(), dims = A.cols();
   // One column of W (one row b of B against all of A) at a time: every buffer is |A| long and
   // stays in cache, and r², f and f' are formed once per pair as in pair_profile (same order of

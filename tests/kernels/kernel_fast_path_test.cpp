@@ -6,6 +6,7 @@
 // 1e-12 relative to Σ |W ∘ ∂K|, the size of the terms being summed.
 #include <ostream>
 #include <random>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -33,10 +34,12 @@ TEST_P(KernelFastPath, CrossAndContractionEqualTheGenericMatrices) {
   const int dims = GetParam().dimension;
   kernel->bind_input_dimension(dims);
   std::mt19937_64 rng(20261213);
-  for (int trial = 0; trial < 3; ++trial) {
+  // Both loop orders of the distance kernels' contraction: over B's rows (|A| ≥ |B|) and, for
+  // a short A, over A's rows.
+  for (const auto& [rows_a, rows_b] : {std::pair{9, 6}, std::pair{6, 9}, std::pair{1, 5}}) {
     ilosa::testing::randomise_hyperparameters(*kernel, rng);
-    const Eigen::MatrixXd A = ilosa::testing::random_inputs(6, dims, rng);
-    Eigen::MatrixXd B = ilosa::testing::random_inputs(9, dims, rng);
+    const Eigen::MatrixXd A = ilosa::testing::random_inputs(rows_a, dims, rng);
+    Eigen::MatrixXd B = ilosa::testing::random_inputs(rows_b, dims, rng);
     B.row(0) = A.row(0);  // two samples at one place: still no shared noise
     Eigen::MatrixXd stacked(A.rows() + B.rows(), dims);
     stacked << A, B;
@@ -60,7 +63,8 @@ TEST_P(KernelFastPath, CrossAndContractionEqualTheGenericMatrices) {
       const double expected = (W.array() * block).sum();
       const double scale = (W.array() * block).abs().sum();
       EXPECT_NEAR(fast(static_cast<Eigen::Index>(i)), expected, kRoundOff * scale + 1e-300)
-          << kernel->to_string() << " parameter " << kernel->hyperparameters()[i].name;
+          << kernel->to_string() << " |A| = " << rows_a << " parameter "
+          << kernel->hyperparameters()[i].name;
     }
   }
 }
