@@ -5,6 +5,12 @@
 #include "common/errors.hpp"
 
 namespace ilosa::kernels {
+namespace {
+
+// Below this many rows in A, the column-by-column contraction loops over B's rows instead.
+constexpr Eigen::Index kFewRows = 32;
+
+}  // namespace
 
 DistanceKernel::DistanceKernel(std::string name, bool ard, const ParameterSetting& length_scale)
     : name_(std::move(name)),
@@ -113,15 +119,24 @@ void DistanceKernel::check_dimension(Eigen::Index columns, const char* what) con
 void DistanceKernel::squared_distances(const Eigen::Ref<const Eigen::MatrixXd>& A,
                                        const Eigen::Ref<const Eigen::MatrixXd>& B,
                                        Eigen::MatrixXd& r2) const {
-  r2.setZero(A.rows(), B.rows());
-  // Differences, not |a|² + |b|² − 2ab: no cancellation for nearby points.
-  for (Eigen::Index d = 0; d < A.cols(); ++d) {
-    const double inv_l = 1.0 / length_scale_(ard_ ? d : 0);
-    const Eigen::ArrayXd a = A.col(d).array() * inv_l;
-    const Eigen::ArrayXd b = B.col(d).array() * inv_l;
-    for (Eigen::Index j = 0; j < B.rows(); ++j) {
-      r2.col(j).array() += (a - b(j)).square();
-    }
+  const Eigen::Index dims = A.cols();
+  if (dims == 0) {
+    r2.setZero(A.rows(), B.rows());
+    return;
+  }
+  r2.resize(A.rows(), B.rows());
+  // A scaled once; then each column of r2 (one row of B) is formed in one pass while it is in
+  // cache. Differences, not |a|² + |b|² − 2ab: no cancellation for nearby points.
+  Eigen::ArrayXd inv_l(dims);
+  Eigen::ArrayXXd a(A.rows(), dims);
+  for (Eigen::Index d = 0; d < dims; ++d) {
+    inv_l(d) = 1.0 / length_scale_(ard_ ? d : 0);
+    a.col(d) = A.col(d).array() * inv_l(d);
+  }
+  for (Eigen::Index j = 0; j < B.rows(); ++j) {
+    auto column = r2.col(j).array();
+    column = (a.col(0) - B(j, 0) * inv_l(0)).square();
+    for (Eigen::Index d = 1; d < dims; ++d) column += (a.col(d) - B(j, d) * inv_l(d)).square();
   }
 }
 
@@ -195,10 +210,66 @@ void DistanceKernel::contract_cross_gradients(const Eigen::Ref<const Eigen::Matr
                                               const Eigen::Ref<const Eigen::MatrixXd>& B,
                                               const Eigen::Ref<const Eigen::MatrixXd>& W,
                                               Eigen::Ref<Eigen::VectorXd> out) const {
-  ILOSA_DEMAND(W.rows() == A.rows() && W.cols() == B.rows());
-  Eigen::MatrixXd r2, k, dk_dr2;
-  pair_profile(A, B, r2, k, dk_dr2);
-  contract_pairs(A, B, W, r2, k, dk_dr2, out);
+  contract_cross_gradients_and_sum(A, B, W, out);
+}
+
+double DistanceKernel::contract_cross_gradients_and_sum(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                                        const Eigen::Ref<const Eigen::MatrixXd>& B,
+                                                        const Eigen::Ref<const Eigen::MatrixXd>& W,
+                                                        Eigen::Ref<Eigen::VectorXd> out) const {
+  check_dimension(A.cols(), "the first input matrix");
+  check_dimension(B.cols(), "the second input matrix");
+  ILOSA_DEMAND(W.rows() == A.rows() && W.cols() == B.rows() && A.cols() == B.cols() &&
+               out.size() == num_hyperparameters());
+  if (A.rows() < kFewRows && A.rows() < B.rows()) {
+    // Few rows in A (the compact GP contracts one sample against its neighbours): loop over the
+    // longer side instead, K(A, B) = K(B, A)ᵀ; the squared differences are the same numbers.
+    const Eigen::MatrixXd W_transposed = W.transpose();
+    return contract_cross_gradients_and_sum(B, A, W_transposed, out);
+  }
+  const Eigen::Index m = A.rows(), dims = A.cols();
+  // One column of W (one row b of B against all of A) at a time: every buffer is |A| long and
+  // stays in cache, and r², f and f' are formed once per pair as in pair_profile (same order of
+  // operations, so the same values).
+  scratch_scaled_a_.resize(m, dims);
+  scratch_squares_.resize(m, dims);
+  scratch_col_r2_.resize(m);
+  scratch_col_k_.resize(m);
+  scratch_col_dk_.resize(m);
+  const int shapes = static_cast<int>(shape_parameters().size());
+  if (shapes > 0) scratch_col_shape_.resize(m);
+  Eigen::VectorXd inv_l(dims);
+  for (Eigen::Index d = 0; d < dims; ++d) {
+    inv_l(d) = 1.0 / length_scale_(ard_ ? d : 0);
+    scratch_scaled_a_.col(d) = A.col(d).array() * inv_l(d);
+  }
+  Eigen::Ref<Eigen::ArrayXd> dk_ref(scratch_col_dk_);
+  out.setZero();
+  double total = 0;
+  for (Eigen::Index j = 0; j < B.rows(); ++j) {
+    scratch_col_r2_.setZero();
+    for (Eigen::Index d = 0; d < dims; ++d) {
+      scratch_squares_.col(d) = (scratch_scaled_a_.col(d) - B(j, d) * inv_l(d)).square();
+      scratch_col_r2_ += scratch_squares_.col(d);
+    }
+    profile(scratch_col_r2_, scratch_col_k_, &dk_ref);
+    const auto w = W.col(j).array();
+    total += (w * scratch_col_k_).sum();
+    // ∂K/∂ log ℓ_d = −2 f'(r²) Δ_d²/ℓ_d²: fold W ∘ f' once, then one pass per dimension.
+    scratch_col_dk_ *= -2.0 * w;
+    if (ard_) {
+      for (Eigen::Index d = 0; d < dims; ++d) {
+        out(d) += (scratch_col_dk_ * scratch_squares_.col(d)).sum();
+      }
+    } else {
+      out(0) += (scratch_col_dk_ * scratch_col_r2_).sum();
+    }
+    for (int s = 0; s < shapes; ++s) {
+      shape_gradient(s, scratch_col_r2_, scratch_col_k_, scratch_col_shape_);
+      out(num_length_scales() + s) += (w * scratch_col_shape_).sum();
+    }
+  }
+  return total;
 }
 
 void DistanceKernel::contract_pairs(const Eigen::Ref<const Eigen::MatrixXd>& A,
