@@ -119,15 +119,24 @@ void DistanceKernel::check_dimension(Eigen::Index columns, const char* what) con
 void DistanceKernel::squared_distances(const Eigen::Ref<const Eigen::MatrixXd>& A,
                                        const Eigen::Ref<const Eigen::MatrixXd>& B,
                                        Eigen::MatrixXd& r2) const {
-  r2.setZero(A.rows(), B.rows());
-  // Differences, not |a|² + |b|² − 2ab: no cancellation for nearby points.
-  for (Eigen::Index d = 0; d < A.cols(); ++d) {
-    const double inv_l = 1.0 / length_scale_(ard_ ? d : 0);
-    const Eigen::ArrayXd a = A.col(d).array() * inv_l;
-    const Eigen::ArrayXd b = B.col(d).array() * inv_l;
-    for (Eigen::Index j = 0; j < B.rows(); ++j) {
-      r2.col(j).array() += (a - b(j)).square();
-    }
+  const Eigen::Index dims = A.cols();
+  if (dims == 0) {
+    r2.setZero(A.rows(), B.rows());
+    return;
+  }
+  r2.resize(A.rows(), B.rows());
+  // A scaled once; then each column of r2 (one row of B) is formed in one pass while it is in
+  // cache. Differences, not |a|² + |b|² − 2ab: no cancellation for nearby points.
+  Eigen::ArrayXd inv_l(dims);
+  Eigen::ArrayXXd a(A.rows(), dims);
+  for (Eigen::Index d = 0; d < dims; ++d) {
+    inv_l(d) = 1.0 / length_scale_(ard_ ? d : 0);
+    a.col(d) = A.col(d).array() * inv_l(d);
+  }
+  for (Eigen::Index j = 0; j < B.rows(); ++j) {
+    auto column = r2.col(j).array();
+    column = (a.col(0) - B(j, 0) * inv_l(0)).square();
+    for (Eigen::Index d = 1; d < dims; ++d) column += (a.col(d) - B(j, d) * inv_l(d)).square();
   }
 }
 
