@@ -129,7 +129,11 @@ void BM_SparseVfeAppend(benchmark::State& state) {
   }
   state.counters["n_after"] = static_cast<double>(gp.size());
 }
-BENCHMARK(BM_SparseVfeAppend)->Args({100000, 256})->Args({100000, 128})->Args({100000, 64})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SparseVfeAppend)
+    ->Args({100000, 256})
+    ->Args({100000, 128})
+    ->Args({100000, 64})
+    ->Unit(benchmark::kMicrosecond);
 
 // Accuracy against the exact GP on a 5 000-point subset (every 20th point of the N = 100 000
 // trajectory), at off-path query points; reported as counters (the time is the sparse fit).
