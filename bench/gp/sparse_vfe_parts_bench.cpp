@@ -8,19 +8,12 @@
 //   build/release/bench/gp/sparse_vfe_parts_bench
 #include <benchmark/benchmark.h>
 
+#include "gp/blas_lapack.hpp"
 #include "gp/dense_cholesky.hpp"
 #include "gp/large_buffers.hpp"
 #include "gp/sparse_vfe.hpp"
 #include "kernels/kernel_registry.hpp"
 #include "trajectory.hpp"
-
-extern "C" {
-void dtrsm_(const char* side, const char* uplo, const char* transa, const char* diag, const int* m,
-            const int* n, const double* alpha, const double* a, const int* lda, double* b,
-            const int* ldb);
-void dsyrk_(const char* uplo, const char* trans, const int* n, const int* k, const double* alpha,
-            const double* a, const int* lda, const double* beta, double* c, const int* ldc);
-}
 
 namespace {
 

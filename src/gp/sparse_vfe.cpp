@@ -11,23 +11,11 @@
 #include <Eigen/Cholesky>
 
 #include "common/errors.hpp"
+#include "gp/blas_lapack.hpp"
 #include "gp/exact_gp.hpp"
 #include "gp/exact_lml.hpp"
 #include "gp/row_storage.hpp"
 #include "gp/sparse_inducing.hpp"
-
-// BLAS level 1–3 entry points used on the data passes and the append (Debian: OpenBLAS).
-extern "C" {
-void dtrsm_(const char* side, const char* uplo, const char* transa, const char* diag, const int* m,
-            const int* n, const double* alpha, const double* a, const int* lda, double* b,
-            const int* ldb);
-void dsyrk_(const char* uplo, const char* trans, const int* n, const int* k, const double* alpha,
-            const double* a, const int* lda, const double* beta, double* c, const int* ldc);
-void dsymv_(const char* uplo, const int* n, const double* alpha, const double* a, const int* lda,
-            const double* x, const int* incx, const double* beta, double* y, const int* incy);
-void dtrsv_(const char* uplo, const char* trans, const char* diag, const int* n, const double* a,
-            const int* lda, double* x, const int* incx);
-}
 
 namespace ilosa::gp {
 namespace {
