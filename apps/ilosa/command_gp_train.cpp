@@ -158,7 +158,7 @@ void add_gp_train(CLI::App& app) {
   cmd->add_option("--jitter", args->jitter, "diagonal jitter of the factorisation")
       ->capture_default_str();
   cmd->add_option("--regressor", args->regressor,
-                  "exact, sparse-vfe or sparse-fitc (the training objective)")
+                  "exact, sparse-vfe, sparse-fitc or compact (the training objective)")
       ->capture_default_str();
   cmd->add_option("--inducing", args->inducing, "inducing inputs M of a sparse regressor")
       ->capture_default_str();

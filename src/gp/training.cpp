@@ -47,7 +47,7 @@ class NegativeLogMarginalLikelihood final : public hyperopt::Objective {
 };
 
 /// The negated objective of a named regressor (sparse-vfe: Titsias's bound; sparse-fitc: the
-/// FITC evidence), for fixed inducing inputs (in `options`).
+/// FITC evidence, both for fixed inducing inputs in `options`; compact: its likelihood).
 class NegativeRegressorObjective final : public hyperopt::Objective {
  public:
   NegativeRegressorObjective(const kernels::Kernel& kernel,
@@ -81,6 +81,13 @@ bool is_inducing_regressor(const std::string& name) {
   return name == "sparse-vfe" || name == "sparse-fitc";
 }
 
+/// Regressors trained on their own objective through the Regressor interface: the inducing-point
+/// bounds, and the compact GP's likelihood (log det from the sparse factor, θ-gradient with the
+/// seeded trace estimate, docs/sparse-gp.md).
+bool trains_on_own_objective(const std::string& name) {
+  return is_inducing_regressor(name) || name == "compact";
+}
+
 }  // namespace
 
 void TrainingOptions::validate() const {
@@ -89,8 +96,9 @@ void TrainingOptions::validate() const {
   require(restarts >= 0 && restarts <= 10000, "training: restarts must be in [0, 10000], got ",
           restarts);
   require(threads >= 1 && threads <= 256, "training: threads must be in [1, 256], got ", threads);
-  require(regressor == "exact" || is_inducing_regressor(regressor), "training: unknown regressor '",
-          regressor, "'; known: exact, sparse-fitc, sparse-vfe");
+  require(regressor == "exact" || trains_on_own_objective(regressor),
+          "training: unknown regressor '", regressor,
+          "'; known: compact, exact, sparse-fitc, sparse-vfe");
   if (is_inducing_regressor(regressor)) sparse.validate();
 }
 
@@ -124,7 +132,7 @@ TrainingResult train_hyperparameters(const kernels::Kernel& initial,
   }
   auto summary = hyperopt::minimize_multistart(
       [&]() -> std::unique_ptr<hyperopt::Objective> {
-        if (inducing)
+        if (trains_on_own_objective(options.regressor))
           return std::make_unique<NegativeRegressorObjective>(prototype, X, Y, options.regressor,
                                                               regressor_options);
         return std::make_unique<NegativeLogMarginalLikelihood>(prototype, X, Y, options.jitter);

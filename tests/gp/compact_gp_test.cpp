@@ -10,6 +10,7 @@
 #include "gp/compact_gp.hpp"
 #include "gp/exact_gp.hpp"
 #include "gp/neighbour_grid.hpp"
+#include "gp/training.hpp"
 #include "kernels/kernel_registry.hpp"
 #include "sparse_test_data.hpp"
 
@@ -187,6 +188,28 @@ TEST(CompactGp, AppendsAndCorrectionsEqualARefit) {
   CompactGp refit;
   refit.fit(*kernel, d.X, Y);
   testdata::expect_same(changed, refit, 1e-9);
+}
+
+TEST(CompactGp, TrainsOnItsOwnLikelihoodToTheExactOptimum) {
+  // `regressor: compact` trains on the compact GP's likelihood (log det from the CHOLMOD factor,
+  // the seeded trace-estimate gradient); its optimum's exact LML must come within 5e-3 relative
+  // of training the dense exact GP with the same kernel. The gradient is an estimate, so L-BFGS
+  // stops early (line search failed): measured 512.98 against 513.98 here (2e-3).
+  const Data d = helix(150, 1);
+  const auto kernel = kernels::make_kernel(
+      "const(value=0.5,bounds=[0.05,5])*wendland(ard,length_scale=0.25,bounds=[0.1,1])"
+      "+white(noise=0.01,bounds=[0.001,0.1])");
+  TrainingOptions options;
+  options.restarts = 1;
+  options.regressor = "exact";
+  const TrainingResult exact = train_hyperparameters(*kernel, d.X, d.Y, options);
+  options.regressor = "compact";
+  const TrainingResult compact = train_hyperparameters(*kernel, d.X, d.Y, options);
+  ASSERT_TRUE(std::isfinite(compact.log_marginal_likelihood));
+  ExactGp check;
+  check.fit(*compact.kernel, d.X, d.Y);
+  EXPECT_NEAR(check.log_marginal_likelihood(), exact.log_marginal_likelihood,
+              5e-3 * std::abs(exact.log_marginal_likelihood));
 }
 
 TEST(CompactGp, RejectsAKernelWithoutCompactSupport) {

@@ -368,9 +368,9 @@ TEST(SparseVfeTraining, MaximisesTheBoundWithFixedInducingInputs) {
         << "parameter " << i;
   }
   options.regressor = "fitc";
-  EXPECT_THAT(
-      [&] { train_hyperparameters(*initial, d.X, d.Y, options); },
-      ::testing::ThrowsMessage<InvalidInput>(HasSubstr("known: exact, sparse-fitc, sparse-vfe")));
+  EXPECT_THAT([&] { train_hyperparameters(*initial, d.X, d.Y, options); },
+              ::testing::ThrowsMessage<InvalidInput>(
+                  HasSubstr("known: compact, exact, sparse-fitc, sparse-vfe")));
 }
 
 TEST(RegressorRegistry, BuildsByNameAndListsTheKnownNames) {
