@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
+#include <string>
 
 #include "common/errors.hpp"
 #include "tasks/task_registry.hpp"
@@ -99,6 +101,26 @@ RobotState at(double t, const Eigen::Vector3d& p,
   return s;
 }
 
+/// The expert without input noise, in an episode of `task_name` that has begun: what the
+/// deviation, tap, press and stall tests feed states to.
+struct CalmExpert {
+  explicit CalmExpert(const std::string& task_name)
+      : task(make_task(task_name)), teacher(*task, profile(), 1), intent(task->intent(0)) {
+    teacher.begin_episode();
+  }
+  static TeacherProfile profile() {
+    TeacherProfile calm = teacher_profile("expert");  // delay 0.15 s, patience 0.5 s
+    calm.input_noise = 0.0;
+    return calm;
+  }
+  /// A point 80 % along the intended path (in free air for unplug).
+  Eigen::Vector3d on_path() const { return intent.position_at(0.8 * intent.duration_s()); }
+
+  std::unique_ptr<Task> task;
+  ScriptedTeacher teacher;
+  TaskIntent intent;
+};
+
 /// Feeds a stuck plug (robot at rest at the seat) for `seconds` at 100 Hz; returns the inputs.
 std::vector<TeleopInput> stuck_plug_inputs(const TeacherProfile& profile, std::uint64_t seed,
                                            double seconds) {
@@ -152,15 +174,12 @@ TEST(ScriptedTeacher, InputsRepeatPerSeedAndDifferAcrossSeeds) {
 }
 
 TEST(ScriptedTeacher, ADeviationIsPushedBackAndTheGoalButtonPressedOnceAtTheGoal) {
-  const auto task = make_task("unplug");
-  TeacherProfile calm = teacher_profile("expert");
-  calm.input_noise = 0.0;
-  ScriptedTeacher teacher(*task, calm, 1);
-  teacher.begin_episode();
-  const TaskIntent intent = task->intent(0);
+  CalmExpert calm("unplug");
+  ScriptedTeacher& teacher = calm.teacher;
+  const TaskIntent& intent = calm.intent;
   // Moving along the path but 5 cm off it along −x: after the patience (0.5 s) and the delay
   // (0.15 s), pushed back along +x.
-  const Eigen::Vector3d on_path = intent.position_at(0.8 * intent.duration_s());
+  const Eigen::Vector3d on_path = calm.on_path();
   TeleopInput in;
   for (int k = 0; k < 67; ++k) {
     in = teacher.feedback(
@@ -181,13 +200,9 @@ TEST(ScriptedTeacher, ADeviationIsPushedBackAndTheGoalButtonPressedOnceAtTheGoal
 TEST(ScriptedTeacher, ADeviationIsCorrectedByATapThenWatched) {
   // Move and wait: once the deviation has lasted the patience (0.5 s), a 50 ms tap reaches the
   // device one delay (0.15 s) later; no new tap until its effect was seen (tap + 2 delays).
-  const auto task = make_task("unplug");
-  TeacherProfile calm = teacher_profile("expert");  // delay 0.15 s
-  calm.input_noise = 0.0;
-  ScriptedTeacher teacher(*task, calm, 1);
-  teacher.begin_episode();
-  const TaskIntent intent = task->intent(0);
-  const Eigen::Vector3d on_path = intent.position_at(0.8 * intent.duration_s());
+  CalmExpert calm("unplug");
+  ScriptedTeacher& teacher = calm.teacher;
+  const Eigen::Vector3d on_path = calm.on_path();
   for (int k = 0; k < 150; ++k) {
     const double t = 0.01 * k;
     const TeleopInput in = teacher.feedback(
@@ -207,13 +222,9 @@ TEST(ScriptedTeacher, ADeviationIsCorrectedByATapThenWatched) {
 TEST(ScriptedTeacher, ARobotMovingBackOntoThePathIsNotPushed) {
   // 3 cm off the path but coming back at 0.2 m/s (a first-order return): where the robot will
   // be when an input would arrive (0.15 s later) is on the path, so the person does not push.
-  const auto task = make_task("unplug");
-  TeacherProfile calm = teacher_profile("expert");
-  calm.input_noise = 0.0;
-  ScriptedTeacher teacher(*task, calm, 1);
-  teacher.begin_episode();
-  const TaskIntent intent = task->intent(0);
-  const Eigen::Vector3d on_path = intent.position_at(0.8 * intent.duration_s());
+  CalmExpert calm("unplug");
+  ScriptedTeacher& teacher = calm.teacher;
+  const Eigen::Vector3d on_path = calm.on_path();
   for (int k = 0; k < 40; ++k) {
     const double t = 0.01 * k;
     const double off_m = 0.03 * std::exp(-t / 0.15);  // a first-order return, 0.15 s
@@ -227,12 +238,9 @@ TEST(ScriptedTeacher, ARobotMovingBackOntoThePathIsNotPushed) {
 /// Moves along the wipe-board intent's loops (on the path, at its speed) pressing with
 /// `press_n` on the board; returns the inputs.
 std::vector<TeleopInput> wiping_inputs(double press_n) {
-  const auto task = make_task("wipe-board");
-  TeacherProfile calm = teacher_profile("expert");
-  calm.input_noise = 0.0;
-  ScriptedTeacher teacher(*task, calm, 1);
-  teacher.begin_episode();
-  const TaskIntent intent = task->intent(0);
+  CalmExpert calm("wipe-board");
+  ScriptedTeacher& teacher = calm.teacher;
+  const TaskIntent& intent = calm.intent;
   const double start = intent.path[1].time_s;  // on the board
   std::vector<TeleopInput> inputs;
   TaskProgress progress;
@@ -268,12 +276,9 @@ TEST(ScriptedTeacher, PressingTooLightlyOnTheBoardIsPushedDownAfterPatience) {
 TEST(ScriptedTeacher, ARobotStalledOnTheBoardIsPushedAlongThePathNotIntoTheBoard) {
   // Pressing firmly but standing still where the loop should go on: the stall push follows the
   // path (in the board's plane), since the board's force is across the motion.
-  const auto task = make_task("wipe-board");
-  TeacherProfile calm = teacher_profile("expert");
-  calm.input_noise = 0.0;
-  ScriptedTeacher teacher(*task, calm, 1);
-  teacher.begin_episode();
-  const TaskIntent intent = task->intent(0);
+  CalmExpert calm("wipe-board");
+  ScriptedTeacher& teacher = calm.teacher;
+  const TaskIntent& intent = calm.intent;
   const double on_board_s = intent.path[1].time_s + 0.3;
   const Eigen::Vector3d p = intent.position_at(on_board_s);
   const Eigen::Vector3d ahead =
@@ -291,27 +296,22 @@ TEST(ScriptedTeacher, ADeviationWithinTheTasksToleranceOrBrieferThanPatienceIsLe
   // unplug's goal tolerance is 3 cm: a person carrying the plug there does not steer it on 2 cm
   // (beyond the expert's own 1 cm); and a 5 cm swing that is over within 0.4 s (the recoil when
   // the plug gives) is not fought (patience 0.5 s).
-  const auto task = make_task("unplug");
-  TeacherProfile calm = teacher_profile("expert");
-  calm.input_noise = 0.0;
-  const TaskIntent intent = task->intent(0);
-  const Eigen::Vector3d on_path = intent.position_at(0.8 * intent.duration_s());
   {
-    ScriptedTeacher teacher(*task, calm, 1);
-    teacher.begin_episode();
+    CalmExpert calm("unplug");
+    const Eigen::Vector3d on_path = calm.on_path();
     for (int k = 0; k < 200; ++k) {
-      const TeleopInput in = teacher.feedback(
+      const TeleopInput in = calm.teacher.feedback(
           at(0.01 * k, on_path - Eigen::Vector3d(0.02, 0, 0), Eigen::Vector3d(0, 0.1, 0)),
           TaskProgress{});
       EXPECT_FALSE(in.active()) << "k = " << k;
     }
   }
   {
-    ScriptedTeacher teacher(*task, calm, 1);
-    teacher.begin_episode();
+    CalmExpert calm("unplug");
+    const Eigen::Vector3d on_path = calm.on_path();
     for (int k = 0; k < 200; ++k) {
       const double off_m = k < 40 ? 0.05 : 0.0;
-      const TeleopInput in = teacher.feedback(
+      const TeleopInput in = calm.teacher.feedback(
           at(0.01 * k, on_path - Eigen::Vector3d(off_m, 0, 0), Eigen::Vector3d(0, 0.1, 0)),
           TaskProgress{});
       EXPECT_FALSE(in.active()) << "k = " << k;
