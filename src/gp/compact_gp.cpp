@@ -12,6 +12,7 @@
 #include "gp/dense_cholesky.hpp"
 #include "gp/exact_gp.hpp"
 #include "gp/exact_lml.hpp"
+#include "gp/row_storage.hpp"
 #include "kernels/composite_kernels.hpp"
 #include "kernels/constant_kernels.hpp"
 #include "kernels/distance_kernels.hpp"
@@ -360,11 +361,7 @@ Eigen::VectorXd CompactGp::log_marginal_likelihood_gradient() const {
 void CompactGp::append(const Eigen::Ref<const Eigen::VectorXd>& x,
                        const Eigen::Ref<const Eigen::VectorXd>& y) {
   ILOSA_DEMAND(kernel_ != nullptr);
-  require(x.size() == X_.cols(), "append: x has ", x.size(), " entries, the GP has ", X_.cols(),
-          " input dimensions");
-  require(y.size() == Y_.cols(), "append: y has ", y.size(), " entries, the GP has ", Y_.cols(),
-          " outputs");
-  require(x.allFinite() && y.allFinite(), "append: x and y must be finite");
+  require_appendable(x, y, X_.cols(), Y_.cols());
   X_.conservativeResize(X_.rows() + 1, Eigen::NoChange);
   Y_.conservativeResize(Y_.rows() + 1, Eigen::NoChange);
   X_.row(X_.rows() - 1) = x.transpose();

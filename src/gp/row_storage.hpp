@@ -6,6 +6,8 @@
 
 #include <Eigen/Core>
 
+#include "common/errors.hpp"
+
 namespace ilosa::gp {
 
 /// The number of rows to grow to when `needed` rows do not fit in `capacity`.
@@ -27,6 +29,18 @@ inline void grow_rows(Eigen::VectorXd& v, Eigen::Index rows, Eigen::Index valid)
   Eigen::VectorXd bigger(rows);
   bigger.head(valid) = v.head(valid);
   v.swap(bigger);
+}
+
+/// The checks every regressor's append() makes on a new sample (x: one input row, y: one
+/// target row); throws ilosa::InvalidInput naming what is wrong.
+inline void require_appendable(const Eigen::Ref<const Eigen::VectorXd>& x,
+                               const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Index inputs,
+                               Eigen::Index outputs) {
+  require(x.size() == inputs, "append: x has ", x.size(), " entries, the GP has ", inputs,
+          " input dimensions");
+  require(y.size() == outputs, "append: y has ", y.size(), " entries, the GP has ", outputs,
+          " outputs");
+  require(x.allFinite() && y.allFinite(), "append: x and y must be finite");
 }
 
 }  // namespace ilosa::gp

@@ -191,11 +191,7 @@ Eigen::VectorXd SparseFitc::log_marginal_likelihood_gradient() const {
 void SparseFitc::append(const Eigen::Ref<const Eigen::VectorXd>& x,
                         const Eigen::Ref<const Eigen::VectorXd>& y) {
   ILOSA_DEMAND(kernel_ != nullptr);
-  require(x.size() == X_.cols(), "append: x has ", x.size(), " entries, the GP has ", X_.cols(),
-          " input dimensions");
-  require(y.size() == Y_.cols(), "append: y has ", y.size(), " entries, the GP has ", Y_.cols(),
-          " outputs");
-  require(x.allFinite() && y.allFinite(), "append: x and y must be finite");
+  require_appendable(x, y, X_.cols(), Y_.cols());
   ensure_capacity(n_ + 1);
   X_.row(n_) = x.transpose();
   Y_.row(n_) = y.transpose();
