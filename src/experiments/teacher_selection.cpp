@@ -12,6 +12,7 @@ namespace {
 std::map<std::string, double*> profile_fields(tasks::TeacherProfile& p) {
   return {{"reaction_delay_s", &p.reaction_delay_s},
           {"input_noise", &p.input_noise},
+          {"signal_dependent_noise", &p.signal_dependent_noise},
           {"dead_band", &p.dead_band},
           {"patience_s", &p.patience_s},
           {"gain_per_m", &p.gain_per_m},

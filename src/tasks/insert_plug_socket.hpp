@@ -29,7 +29,7 @@ struct PlugSocketContact {
   double detent_start_m = 0.004;
   double detent_width_m = 0.008;
   double face_stiffness_n_per_m = 100000.0;  ///< 0.5 mm under 50 N (ω·h = 0.22 at 2 kg)
-  double wall_stiffness_n_per_m = 20000.0;
+  double wall_stiffness_n_per_m = 100000.0;  ///< the block's plastic, like the face
   double bottom_stiffness_n_per_m = 40000.0;
   double contact_damping_ns_per_m = 100.0;  ///< of the face, walls and bottom (normal only)
   double axial_damping_ns_per_m = 20.0;     ///< rubbing inside the hole

@@ -110,7 +110,10 @@ TaskIntent InsertPlugTask::intent(int demonstration_index) const {
                  {approach_s + kPauseS, above},
                  {approach_s + kPauseS + insertion_s, goal_W_m_}};
   intent.goal_W_m = goal_W_m_;
-  intent.goal_tolerance_m = 0.005;
+  // The person knows the plug is in when it is seated: they are done (and press the goal
+  // button) within half this of the full-depth point, i.e. within the success margin. (5 mm let
+  // them label the goal and stop pushing 2-5 mm short of full depth, where the task fails.)
+  intent.goal_tolerance_m = 2.0 * p.get("success_depth_margin_m");
   ForceRegion push;
   push.center_W_m = tcp_at_depth(0.5 * socket_.depth_m);
   push.radius_m = 0.5 * socket_.depth_m + 0.005;

@@ -338,8 +338,10 @@ TeleopInput ScriptedTeacher::perceive(const control::RobotState& state,
   }
 
   if (!in.u.isZero()) {
-    for (int axis = 0; axis < 3; ++axis)
-      in.u[axis] += profile_.input_noise * random_.standard_normal();
+    // Motor noise: a constant part and one that grows with the command (teacher_profile.hpp).
+    const double noise_sd =
+        std::hypot(profile_.input_noise, profile_.signal_dependent_noise * in.u.norm());
+    for (int axis = 0; axis < 3; ++axis) in.u[axis] += noise_sd * random_.standard_normal();
     in.u = in.u.cwiseMax(-1.0).cwiseMin(1.0);
     for (int axis = 0; axis < 3; ++axis) {
       if (std::abs(in.u[axis]) < profile_.dead_band) in.u[axis] = 0.0;

@@ -13,7 +13,8 @@ TeacherProfile expert() {
   TeacherProfile p;
   p.name = "expert";
   p.reaction_delay_s = 0.15;
-  p.input_noise = 0.03;
+  p.input_noise = 0.01;
+  p.signal_dependent_noise = 0.03;
   p.dead_band = 0.05;
   p.patience_s = 0.5;
   p.gain_per_m = 40.0;
@@ -31,7 +32,8 @@ TeacherProfile novice() {
   TeacherProfile p;
   p.name = "novice";
   p.reaction_delay_s = 0.5;
-  p.input_noise = 0.15;
+  p.input_noise = 0.03;
+  p.signal_dependent_noise = 0.15;
   p.dead_band = 0.15;
   p.patience_s = 2.0;
   p.gain_per_m = 15.0;
@@ -57,6 +59,7 @@ void TeacherProfile::validate() const {
   };
   in("reaction_delay_s", reaction_delay_s, 0.0, 2.0);
   in("input_noise", input_noise, 0.0, 1.0);
+  in("signal_dependent_noise", signal_dependent_noise, 0.0, 1.0);
   in("dead_band", dead_band, 0.0, 0.5);
   in("patience_s", patience_s, 0.0, 30.0);
   in("gain_per_m", gain_per_m, 1e-3, 1000.0);
@@ -105,6 +108,8 @@ TeacherProfile sample_user(int index, std::uint64_t seed) {
   p.hand_stiffness_n_per_m = lerp(e.hand_stiffness_n_per_m, n.hand_stiffness_n_per_m, strength);
   p.hand_damping_ns_per_m = lerp(e.hand_damping_ns_per_m, n.hand_damping_ns_per_m, strength);
   p.max_hand_force_n = lerp(e.max_hand_force_n, n.max_hand_force_n, strength);
+  // Drawn last, so that adding the trait left every earlier trait of each user as it was.
+  p.signal_dependent_noise = lerp(e.signal_dependent_noise, n.signal_dependent_noise, trait());
   return p;
 }
 

@@ -14,8 +14,14 @@ struct TeacherProfile {
   // Teleoperation (ScriptedTeacher::feedback).
   /// Time from seeing the robot to moving the input device (s); human visuo-motor reaction.
   double reaction_delay_s = 0.3;
-  /// Standard deviation of the input per axis while the person acts (in units of u ∈ [−1, 1]).
-  double input_noise = 0.08;
+  /// Input noise per axis while the person acts (in units of u ∈ [−1, 1]), white at the control
+  /// rate, of standard deviation sqrt(input_noise² + (signal_dependent_noise · |u|)²) where u is
+  /// the intended input: a constant part, and one proportional to the command (the
+  /// signal-dependent noise of human motor control, Harris & Wolpert 1998; force CV of a few
+  /// per cent, Jones et al. 2002), so a gentle push is not drowned in noise on the other axes.
+  double input_noise = 0.02;
+  /// Coefficient of the noise proportional to the intended input's norm (see input_noise).
+  double signal_dependent_noise = 0.08;
   /// |u_i| below this reads as zero (the device's and the person's dead-band), in units of u.
   double dead_band = 0.1;
   /// How long the robot may stall away from the goal before the person pushes it on (s).

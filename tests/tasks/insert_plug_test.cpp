@@ -67,6 +67,24 @@ TEST(InsertPlugSocket, TheFaceStopsAPlugOutsideTheToleranceAndTheHoleTakesOneIns
   EXPECT_TRUE(free.total_force_W().isZero());
 }
 
+TEST(InsertPlugSocket, APlugInTheHoleIsHeldAgainstTheLargestLateralForceOfTheController) {
+  // The controller pushes sideways with at most K_max · Δ_lim = 2000 N/m · 4 cm = 80 N. The wall
+  // must take that within less penetration than the depth at which the detent holds the plug
+  // (4 mm), or the nearest-surface rule puts a pushed plug on the face: it would leave the hole
+  // through the wall (a 20 kN/m wall needed 4 mm for 80 N, and plugs went 11 mm into the block).
+  const PlugSocketContact s;
+  const Eigen::Vector3d axis(s.hole_xy_m.x(), s.hole_xy_m.y(), s.face_z_m);
+  const double penetration = 80.0 / s.wall_stiffness_n_per_m;
+  EXPECT_LT(penetration, 1e-3);
+  // 1 mm deep (inside the detent's lead), pushed against the wall with 80 N: still in the hole.
+  const double depth = 1e-3;
+  const PlugContact pushed = evaluate_plug_contact(
+      s, tip_at(s, axis + Eigen::Vector3d(s.tolerance_m + penetration, 0.0, -depth)));
+  EXPECT_TRUE(pushed.in_hole);
+  EXPECT_FALSE(pushed.on_face);
+  EXPECT_NEAR(pushed.f_W_tip.x(), -80.0, 1e-9);
+}
+
 TEST(InsertPlugTask, DefaultsAreValidAndTheIntentEndsAtFullDepth) {
   const InsertPlugTask task({});
   EXPECT_EQ(task.name(), "insert-plug");

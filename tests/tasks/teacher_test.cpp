@@ -111,6 +111,7 @@ struct CalmExpert {
   static TeacherProfile profile() {
     TeacherProfile calm = teacher_profile("expert");  // delay 0.15 s, patience 0.5 s
     calm.input_noise = 0.0;
+    calm.signal_dependent_noise = 0.0;
     return calm;
   }
   /// A point 80 % along the intended path (in free air for unplug).
@@ -154,6 +155,35 @@ TEST(ScriptedTeacher, AStuckPlugIsPulledAlongThePullAxisAfterPatienceAndDelay) {
       EXPECT_FALSE(inputs[k].goal_pressed);
     }
   }
+}
+
+TEST(ScriptedTeacher, TheMotorNoiseGrowsWithTheCommand) {
+  // Only signal-dependent noise, SD 0.1 · |u|: while the push is gentle (|u| ≤ 0.15, SD ≤ 0.015)
+  // no noise passes the 0.1 dead-band on the other axes; at full push (SD 0.1) some does.
+  TeacherProfile hand = teacher_profile("expert");  // patience 0.5 s, delay 0.15 s
+  hand.input_noise = 0.0;
+  hand.signal_dependent_noise = 0.1;
+  hand.dead_band = 0.1;
+  hand.push_input = 1.0;
+  const std::vector<TeleopInput> inputs = stuck_plug_inputs(hand, 5, 2.8);
+  const double first = hand.patience_s + hand.reaction_delay_s;
+  int gentle_ticks = 0;
+  int full_ticks = 0;
+  int full_sideways = 0;
+  for (std::size_t k = 0; k < inputs.size(); ++k) {
+    const double t = 0.01 * static_cast<double>(k);
+    if (t > first && t < first + 0.15) {
+      ++gentle_ticks;
+      EXPECT_EQ(inputs[k].u.head<2>().norm(), 0.0) << "t = " << t;
+    } else if (t > first + 1.05) {
+      ++full_ticks;
+      full_sideways += inputs[k].u.x() != 0.0 || inputs[k].u.y() != 0.0;
+    }
+  }
+  EXPECT_GE(gentle_ticks, 10);
+  EXPECT_GE(full_ticks, 100);
+  // P(|N(0, 0.1)| ≥ 0.1) = 0.32 per axis: about half the ticks; a tenth is far below.
+  EXPECT_GT(full_sideways, full_ticks / 10);
 }
 
 TEST(ScriptedTeacher, InputsRepeatPerSeedAndDifferAcrossSeeds) {
@@ -317,6 +347,28 @@ TEST(ScriptedTeacher, ADeviationWithinTheTasksToleranceOrBrieferThanPatienceIsLe
       EXPECT_FALSE(in.active()) << "k = " << k;
     }
   }
+}
+
+TEST(ScriptedTeacher, APlugShortOfFullDepthIsPushedInNotLabelledAsTheGoal) {
+  // 2 mm short of full depth the insertion has not succeeded (it needs 1 mm): the person pushes
+  // on after patience and does not press the goal button; seated, they press it once. (With a
+  // 5 mm goal tolerance they pressed it, and stopped pushing, up to 2.5 mm short.)
+  CalmExpert calm("insert-plug");
+  const Eigen::Vector3d seated = calm.intent.path.back().p_WE_m;
+  const Eigen::Vector3d short_of_it = seated + Eigen::Vector3d(0, 0, 0.002);
+  int presses = 0;
+  TeleopInput in;
+  for (int k = 0; k < 150; ++k) {
+    in = calm.teacher.feedback(at(0.01 * k, short_of_it), TaskProgress{});
+    presses += in.goal_pressed;
+  }
+  EXPECT_EQ(presses, 0);
+  EXPECT_LT(in.u.z(), 0.0);  // pushing down, along the insertion
+  CalmExpert seated_calm("insert-plug");
+  for (int k = 0; k < 150; ++k) {
+    presses += seated_calm.teacher.feedback(at(0.01 * k, seated), TaskProgress{}).goal_pressed;
+  }
+  EXPECT_EQ(presses, 1);
 }
 
 }  // namespace
