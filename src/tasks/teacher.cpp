@@ -348,8 +348,10 @@ TeleopInput ScriptedTeacher::perceive(const control::RobotState& state,
     }
   }
 
-  // The goal button: once, when the robot comes to rest at the end of the path.
-  const bool in_reach = at_end && speed < 2.0 * kStallSpeedMps;
+  // The goal button: once, when the robot comes to rest at the end of the path. Not on a
+  // periodic task: its skill is the cycle, and a goal label (zero attractor distance at maximum
+  // stiffness) on the loop is a rest point the next loop stops at.
+  const bool in_reach = intent_.loops == 1 && at_end && speed < 2.0 * kStallSpeedMps;
   in.goal_pressed = in_reach && !goal_was_in_reach_;
   goal_was_in_reach_ = in_reach;
   return in;

@@ -322,6 +322,27 @@ TEST(ScriptedTeacher, ARobotStalledOnTheBoardIsPushedAlongThePathNotIntoTheBoard
   EXPECT_EQ(in.u.z(), 0.0);
 }
 
+TEST(ScriptedTeacher, TheGoalButtonIsNotPressedOnAPeriodicTask) {
+  // Following all loops of the wiping intent, pressing firmly, then resting at the path's end:
+  // a wiping skill is its cycle, and a goal label on the loop would be a rest point on it.
+  CalmExpert calm("wipe-board");
+  const TaskIntent& intent = calm.intent;
+  ASSERT_GT(intent.loops, 1);
+  TaskProgress progress;
+  progress.contact_force_W_n = Eigen::Vector3d(0, 0, 20.0);
+  const double duration = intent.duration_s();
+  int presses = 0;
+  for (int k = 0; 0.01 * k < duration + 2.0; ++k) {
+    const double t = std::min(0.01 * k, duration);
+    const Eigen::Vector3d v =
+        t < duration
+            ? Eigen::Vector3d((intent.position_at(t + 0.01) - intent.position_at(t)) / 0.01)
+            : Eigen::Vector3d::Zero();
+    presses += calm.teacher.feedback(at(0.01 * k, intent.position_at(t), v), progress).goal_pressed;
+  }
+  EXPECT_EQ(presses, 0);
+}
+
 TEST(ScriptedTeacher, ADeviationWithinTheTasksToleranceOrBrieferThanPatienceIsLeftAlone) {
   // unplug's goal tolerance is 3 cm: a person carrying the plug there does not steer it on 2 cm
   // (beyond the expert's own 1 cm); and a 5 cm swing that is over within 0.4 s (the recoil when
