@@ -34,10 +34,12 @@ struct LasaConfig {
   int threads = 0;
   /// Diagonal jitter of the factorisations.
   double jitter = 1e-10;
-  /// Per-start stopping rules (hyperopt/optimizer_options.hpp; the project's defaults).
-  /// scikit-learn's L-BFGS-B (scipy's defaults) stops at 2.2e-9 and 1e-5 respectively.
-  double optimizer_function_tolerance = 1e-10;
-  double optimizer_gradient_tolerance = 1e-8;
+  /// Per-start stopping rules (hyperopt/optimizer_options.hpp), scikit-learn's: its L-BFGS-B
+  /// (scipy's defaults) stops at a relative decrease of 2.2e-9 (factr 1e7) or a projected
+  /// gradient of 1e-5, on the same log-parameters. (The project's defaults, 1e-10 and 1e-8, reach
+  /// the same optimum on the development shapes with 2-16 % more evaluations; docs/lasa.md.)
+  double optimizer_function_tolerance = 2.2e-9;
+  double optimizer_gradient_tolerance = 1e-5;
   int optimizer_max_evaluations = 500;
 
   // --- the field that is rolled out ---
