@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "common/errors.hpp"
 #include "tasks/seeded_random.hpp"
@@ -253,7 +254,11 @@ class PushBoxTask final : public Task {
     out.metrics["box_y_m"] = p_box.y();
     out.metrics["box_tilt_rad"] = tilt_rad;
     out.metrics["box_travel_m"] = removed_ ? -1.0 : (p_box - box_start_W_).head<2>().norm();
-    out.metrics["peak_speed_after_contact_loss_mps"] = peak_speed_after_loss_;
+    // Only where contact was lost: a run whose box was never taken away (no removal configured,
+    // or a roll-out that ended before the removal time) has no such speed, and a 0 would
+    // enter the variant's mean as if the robot had stood still after the loss.
+    out.metrics["peak_speed_after_contact_loss_mps"] =
+        removed_ ? peak_speed_after_loss_ : std::numeric_limits<double>::quiet_NaN();
     out.metrics["overshoot_m"] = overshoot_m_;
   }
 

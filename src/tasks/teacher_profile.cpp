@@ -17,7 +17,7 @@ TeacherProfile expert() {
   p.signal_dependent_noise = 0.03;
   p.dead_band = 0.05;
   p.patience_s = 0.5;
-  p.gain_per_m = 40.0;
+  p.gain_per_m = 5.0;
   p.deviation_tolerance_m = 0.01;
   p.push_input = 1.0;
   p.path_wobble_m = 0.002;
@@ -36,7 +36,7 @@ TeacherProfile novice() {
   p.signal_dependent_noise = 0.15;
   p.dead_band = 0.15;
   p.patience_s = 2.0;
-  p.gain_per_m = 15.0;
+  p.gain_per_m = 10.0;
   p.deviation_tolerance_m = 0.03;
   p.push_input = 0.6;
   p.path_wobble_m = 0.01;

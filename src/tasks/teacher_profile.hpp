@@ -26,8 +26,11 @@ struct TeacherProfile {
   double dead_band = 0.1;
   /// How long the robot may stall away from the goal before the person pushes it on (s).
   double patience_s = 1.0;
-  /// Input per metre of deviation from the intended path (1/m): u = gain · deviation.
-  double gain_per_m = 25.0;
+  /// Input per metre of deviation from the intended path (1/m): a tap u = gain · deviation.
+  /// A person calibrated to ILoSA's interface (each 100 Hz tick moves the attractor by u·Δ_lim,
+  /// Δ_lim = 4 cm; a tap lasts 50 ms) taps with 1 / (0.05 s · 100 Hz · 0.04 m) = 5/m, so that
+  /// the tap moves the robot by the deviation: the expert; more is over-correction.
+  double gain_per_m = 7.5;
   /// Deviation from the intended path the person tolerates without correcting (m).
   double deviation_tolerance_m = 0.02;
   /// Input magnitude of a push along the intended direction when the task stalls (0, 1].

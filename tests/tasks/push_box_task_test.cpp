@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "common/errors.hpp"
@@ -92,6 +93,8 @@ TEST(PushBoxTask, RemovingTheBoxMidPushIsAContactLoss) {
   EXPECT_TRUE(careful.task->progress().success);
   careful.task->reset(careful.robot);  // the box is back
   EXPECT_EQ(careful.task->progress().metrics.at("box_removed"), 0.0);
+  // No contact loss yet: no speed after it (not a 0 that would enter a mean).
+  EXPECT_TRUE(std::isnan(careful.task->progress().metrics.at("peak_speed_after_contact_loss_mps")));
   EXPECT_LT(careful.task->progress().metrics.at("box_travel_m"), 1e-9);
 }
 

@@ -216,7 +216,7 @@ TEST(ScriptedTeacher, ADeviationIsPushedBackAndTheGoalButtonPressedOnceAtTheGoal
         at(0.01 * k, on_path - Eigen::Vector3d(0.05, 0, 0), Eigen::Vector3d(0, 0.1, 0)),
         TaskProgress{});
   }
-  EXPECT_NEAR(in.u.x(), 1.0, 1e-12);  // 40/m · 5 cm = 2, clipped
+  EXPECT_NEAR(in.u.x(), 0.25, 1e-12);  // 5/m · 5 cm
   EXPECT_EQ(in.u.y(), 0.0);
   // At rest at the path's end: one press, after the delay.
   int presses = 0;
@@ -230,9 +230,12 @@ TEST(ScriptedTeacher, ADeviationIsPushedBackAndTheGoalButtonPressedOnceAtTheGoal
 TEST(ScriptedTeacher, ADeviationIsCorrectedByATapThenWatched) {
   // Move and wait: once the deviation has lasted the patience (0.5 s), a 50 ms tap reaches the
   // device one delay (0.15 s) later; no new tap until its effect was seen (tap + 2 delays).
+  // The expert's tap is calibrated to the device: at 100 Hz each tick moves the attractor by
+  // u·Δ_lim (Δ_lim = 4 cm), so the 50 ms tap for a 5 cm deviation adds up to 5 cm.
   CalmExpert calm("unplug");
   ScriptedTeacher& teacher = calm.teacher;
   const Eigen::Vector3d on_path = calm.on_path();
+  double first_tap_sum = 0.0;
   for (int k = 0; k < 150; ++k) {
     const double t = 0.01 * k;
     const TeleopInput in = teacher.feedback(
@@ -240,13 +243,15 @@ TEST(ScriptedTeacher, ADeviationIsCorrectedByATapThenWatched) {
     // Decisions at 0.5 s and 0.5 + 0.05 + 0.3 = 0.85 s, each on the device 0.15 s later.
     const bool tap = (t > 0.655 && t < 0.695) || (t > 1.005 && t < 1.045);
     const bool quiet = t < 0.645 || (t > 0.705 && t < 0.995) || (t > 1.055 && t < 1.345);
+    if (t < 0.8) first_tap_sum += in.u.x();
     if (tap) {
-      EXPECT_NEAR(in.u.x(), 1.0, 1e-12) << "t = " << t;
+      EXPECT_NEAR(in.u.x(), 0.25, 1e-12) << "t = " << t;
     }
     if (quiet) {
       EXPECT_FALSE(in.active()) << "t = " << t;
     }
   }
+  EXPECT_NEAR(first_tap_sum * 0.04, 0.05, 1e-9);  // 5 ticks × 0.25 × 4 cm
 }
 
 TEST(ScriptedTeacher, ARobotMovingBackOntoThePathIsNotPushed) {
