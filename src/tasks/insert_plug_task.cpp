@@ -114,12 +114,22 @@ TaskIntent InsertPlugTask::intent(int demonstration_index) const {
   // button) within half this of the full-depth point, i.e. within the success margin. (5 mm let
   // them label the goal and stop pushing 2-5 mm short of full depth, where the task fails.)
   intent.goal_tolerance_m = 2.0 * p.get("success_depth_margin_m");
-  ForceRegion push;
-  push.center_W_m = tcp_at_depth(0.5 * socket_.depth_m);
-  push.radius_m = 0.5 * socket_.depth_m + 0.005;
-  push.direction_W = -Eigen::Vector3d::UnitZ();
-  push.force_n = 1.5 * socket_.insertion_force_n + 5.0;
-  intent.force_regions.push_back(push);
+  // The insertion force is needed in the hole, not on the face beside it: a chain of spheres of
+  // radius clearance + 1 mm along the axis, from the face to full depth (spaced one radius apart,
+  // so they cover the hole's width, 0.87 radius, between centres). A plug resting on the face
+  // off the hole is then outside: the person pushes it towards the hole along the path instead
+  // of pressing it down onto the face. (One sphere of radius depth/2 + 5 mm reached 15 mm off
+  // the axis at the face.)
+  const double radius_m = socket_.tolerance_m + 0.001;
+  const int spheres = static_cast<int>(std::ceil(socket_.depth_m / radius_m)) + 1;
+  for (int k = 0; k < spheres; ++k) {
+    ForceRegion push;
+    push.center_W_m = tcp_at_depth(std::min(k * radius_m, socket_.depth_m));
+    push.radius_m = radius_m;
+    push.direction_W = -Eigen::Vector3d::UnitZ();
+    push.force_n = 1.5 * socket_.insertion_force_n + 5.0;
+    intent.force_regions.push_back(push);
+  }
   intent.validate(name());
   return intent;
 }

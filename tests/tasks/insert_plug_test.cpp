@@ -94,6 +94,13 @@ TEST(InsertPlugTask, DefaultsAreValidAndTheIntentEndsAtFullDepth) {
   EXPECT_LT((intent.goal_W_m - task.tcp_at_depth(0.02)).norm(), 1e-12);
   EXPECT_LT((intent.path.front().p_WE_m - task.start_position()).norm(), 1e-12);
   EXPECT_NE(intent.force_region_at(task.tcp_at_depth(0.01)), nullptr);
+  // The force is needed in the hole, all the way down, not on the face beside it.
+  for (double depth = 0.0; depth <= 0.02; depth += 0.001) {
+    EXPECT_NE(intent.force_region_at(task.tcp_at_depth(depth) + Eigen::Vector3d(0.002, 0, 0)),
+              nullptr)
+        << "depth " << depth;
+  }
+  EXPECT_EQ(intent.force_region_at(task.tcp_at_depth(0.0) + Eigen::Vector3d(0.006, 0, 0)), nullptr);
   EXPECT_EQ(intent.force_region_at(task.start_position()), nullptr);
   // Varied approaches: deterministic, same start and goal.
   const TaskIntent one = task.intent(1);
