@@ -13,6 +13,7 @@
 #include "gp/training.hpp"
 #include "kernels/kernel_registry.hpp"
 #include "sparse_test_data.hpp"
+#include "test_support/finite_difference.hpp"
 
 namespace ilosa::gp {
 namespace {
@@ -127,18 +128,16 @@ TEST(CompactGp, GradientIsWithinItsStochasticErrorOfTheExactGradient) {
   const Eigen::VectorXd reference = exact.log_marginal_likelihood_gradient();
   // Central differences of the (exact) compact evidence, h = 1e-5, confirm the reference.
   const Eigen::VectorXd theta = kernel->log_hyperparameters();
-  for (Eigen::Index i = 0; i < theta.size(); ++i) {
-    Eigen::VectorXd plus = theta, minus = theta;
-    plus(i) += 1e-5;
-    minus(i) -= 1e-5;
-    CompactGp a, b;
-    kernel->set_log_hyperparameters(plus);
-    a.fit(*kernel, d.X, d.Y);
-    kernel->set_log_hyperparameters(minus);
-    b.fit(*kernel, d.X, d.Y);
-    const double numeric = (a.log_marginal_likelihood() - b.log_marginal_likelihood()) / 2e-5;
-    EXPECT_NEAR(reference(i), numeric, 1e-5 * (1 + std::abs(numeric)));
-  }
+  const Eigen::VectorXd numeric = ilosa::testing::central_difference_gradient(
+      [&](const Eigen::VectorXd& t) {
+        kernel->set_log_hyperparameters(t);
+        CompactGp gp;
+        gp.fit(*kernel, d.X, d.Y);
+        return gp.log_marginal_likelihood();
+      },
+      theta, 1e-5);
+  for (Eigen::Index i = 0; i < theta.size(); ++i)
+    EXPECT_NEAR(reference(i), numeric(i), 1e-5 * (1 + std::abs(numeric(i))));
   kernel->set_log_hyperparameters(theta);
   Eigen::MatrixXd K;
   kernel->gram(d.X, K);

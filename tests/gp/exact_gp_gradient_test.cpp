@@ -7,6 +7,7 @@
 #include "gp/exact_gp.hpp"
 #include "gp/exact_lml.hpp"
 #include "kernels/kernel_registry.hpp"
+#include "test_support/finite_difference.hpp"
 #include "test_support/matrix_compare.hpp"
 
 namespace ilosa::gp {
@@ -46,17 +47,12 @@ TEST_P(LmlGradient, MatchesCentralDifferencesAtRandomTheta) {
     kernel->set_log_hyperparameters(theta);
     Eigen::VectorXd analytic;
     exact_log_marginal_likelihood(*kernel, X, Y, jitter, &analytic);
-    Eigen::VectorXd numeric(theta.size());
-    for (Eigen::Index i = 0; i < theta.size(); ++i) {
-      Eigen::VectorXd plus = theta, minus = theta;
-      plus(i) += kStep;
-      minus(i) -= kStep;
-      kernel->set_log_hyperparameters(plus);
-      const double f_plus = exact_log_marginal_likelihood(*kernel, X, Y, jitter, nullptr);
-      kernel->set_log_hyperparameters(minus);
-      const double f_minus = exact_log_marginal_likelihood(*kernel, X, Y, jitter, nullptr);
-      numeric(i) = (f_plus - f_minus) / (2 * kStep);
-    }
+    const Eigen::VectorXd numeric = ilosa::testing::central_difference_gradient(
+        [&](const Eigen::VectorXd& t) {
+          kernel->set_log_hyperparameters(t);
+          return exact_log_marginal_likelihood(*kernel, X, Y, jitter, nullptr);
+        },
+        theta, kStep);
     kernel->set_log_hyperparameters(theta);
     EXPECT_TRUE(ilosa::testing::MatricesNear(analytic, numeric, kTolerance, kTolerance))
         << "theta " << theta.transpose();

@@ -10,6 +10,7 @@
 #include "gp/exact_lml.hpp"
 #include "kernels/kernel_registry.hpp"
 #include "kernels/scaled_distance_form.hpp"
+#include "test_support/finite_difference.hpp"
 #include "test_support/matrix_compare.hpp"
 
 namespace ilosa::gp {
@@ -113,17 +114,12 @@ TEST_P(FusedLml, GradientMatchesCentralDifferences) {
     SCOPED_TRACE(kernel->to_string());
     Eigen::VectorXd analytic;
     exact_log_marginal_likelihood(*kernel, X, Y, {}, &analytic);
-    Eigen::VectorXd numeric(theta.size());
-    for (Eigen::Index i = 0; i < theta.size(); ++i) {
-      Eigen::VectorXd plus = theta, minus = theta;
-      plus(i) += kStep;
-      minus(i) -= kStep;
-      kernel->set_log_hyperparameters(plus);
-      const double f_plus = exact_log_marginal_likelihood(*kernel, X, Y, {}, nullptr);
-      kernel->set_log_hyperparameters(minus);
-      const double f_minus = exact_log_marginal_likelihood(*kernel, X, Y, {}, nullptr);
-      numeric(i) = (f_plus - f_minus) / (2 * kStep);
-    }
+    const Eigen::VectorXd numeric = ilosa::testing::central_difference_gradient(
+        [&](const Eigen::VectorXd& t) {
+          kernel->set_log_hyperparameters(t);
+          return exact_log_marginal_likelihood(*kernel, X, Y, {}, nullptr);
+        },
+        theta, kStep);
     EXPECT_TRUE(ilosa::testing::MatricesNear(analytic, numeric, 1e-5, 1e-5))
         << "analytic " << analytic.transpose() << "\nnumeric  " << numeric.transpose();
   }

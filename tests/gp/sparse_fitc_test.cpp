@@ -8,6 +8,7 @@
 #include "gp/sparse_inducing.hpp"
 #include "kernels/kernel_registry.hpp"
 #include "sparse_test_data.hpp"
+#include "test_support/finite_difference.hpp"
 
 namespace ilosa::gp {
 namespace {
@@ -96,13 +97,7 @@ TEST_P(FitcGradient, MatchesCentralDifferencesAtRandomTheta) {
     SparseFitc fitc(options);
     fitc.fit(*kernel, d.X, d.Y);
     const Eigen::VectorXd analytic = fitc.log_marginal_likelihood_gradient();
-    Eigen::VectorXd numeric(theta.size());
-    for (Eigen::Index i = 0; i < theta.size(); ++i) {
-      Eigen::VectorXd plus = theta, minus = theta;
-      plus(i) += h;
-      minus(i) -= h;
-      numeric(i) = (evidence(plus) - evidence(minus)) / (2 * h);
-    }
+    const Eigen::VectorXd numeric = ilosa::testing::central_difference_gradient(evidence, theta, h);
     EXPECT_TRUE(ilosa::testing::MatricesNear(analytic, numeric, 1e-5, 1e-5))
         << "theta " << theta.transpose();
   }

@@ -15,6 +15,7 @@
 #include "gp/sparse_vfe.hpp"
 #include "gp/training.hpp"
 #include "kernels/kernel_registry.hpp"
+#include "test_support/finite_difference.hpp"
 #include "test_support/matrix_compare.hpp"
 
 namespace ilosa::gp {
@@ -133,13 +134,7 @@ TEST_P(VfeBoundGradient, MatchesCentralDifferencesAtRandomTheta) {
     SparseVfe vfe(options);
     vfe.fit(*kernel, d.X, d.Y);
     const Eigen::VectorXd analytic = vfe.log_marginal_likelihood_gradient();
-    Eigen::VectorXd numeric(theta.size());
-    for (Eigen::Index i = 0; i < theta.size(); ++i) {
-      Eigen::VectorXd plus = theta, minus = theta;
-      plus(i) += h;
-      minus(i) -= h;
-      numeric(i) = (bound(plus) - bound(minus)) / (2 * h);
-    }
+    const Eigen::VectorXd numeric = ilosa::testing::central_difference_gradient(bound, theta, h);
     EXPECT_TRUE(ilosa::testing::MatricesNear(analytic, numeric, 1e-5, 1e-5))
         << "theta " << theta.transpose();
   }
