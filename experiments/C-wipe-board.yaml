@@ -17,7 +17,9 @@ learner:
   optimizer_restarts: 3
 interaction: {max_correction_rounds: 2, duration_s: 26}
 evaluation: {rollouts: 1, duration_s: 26}
-seeds: [1, 2]
+# Ten seeds (the person's motor noise, the optimiser's starts): these closed loops are chaotic,
+# and two seeds gave no rate to report.
+seeds: {first: 1, count: 10}
 variants:
   free: {}
   obstacle: {task: {parameters: {obstacle: 1}}}

@@ -116,9 +116,8 @@ class Episode {
 
   void build_scene(const nlohmann::json& parameters) {
     task_ = tasks::make_task(config_.task, task_parameters(parameters));
-    control::SimbodyPandaOptions options = task_->robot_options();
-    options.controller.max_position_error_m = config_.robot.max_position_error_m;
-    robot_ = std::make_unique<control::SimbodyPanda>(options);
+    robot_ = std::make_unique<control::SimbodyPanda>(
+        robot_options_for_run(task_->robot_options(), config_.robot));
     task_->build_scene(*robot_);
   }
 
@@ -262,6 +261,15 @@ class Episode {
 };
 
 }  // namespace
+
+control::SimbodyPandaOptions robot_options_for_run(control::SimbodyPandaOptions task_options,
+                                                   const RobotConfig& robot) {
+  task_options.controller.max_position_error_m = robot.max_position_error_m;
+  // Off by default, as the tasks' own options have it; a config may give the plant the real
+  // arm's joint friction (Gaz et al., docs/panda.md).
+  task_options.joint_friction = task_options.joint_friction || robot.joint_friction;
+  return task_options;
+}
 
 EpisodeOutput run_episode(const PlannedRun& run, const ProgressSink& progress) {
   return Episode(run, progress).run();

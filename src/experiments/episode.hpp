@@ -15,6 +15,7 @@
 #include <string>
 
 #include "common/csv_table.hpp"
+#include "control/simbody_panda.hpp"
 #include "experiments/result_files.hpp"
 #include "experiments/run_plan.hpp"
 #include "learners/ilosa_learner.hpp"
@@ -29,6 +30,11 @@ struct EpisodeOutput {
 
 /// Receives one line of progress ("demonstration 1/3 recorded", "round 2: 41 feedback steps").
 using ProgressSink = std::function<void(const std::string& line)>;
+
+/// The simulated robot of a run: the task's options (`task_options`, from Task::robot_options)
+/// with the config's `robot:` settings applied.
+control::SimbodyPandaOptions robot_options_for_run(control::SimbodyPandaOptions task_options,
+                                                   const RobotConfig& robot);
 
 /// Runs `run`. Bad input (an unknown task, a bad parameter) throws InvalidInput; a simulation
 /// that diverges (NumericalError) is a result: the roll-out fails and `diverged_rollouts` counts

@@ -115,7 +115,8 @@ nlohmann::json RunConfig::to_json() const {
                   {"demonstrations", teacher.demonstrations},
                   {"parameters", teacher.parameters},
                   {"population_seed", teacher.population_seed}};
-  d["robot"] = {{"max_position_error_m", robot.max_position_error_m}};
+  d["robot"] = {{"max_position_error_m", robot.max_position_error_m},
+                {"joint_friction", robot.joint_friction}};
   d["learner"] = learners::config_to_json(learner);
   d["learner"]["preset"] = learner_preset;
   d["interaction"] = {{"max_correction_rounds", interaction.max_correction_rounds},
@@ -181,6 +182,7 @@ RunConfig parse_run_config(const nlohmann::json& run_part, const std::string& pa
     JsonReader r(root.raw("robot"), root.field_path("robot"));
     c.robot.max_position_error_m =
         r.number_in("max_position_error_m", c.robot.max_position_error_m, 1e-3, 10);
+    c.robot.joint_friction = r.boolean("joint_friction", c.robot.joint_friction);
     r.finish();
   }
   c.learner = parse_learner(root.raw("learner"), root.field_path("learner"), c.learner_preset);

@@ -14,7 +14,10 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 /// Below this TCP speed the person sees the robot as stopped (m/s).
 constexpr double kStallSpeedMps = 0.01;
-/// How long the demonstration goes on after the path's end, so the hand settles (s).
+/// How long the demonstration goes on after the path's end, so the hand settles at the goal (s).
+/// Not on a periodic task: its path ends on the loop, and samples at rest there (attractor
+/// targets 0) are a rest point the learned loop stops at; the person stops the recording while
+/// still wiping.
 constexpr double kDemonstrationHoldS = 1.0;
 /// The hand's target waits while the TCP lags it by more than this (m).
 constexpr double kMaxHandLeadM = 0.05;
@@ -199,7 +202,7 @@ DemonstrationRecording ScriptedTeacher::demonstrate(control::SimbodyPanda& robot
   while (plan->tau_s < motion_s && robot.state().time_s - t0 < give_up_s) {
     robot.run(policy_s, step);
   }
-  robot.run(kDemonstrationHoldS, step);
+  if (intent.loops == 1) robot.run(kDemonstrationHoldS, step);
   robot.clear_tcp_wrench_sources();
   robot.set_mode(control::ControlMode::kImpedance);
   control::ImpedanceCommand hold;

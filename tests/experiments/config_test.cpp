@@ -2,8 +2,12 @@
 // and the value, quick mode, variants and sweeps.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "common/errors.hpp"
+#include "experiments/episode.hpp"
 #include "experiments/experiment_config.hpp"
+#include "experiments/run_plan.hpp"
 #include "experiments/yaml_json.hpp"
 
 namespace ilosa::experiments {
@@ -106,6 +110,44 @@ TEST(ExperimentsConfig, LearnerRegressorAndInducing) {
   EXPECT_EQ(error_of(kBase + "sweep: {learner.regressor: [exact, sparse-vfa]}\n"),
             "sweep.learner.regressor[1].learner.regressor: must be one of compact, exact, "
             "sparse-fitc, sparse-vfe, got 'sparse-vfa'");
+}
+
+TEST(ExperimentsConfig, RobotJointFrictionReachesTheSimulatedArm) {
+  const RunConfig plain = parse_run_config(parse(kBase).run_part);
+  EXPECT_FALSE(plain.robot.joint_friction);
+  EXPECT_FALSE(robot_options_for_run({}, plain.robot).joint_friction);
+  const RunConfig c = parse_run_config(
+      parse(kBase + "robot: {joint_friction: true, max_position_error_m: 0.2}\n").run_part);
+  EXPECT_TRUE(c.robot.joint_friction);
+  const control::SimbodyPandaOptions options = robot_options_for_run({}, c.robot);
+  EXPECT_TRUE(options.joint_friction);
+  EXPECT_DOUBLE_EQ(options.controller.max_position_error_m, 0.2);
+  // Results record the setting, and it parses back.
+  const nlohmann::json robot = c.to_json()["robot"];
+  EXPECT_EQ(robot["joint_friction"], true);
+  EXPECT_TRUE(parse_run_config(nlohmann::json{{"task", {{"name", "unplug"}}}, {"robot", robot}})
+                  .robot.joint_friction);
+  EXPECT_EQ(error_of(kBase + "robot: {joint_friction: 1}\n"),
+            "robot.joint_friction: must be true or false, got 1");
+}
+
+TEST(ExperimentsConfig, EveryShippedConfigIsValidInBothModes) {
+  // Every variant and sweep point of every config in experiments/ (the paper's five and the
+  // ablations) is checked and planned, as `ilosa run` does before running anything.
+  int configs = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(ILOSA_SOURCE_DIR) + "/experiments")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++configs;
+    for (const bool quick : {false, true}) {
+      const std::string path = entry.path().string();
+      SCOPED_TRACE(path + (quick ? " --quick" : ""));
+      const ExperimentDefinition e = parse_experiment(read_yaml_file(path), path, quick);
+      EXPECT_EQ(e.name, entry.path().stem().string());
+      EXPECT_FALSE(plan_runs(e).empty());
+    }
+  }
+  EXPECT_GE(configs, 9);
 }
 
 TEST(ExperimentsConfig, ErrorsNameTheFieldPathAndTheValue) {

@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -70,6 +71,24 @@ TEST(ScriptedTeacher, DemonstrationPushesTheBoxToTheGoal) {
   std::printf("push demonstration: %.1f s, box goal error %.4f m\n", r.duration_s(),
               p.goal_error_m);
   EXPECT_TRUE(p.success);  // within 3 cm
+}
+
+TEST(ScriptedTeacher, APointToPointDemonstrationSettlesAtItsEndAPeriodicOneDoesNot) {
+  // The unplug demonstration goes on for a second at its goal (the goal is a rest point of the
+  // skill); the wiping one stops when its path does, the hand still moving, since samples at
+  // rest on the loop would make a rest point of the cycle that the learned loop stops at.
+  const double unplug_path_s = make_task("unplug", {{"duration_s", 3.0}})->intent(0).duration_s();
+  const DemonstrationRecording unplug = demonstrate_unplug(3, 0).recording;
+  EXPECT_GT(unplug.duration_s(), unplug_path_s + 0.9);
+  const auto task = make_task("wipe-board", {{"loops", 2}});
+  SimbodyPanda robot(task->robot_options());
+  task->build_scene(robot);
+  task->reset(robot);
+  ScriptedTeacher teacher(*task, teacher_profile("expert"), 1);
+  const DemonstrationRecording wipe = teacher.demonstrate(robot, 0);
+  EXPECT_LT(wipe.duration_s(), task->intent(0).duration_s() + 0.3);
+  const Eigen::Index n = wipe.positions_m.rows();
+  EXPECT_GT((wipe.positions_m.row(n - 1) - wipe.positions_m.row(n - 2)).norm(), 1e-3);
 }
 
 TEST(ScriptedTeacher, RecordingsRepeatPerSeedAndDifferAcrossSeeds) {
