@@ -123,6 +123,8 @@ const std::vector<std::string>& table_metrics(const std::string& experiment) {
       {"D",
        {"success_rate", "total_teaching_time_s", "correction_rounds", "data_efficiency",
         "feedback_time_s"}},
+      {"C-ls", {"success_rate", "loops_completed", "loops_wiped", "consistency_m"}},
+      {"D-ls", {"success_rate", "goal_error_m", "correction_rounds", "data_efficiency"}},
   };
   static const std::vector<std::string> none;
   const auto it = tables.find(experiment);

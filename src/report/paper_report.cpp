@@ -103,6 +103,7 @@ ReportDocument build_paper_document(const PaperSuiteResult& suite,
                   std::to_string(e.result.runs.size()) + " runs, " +
                   std::to_string(e.result.failed) + " failed, " + number(e.seconds, "%.1f") +
                   " s. Results in `" + e.result.out_dir + "`.");
+    if (!e.spec.note.empty()) doc.paragraph(e.spec.note);
     doc.table({"variant", "metric", "this run (mean ± sd)", "n", "paper"}, experiment_rows(e));
     const auto others = other_metrics(e);
     if (!others.empty()) {

@@ -16,6 +16,17 @@ const std::vector<PaperExperimentSpec>& paper_experiments() {
       {"B", "B-push-box.yaml", "Table III: pushing a box, and losing contact with it"},
       {"C", "C-wipe-board.yaml", "Table IV: wiping a board, and adapting to an obstacle"},
       {"D", "D-insert-plug.yaml", "Table V: inserting a plug, 15 simulated users"},
+      // Not the paper's: why C and D do not reproduce (docs/experiments.md).
+      {"C-ls", "ablation-wipe-length-scale.yaml",
+       "Ablation: the kernel's length-scale bound on wiping (why C fails)",
+       "Training leaves the attractor kernel's length scales on their upper bound, so the bound "
+       "sets how far a correction reaches: at 0.1 m (the paper configs' kernel, variant "
+       "l-max-0.10) the whole 9 × 3.6 cm loop is within one length scale. The free variant of C "
+       "with the bound at 0.1, 0.05 and 0.03 m, everything else as in C."},
+      {"D-ls", "ablation-insert-length-scale.yaml",
+       "Ablation: the kernel's length-scale bound on insertion (why D fails)",
+       "The same on D's 15 users: at 0.1 m a correction at the face or in the hole reaches along "
+       "the whole 10 cm descent to the 2 mm hole."},
   };
   return specs;
 }

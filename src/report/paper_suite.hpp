@@ -1,6 +1,7 @@
 #pragma once
 // The paper's experiments A, A′, B, C and D run in simulation with their default configs
-// (experiments/*.yaml), in process, one result directory each: the data of the report.
+// (experiments/*.yaml), in process, one result directory each: the data of the report; then the
+// two length-scale ablations that show why C and D do not reproduce.
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -11,12 +12,13 @@ namespace ilosa::report {
 
 /// One experiment of the paper: its key in the report, its config and what the paper ran.
 struct PaperExperimentSpec {
-  std::string key;          ///< "A", "A2", "B", "C", "D"
+  std::string key;          ///< "A", "A2", "B", "C", "D"; "C-ls", "D-ls" for the ablations
   std::string config_file;  ///< relative to the experiments folder
   std::string title;        ///< "Table I: unplugging, 1 vs 3 demonstrations"
+  std::string note = {};    ///< what the reader needs to read the table ("" for none)
 };
 
-/// A, A′, B, C, D in the paper's order.
+/// A, A′, B, C, D in the paper's order, then the ablations C-ls and D-ls.
 const std::vector<PaperExperimentSpec>& paper_experiments();
 
 struct PaperSuiteOptions {

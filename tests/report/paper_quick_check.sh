@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# `ilosa paper --quick` end to end: the report exists in both forms, has the five tables, the
-# findings, the versions and the run time, and every figure it links is a PNG on disk (and is
-# embedded in the HTML).
+# `ilosa paper --quick` end to end: the report exists in both forms, has the five tables, the two
+# length-scale ablations, the findings, the versions and the run time, and every figure it links
+# is a PNG on disk (and is embedded in the HTML).
 set -euo pipefail
 ilosa="$1"
 source_dir="$2"
@@ -15,7 +15,9 @@ html="$out/paper/report.html"
 test -s "$md" || { echo "no report.md"; exit 1; }
 test -s "$html" || { echo "no report.html"; exit 1; }
 for heading in "Findings of the paper" "Table I:" "Table II:" "Table III:" "Table IV:" \
-               "Table V:" "Figures" "Configurations and seeds" "Library versions" "Run time"; do
+               "Table V:" "Ablation: the kernel's length-scale bound on wiping" \
+               "Ablation: the kernel's length-scale bound on insertion" "Figures" \
+               "Configurations and seeds" "Library versions" "Run time"; do
   grep -q "$heading" "$md" || { echo "report.md lacks '$heading'"; exit 1; }
 done
 # Tables carry numbers of this run: the goal error row of Table I has a mean ± sd.
