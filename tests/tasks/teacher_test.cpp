@@ -25,8 +25,11 @@ struct Demonstrated {
   TaskProgress progress;
 };
 
-Demonstrated demonstrate_unplug(std::uint64_t seed, int index) {
-  const auto task = make_task("unplug", {{"duration_s", 3.0}});
+// The expert's demonstration `index` of task `name` on a fresh robot and scene, and the task's
+// progress at its end.
+Demonstrated demonstrate(const std::string& name, const ParameterMap& parameters,
+                         std::uint64_t seed, int index) {
+  const auto task = make_task(name, parameters);
   SimbodyPanda robot(task->robot_options());
   task->build_scene(robot);
   task->reset(robot);
@@ -36,6 +39,10 @@ Demonstrated demonstrate_unplug(std::uint64_t seed, int index) {
   task->observe(robot.state(), robot);
   out.progress = task->progress();
   return out;
+}
+
+Demonstrated demonstrate_unplug(std::uint64_t seed, int index) {
+  return demonstrate("unplug", {{"duration_s", 3.0}}, seed, index);
 }
 
 TEST(ScriptedTeacher, DemonstrationUnplugsAndEndsAtTheGoalRecordedAt10Hz) {
@@ -60,14 +67,9 @@ TEST(ScriptedTeacher, DemonstrationUnplugsAndEndsAtTheGoalRecordedAt10Hz) {
 }
 
 TEST(ScriptedTeacher, DemonstrationPushesTheBoxToTheGoal) {
-  const auto task = make_task("push-box", {{"duration_s", 4.0}});
-  SimbodyPanda robot(task->robot_options());
-  task->build_scene(robot);
-  task->reset(robot);
-  ScriptedTeacher teacher(*task, teacher_profile("expert"), 2);
-  const DemonstrationRecording r = teacher.demonstrate(robot, 1);
-  task->observe(robot.state(), robot);
-  const TaskProgress p = task->progress();
+  const Demonstrated demo = demonstrate("push-box", {{"duration_s", 4.0}}, 2, 1);
+  const DemonstrationRecording& r = demo.recording;
+  const TaskProgress& p = demo.progress;
   std::printf("push demonstration: %.1f s, box goal error %.4f m\n", r.duration_s(),
               p.goal_error_m);
   EXPECT_TRUE(p.success);  // within 3 cm
@@ -80,13 +82,9 @@ TEST(ScriptedTeacher, APointToPointDemonstrationSettlesAtItsEndAPeriodicOneDoesN
   const double unplug_path_s = make_task("unplug", {{"duration_s", 3.0}})->intent(0).duration_s();
   const DemonstrationRecording unplug = demonstrate_unplug(3, 0).recording;
   EXPECT_GT(unplug.duration_s(), unplug_path_s + 0.9);
-  const auto task = make_task("wipe-board", {{"loops", 2}});
-  SimbodyPanda robot(task->robot_options());
-  task->build_scene(robot);
-  task->reset(robot);
-  ScriptedTeacher teacher(*task, teacher_profile("expert"), 1);
-  const DemonstrationRecording wipe = teacher.demonstrate(robot, 0);
-  EXPECT_LT(wipe.duration_s(), task->intent(0).duration_s() + 0.3);
+  const DemonstrationRecording wipe = demonstrate("wipe-board", {{"loops", 2}}, 1, 0).recording;
+  EXPECT_LT(wipe.duration_s(),
+            make_task("wipe-board", {{"loops", 2}})->intent(0).duration_s() + 0.3);
   const Eigen::Index n = wipe.positions_m.rows();
   EXPECT_GT((wipe.positions_m.row(n - 1) - wipe.positions_m.row(n - 2)).norm(), 1e-3);
 }
