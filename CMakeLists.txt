@@ -15,6 +15,7 @@ option(ILOSA_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
 option(ILOSA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ILOSA_BUILD_TESTS "Build the tests" ON)
 option(ILOSA_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(ILOSA_BUILD_PYTHON "Build the Python module (where pybind11 and the Python headers are found)" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -38,6 +39,10 @@ foreach(layer common kernels hyperopt gp learners control tasks viz experiments 
 endforeach()
 
 add_subdirectory(apps)
+set(ILOSA_PYTHON_BUILT OFF)
+if(ILOSA_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(ILOSA_BUILD_TESTS)
   add_subdirectory(tests)

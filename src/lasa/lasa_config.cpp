@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <set>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -101,7 +102,10 @@ nlohmann::ordered_json config_to_json(const LasaConfig& config) {
 }
 
 LasaConfig read_lasa_config(const std::string& path, LasaConfig base) {
-  const std::string text = read_file(path);
+  return parse_lasa_config(read_file(path), path, std::move(base));
+}
+
+LasaConfig parse_lasa_config(const std::string& text, const std::string& path, LasaConfig base) {
   YAML::Node root;
   try {
     root = YAML::Load(text);

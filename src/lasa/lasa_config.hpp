@@ -78,5 +78,8 @@ nlohmann::ordered_json config_to_json(const LasaConfig& config);
 
 /// Reads a YAML (or JSON) mapping of field names to values from `path` over `base`, validated.
 LasaConfig read_lasa_config(const std::string& path, LasaConfig base = {});
+/// The same from YAML (or JSON) text; errors name `source` where they would name the file.
+LasaConfig parse_lasa_config(const std::string& text, const std::string& source,
+                             LasaConfig base = {});
 
 }  // namespace ilosa::lasa

@@ -1,0 +1,42 @@
+# The Python module's tests (pytest from Debian's python3-pytest), one CTest test per file, run
+# with the interpreter the module was built for and the package from the build tree.
+#
+# Under the asan preset the module is instrumented but Debian's python3 is not, so the ASan
+# runtime has to be loaded first: LD_PRELOAD of the compiler's libasan. Leak detection is off
+# there, since the interpreter itself leaves its allocations at exit by design (every import,
+# interned string and type object) and would drown the module's in reports; every other ASan and
+# UBSan check stays on and aborts the test.
+if(NOT ILOSA_PYTHON_BUILT)
+  return()
+endif()
+execute_process(COMMAND "${ILOSA_PYTHON_EXECUTABLE}" -c "import pytest, numpy"
+  RESULT_VARIABLE python_test_modules OUTPUT_QUIET ERROR_QUIET)
+if(NOT python_test_modules EQUAL 0)
+  message(WARNING "Python tests skipped: ${ILOSA_PYTHON_EXECUTABLE} lacks pytest or numpy "
+    "(Debian: python3-pytest python3-numpy)")
+  return()
+endif()
+
+set(python_test_environment
+  "PYTHONPATH=${ILOSA_PYTHON_PACKAGE_PARENT}"
+  "ILOSA_CLI=$<TARGET_FILE:ilosa>"
+  "ILOSA_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+  "OPENBLAS_NUM_THREADS=1")
+if(ILOSA_SANITIZE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+    OUTPUT_VARIABLE libasan OUTPUT_STRIP_TRAILING_WHITESPACE)
+  list(APPEND python_test_environment "LD_PRELOAD=${libasan}"
+    "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1"
+    "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1"
+    "ILOSA_SANITIZED=1")
+endif()
+
+file(GLOB python_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.py")
+foreach(file ${python_tests})
+  get_filename_component(name "${file}" NAME_WE)
+  add_test(NAME python_${name}
+    COMMAND "${ILOSA_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${file}"
+    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(python_${name} PROPERTIES ENVIRONMENT "${python_test_environment}"
+    TIMEOUT 300)
+endforeach()

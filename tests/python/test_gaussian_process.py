@@ -1,0 +1,139 @@
+"""ilosa.GaussianProcess beyond scikit-learn's reference: the control step, append, the sparse
+and compact regressors, the GIL during fit, and bad input as ValueError naming the field."""
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import ilosa
+from conftest import lasa_training_set
+
+
+def fitted(regressor="exact", **kwargs):
+    X, Y = lasa_training_set("Angle")
+    gp = ilosa.GaussianProcess("const*matern32(ard)+white", regressor=regressor, **kwargs)
+    return gp.fit(X, Y, restarts=1, seed=3), X, Y
+
+
+def test_predict_point_is_predict_at_one_point():
+    gp, X, _ = fitted()
+    x = X[10] + np.array([0.002, -0.001])
+    mean, variance, gradient = gp.predict_point(x)
+    batch_mean, batch_std = gp.predict(x[None, :], return_std=True)
+    np.testing.assert_allclose(mean, batch_mean[0], rtol=1e-10, atol=1e-14)
+    assert variance == pytest.approx(batch_std[0, 0] ** 2, rel=1e-9)
+    h = 1e-7
+    for d in range(2):
+        e = np.zeros(2)
+        e[d] = h
+        numeric = (gp.predict_point(x + e)[1] - gp.predict_point(x - e)[1]) / (2 * h)
+        assert gradient[d] == pytest.approx(numeric, rel=1e-5, abs=1e-9 * abs(variance))
+    # Any float64 1-D layout and lists give the same answer.
+    np.testing.assert_allclose(gp.predict_point(list(x))[0], mean)
+    np.testing.assert_allclose(gp.predict_point(np.array([x, x])[:, ::1][0])[0], mean)
+
+
+def test_fortran_and_c_ordered_inputs_agree():
+    X, Y = lasa_training_set("Sshape")
+    a = ilosa.GaussianProcess("const*rbf(ard)+white").fit(np.asfortranarray(X), np.asfortranarray(Y),
+                                                           optimizer=None)
+    b = ilosa.GaussianProcess("const*rbf(ard)+white").fit(np.ascontiguousarray(X), Y.tolist(),
+                                                           optimizer=None)
+    assert a.log_marginal_likelihood() == b.log_marginal_likelihood()
+    X_star = X[::9] + 1e-3
+    np.testing.assert_array_equal(a.predict(np.asfortranarray(X_star)), b.predict(X_star))
+    np.testing.assert_array_equal(a.predict(X_star.astype(np.float32)),
+                                  b.predict(X_star.astype(np.float32).astype(np.float64)))
+
+
+def test_append_equals_refitting_with_the_sample():
+    gp, X, Y = fitted()
+    x, y = np.array([-0.01, 0.002]), np.array([0.003, -0.001])
+    gp.append(x, y)
+    refit = ilosa.GaussianProcess(gp.kernel_).fit(np.vstack([X, x]), np.vstack([Y, y]), optimizer=None)
+    X_star = X[::13] + 5e-4
+    np.testing.assert_allclose(gp.predict(X_star), refit.predict(X_star), rtol=1e-7, atol=1e-12)
+    assert gp.X_train_.shape == (len(X) + 1, 2)
+
+
+@pytest.mark.parametrize("regressor", ["sparse-vfe", "sparse-fitc"])
+def test_sparse_regressors_train_their_objective(regressor):
+    gp, X, Y = fitted(regressor, inducing=40)
+    assert gp.inducing_inputs_.shape == (40, 2)
+    lml, gradient = gp.log_marginal_likelihood(gp.kernel_.theta, eval_gradient=True)
+    assert lml == pytest.approx(gp.log_marginal_likelihood_value_, rel=1e-10)
+    # A trained optimum inside the bounds: the gradient is small there.
+    inside = (gp.kernel_.theta > gp.kernel_.bounds[:, 0] + 1e-3) & (gp.kernel_.theta < gp.kernel_.bounds[:, 1] - 1e-3)
+    assert np.all(np.abs(gradient[inside]) < 1e-2 * abs(lml))
+    mean = gp.predict(X[::10])
+    assert np.sqrt(np.mean((mean - Y[::10]) ** 2)) < 0.5 * np.sqrt(np.mean(Y ** 2))
+
+
+def test_compact_regressor_with_a_compact_kernel():
+    X, Y = lasa_training_set("Angle")
+    gp = ilosa.GaussianProcess("const*wendland(length_scale=0.05)+white(noise=1e-5)", regressor="compact")
+    gp.fit(X, Y, optimizer=None)
+    exact = ilosa.GaussianProcess(gp.kernel_).fit(X, Y, optimizer=None)
+    np.testing.assert_allclose(gp.predict(X[::7]), exact.predict(X[::7]), rtol=1e-6, atol=1e-9)
+    with pytest.raises(ValueError, match="return_cov"):
+        gp.predict(X[:3], return_cov=True)
+
+
+def test_fit_releases_the_gil():
+    X, Y = lasa_training_set("Angle", demos=(0, 1, 2, 3))
+    gp = ilosa.GaussianProcess("ilosa")
+    ticks = []
+    done = threading.Event()
+
+    def train():
+        gp.fit(X, Y, restarts=4, seed=1)
+        done.set()
+
+    worker = threading.Thread(target=train)
+    start = time.perf_counter()
+    worker.start()
+    while not done.is_set():
+        ticks.append(time.perf_counter())
+        time.sleep(0.001)
+    worker.join()
+    elapsed = time.perf_counter() - start
+    # With the GIL held for the whole fit, the loop would not tick until it ended.
+    assert elapsed > 0.05, "the fit was too quick to tell"
+    assert len(ticks) > 10 and ticks[1] - start < 0.5 * elapsed
+
+
+def test_bad_input_is_a_value_error_naming_the_field():
+    X, Y = lasa_training_set("Angle")
+    with pytest.raises(ValueError, match="regressor"):
+        ilosa.GaussianProcess("ilosa", regressor="nosuch")
+    with pytest.raises(ValueError, match="inducing: must be >= 1, got 0"):
+        ilosa.GaussianProcess("ilosa", inducing=0)
+    with pytest.raises(ValueError, match="kernel: expected a spec string"):
+        ilosa.GaussianProcess(42)
+    gp = ilosa.GaussianProcess("ilosa")
+    with pytest.raises(ValueError, match="not fitted"):
+        gp.predict(X)
+    with pytest.raises(ValueError, match="X: expected a 2-D array"):
+        gp.fit(X[:, 0], Y)
+    with pytest.raises(ValueError, match="y: has 5 samples, X has"):
+        gp.fit(X, Y[:5])
+    with pytest.raises(ValueError, match="optimizer"):
+        gp.fit(X, Y, optimizer="nosuch")
+    bad = X.copy()
+    bad[3, 1] = np.nan
+    with pytest.raises(ValueError, match="not finite|non-finite|finite"):
+        gp.fit(bad, Y, optimizer=None)
+    with pytest.raises(ValueError, match="X: expected a numeric array"):
+        gp.fit("not an array", Y)
+    gp.fit(X, Y, optimizer=None)
+    with pytest.raises(ValueError, match="x: expected 2 entries, got 3"):
+        gp.predict_point([0.0, 0.0, 0.0])
+    with pytest.raises(ValueError, match="X: has 3 columns, the GP was fitted on 2"):
+        gp.predict(np.zeros((4, 3)))
+    with pytest.raises(ValueError, match="theta: expected"):
+        gp.log_marginal_likelihood([0.0])
+    with pytest.raises(ValueError, match="y: expected 2 entries, got 1"):
+        gp.append([0.0, 0.0], [1.0])
+    with pytest.raises(ValueError, match="return_std, return_cov"):
+        gp.predict(X, return_std=True, return_cov=True)

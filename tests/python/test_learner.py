@@ -1,0 +1,151 @@
+"""ilosa.Learner: trained, corrected, saved and loaded from Python, it gives the same model files
+and commands as the C++ command line (`ilosa train`, `ilosa replay`) on the same files."""
+import csv
+import json
+import os
+import subprocess
+import threading
+
+import numpy as np
+import pytest
+
+import ilosa
+
+REPLAY_COLUMNS = ["t", "ax", "ay", "az", "kx", "ky", "kz", "var", "fx", "fy", "fz", "n_data", "modified"]
+
+
+def read_csv(path):
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    return rows[0], np.array(rows[1:], dtype=float)
+
+
+@pytest.fixture
+def files(root, tmp_path):
+    return {"demo": os.path.join(root, "data", "reference-replay", "demo.csv"),
+            "events": os.path.join(root, "data", "reference-replay", "events.csv"), "dir": tmp_path}
+
+
+def cli_train(cli, demo, out, preset="reference"):
+    subprocess.run([cli, "train", "--demo", demo, "--out", str(out), "--preset", preset], check=True,
+                   capture_output=True)
+
+
+def cli_replay(cli, model, events, out, save=None):
+    command = [cli, "replay", "--model", str(model), "--events", events, "--out", str(out)]
+    if save:
+        command += ["--save", str(save)]
+    subprocess.run(command, check=True, capture_output=True)
+    header, values = read_csv(out)
+    assert header == REPLAY_COLUMNS
+    return values
+
+
+def as_matrix(replayed):
+    assert list(replayed) == REPLAY_COLUMNS
+    return np.column_stack([replayed[c] for c in REPLAY_COLUMNS])
+
+
+def test_train_gives_the_model_file_of_the_command_line(cli, files):
+    learner = ilosa.Learner(preset="reference")
+    summary = learner.train(files["demo"])
+    assert summary["optimized"] and summary["samples"] == learner.size == 80
+    learner.save(files["dir"] / "python.json")
+    cli_train(cli, files["demo"], files["dir"] / "cli.json")
+    with open(files["dir"] / "python.json") as a, open(files["dir"] / "cli.json") as b:
+        assert json.load(a) == json.load(b)
+    # An array with the CSV's columns trains the same learner.
+    demo = np.loadtxt(files["demo"], delimiter=",", skiprows=1)
+    from_array = ilosa.Learner(preset="reference")
+    from_array.train([demo])
+    assert from_array.to_dict() == learner.to_dict()
+
+
+def test_corrected_saved_and_loaded_learner_commands_like_the_command_line(cli, files):
+    d = files["dir"]
+    cli_train(cli, files["demo"], d / "model.json")
+    learner = ilosa.Learner.load(str(d / "model.json"))
+    assert learner.trained and learner.config["update_rule"] == "pseudo-inverse"
+    # Replay from Python equals `ilosa replay` on the same files (12 significant digits in CSV).
+    expected = cli_replay(cli, d / "model.json", files["events"], d / "cli_out.csv", d / "cli_corrected.json")
+    replayed = as_matrix(learner.replay(files["events"], out=str(d / "py_out.csv")))
+    np.testing.assert_allclose(replayed, expected, rtol=1e-11, atol=1e-13)
+    assert read_csv(d / "py_out.csv")[0] == REPLAY_COLUMNS
+    learner.save(str(d / "py_corrected.json"))
+    with open(d / "py_corrected.json") as a, open(d / "cli_corrected.json") as b:
+        assert json.load(a) == json.load(b)
+
+    # Corrections from Python's command/correct, then saved: the command line replays the saved
+    # model exactly as Python replays the one in memory.
+    corrected = ilosa.Learner.load(str(d / "model.json"))
+    x = np.array([0.55, 0.05, 0.33])
+    for step in range(30):
+        command = corrected.command(x)
+        assert command.attractor_position.shape == (3,) and command.variance > 0
+        result = corrected.correct(x, [0.8, 0.0, -0.3] if step % 3 else [0, 0, 0])
+        assert result["feedback"] == (step % 3 != 0)
+        x = x + 0.2 * command.attractor_distance
+    assert corrected.counters["feedback_steps"] == 20
+    corrected.save(str(d / "corrected.json"))
+    from_cli = cli_replay(cli, d / "corrected.json", files["events"], d / "corrected_out.csv")
+    from_python = as_matrix(ilosa.Learner.load(str(d / "corrected.json")).replay(files["events"]))
+    np.testing.assert_allclose(from_python, from_cli, rtol=1e-11, atol=1e-13)
+    in_memory = as_matrix(corrected.replay(files["events"]))
+    np.testing.assert_allclose(in_memory, from_cli, rtol=1e-9, atol=1e-12)
+
+
+def test_command_matches_replay_and_takes_an_orientation(files):
+    learner = ilosa.Learner(preset="reference")
+    learner.train([files["demo"]])
+    events = np.loadtxt(files["events"], delimiter=",", skiprows=1)
+    replayed = as_matrix(learner.replay(events[:1]))
+    fresh = ilosa.Learner(preset="reference")
+    fresh.train([files["demo"]])
+    command = fresh.command(events[0, 1:4])
+    np.testing.assert_allclose(command.attractor_distance, replayed[0, 1:4], rtol=1e-12)
+    np.testing.assert_allclose(command.stiffness, replayed[0, 4:7], rtol=1e-12)
+    assert command.variance == pytest.approx(replayed[0, 7], rel=1e-12)
+    np.testing.assert_allclose(command.stabilizing_force, replayed[0, 8:11], rtol=1e-12, atol=1e-15)
+    q = fresh.command(events[0, 1:4], orientation=[0.0, 1.0, 0.0, 0.0]).orientation
+    assert np.linalg.norm(q) == pytest.approx(1.0)
+
+
+def test_bad_input_is_a_value_error_naming_the_field(files, tmp_path):
+    with pytest.raises(ValueError, match="add_point_threshold"):
+        ilosa.Learner({"add_point_threshold": 1.5})
+    with pytest.raises(ValueError, match="nosuch_field"):
+        ilosa.Learner({"nosuch_field": 1})
+    with pytest.raises(ValueError, match="preset"):
+        ilosa.Learner("nosuch-preset")
+    learner = ilosa.Learner()
+    with pytest.raises(ValueError, match="not trained"):
+        learner.command([0.5, 0.0, 0.3])
+    with pytest.raises(ValueError, match=r"demonstrations\[0\]: expected columns"):
+        learner.train([np.zeros((10, 4))])
+    with pytest.raises(ValueError, match="no such file|cannot|does not exist|open"):
+        learner.train(["/nonexistent/demo.csv"])
+    learner.train(files["demo"])
+    with pytest.raises(ValueError, match="x: expected 3 entries, got 2"):
+        learner.command([0.5, 0.0])
+    with pytest.raises(ValueError, match="orientation: must be a unit quaternion"):
+        learner.command([0.5, 0.0, 0.3], orientation=[1, 1, 1, 1])
+    with pytest.raises(ValueError, match=r"u: the input must be in \[-1, 1\]"):
+        learner.correct([0.5, 0.0, 0.3], [2.0, 0.0, 0.0])
+    with pytest.raises(ValueError, match="events: expected 8 columns"):
+        learner.replay(np.zeros((3, 5)))
+    broken = tmp_path / "broken.json"
+    broken.write_text('{"format": "ilosa-learner-model", "version": 2')
+    with pytest.raises(ValueError, match="broken.json"):
+        ilosa.Learner.load(str(broken))
+
+
+def test_train_releases_the_gil(files):
+    learner = ilosa.Learner(preset="reference")
+    ticks = []
+    worker = threading.Thread(target=lambda: learner.train(files["demo"]))
+    worker.start()
+    while worker.is_alive():
+        ticks.append(1)
+        threading.Event().wait(0.001)
+    worker.join()
+    assert learner.trained and len(ticks) > 3
