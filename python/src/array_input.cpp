@@ -98,6 +98,19 @@ Eigen::Map<const Eigen::VectorXd> point_input(py::handle object, const char* nam
   return Eigen::Map<const Eigen::VectorXd>(buffer.data(), size);
 }
 
+bool is_path(py::handle object) {
+  return py::isinstance<py::str>(object) ||
+         py::isinstance(object, py::module_::import("os").attr("PathLike"));
+}
+
+std::string path_argument(py::handle object, const char* name) {
+  if (!is_path(object)) {
+    value_error(std::string(name) + ": expected a path (str or os.PathLike), got " +
+                std::string(py::str(py::type::of(object).attr("__name__"))));
+  }
+  return py::module_::import("os").attr("fspath")(object).cast<std::string>();
+}
+
 py::array_t<double> to_numpy(const Eigen::MatrixXd& matrix) {
   py::array_t<double> out({matrix.rows(), matrix.cols()});
   auto view = out.mutable_unchecked<2>();

@@ -8,9 +8,9 @@
 // once, since Eigen cannot view a row-major buffer as a column-major matrix.
 #include <string>
 
-#include <Eigen/Core>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
+#include <Eigen/Core>
 
 namespace ilosa::python {
 
@@ -50,5 +50,14 @@ namespace ilosa::python {
 /// anything else is converted into `buffer` (with vector_input's errors).
 Eigen::Map<const Eigen::VectorXd> point_input(pybind11::handle object, const char* name,
                                               Eigen::Index size, Eigen::VectorXd& buffer);
+
+}  // namespace ilosa::python
+
+namespace ilosa::python {
+
+/// Whether `object` is a file-system path: a str or an os.PathLike such as pathlib.Path.
+bool is_path(pybind11::handle object);
+/// os.fspath(object); a ValueError naming `name` for anything that is not a path.
+std::string path_argument(pybind11::handle object, const char* name);
 
 }  // namespace ilosa::python

@@ -3,8 +3,8 @@
 #include <pybind11/stl.h>
 
 #include "array_input.hpp"
-#include "common/errors.hpp"
 #include "bindings.hpp"
+#include "common/errors.hpp"
 #include "experiments/experiment_config.hpp"
 #include "experiments/runner.hpp"
 #include "json_bridge.hpp"
@@ -19,8 +19,8 @@ void bind_experiments(py::module_& m) {
       [](py::handle config, py::object seed, bool quick, py::object out, int jobs,
          bool return_runs) {
         experiments::ExperimentDefinition experiment;
-        if (py::isinstance<py::str>(config)) {
-          experiment = experiments::read_experiment(config.cast<std::string>(), quick);
+        if (is_path(config)) {
+          experiment = experiments::read_experiment(path_argument(config, "config"), quick);
         } else if (py::isinstance<py::dict>(config)) {
           experiment = experiments::parse_experiment(to_json(config, "config"), "config", quick);
         } else {
@@ -28,8 +28,7 @@ void bind_experiments(py::module_& m) {
                       std::string(py::str(py::type::of(config).attr("__name__"))));
         }
         experiments::RunnerOptions options;
-        options.out_dir =
-            out.is_none() ? "out/" + experiment.name : py::str(out).cast<std::string>();
+        options.out_dir = out.is_none() ? "out/" + experiment.name : path_argument(out, "out");
         if (!seed.is_none()) options.seed = seed.cast<std::uint64_t>();
         if (jobs < 1) value_error("jobs: must be >= 1, got " + std::to_string(jobs));
         options.jobs = jobs;
@@ -42,8 +41,11 @@ void bind_experiments(py::module_& m) {
           std::string why;
           for (const auto& r : result.runs)
             if (!r.ok) why += "\n  " + r.id + ": " + r.error;
-          PyErr_WarnEx(PyExc_RuntimeWarning,
-                       (std::to_string(result.failed) + " run(s) failed:" + why).c_str(), 1);
+          const std::string message = std::to_string(result.failed) + " run(s) failed:" + why;
+          // With warnings turned into errors, the warning is raised as the exception.
+          if (PyErr_WarnEx(PyExc_RuntimeWarning, message.c_str(), 1) < 0) {
+            throw py::error_already_set();
+          }
         }
         py::object summary = from_json(result.summary.to_json());
         if (!return_runs) return summary;

@@ -46,7 +46,8 @@ void GaussianProcessModel::fit(const Eigen::Ref<const Eigen::MatrixXd>& X,
     training.threads = options.threads;
     training.jitter.initial_jitter = alpha_;
     // The compact GP's LML is the exact one as a function of θ (learners/hyperparameter_training).
-    training.regressor = learners::is_inducing_regressor(regressor_name_) ? regressor_name_ : "exact";
+    training.regressor =
+        learners::is_inducing_regressor(regressor_name_) ? regressor_name_ : "exact";
     training.sparse.inducing = inducing_;
     result = gp::train_hyperparameters(*kernel, X, Y, training);
     if (!result.usable()) {
@@ -74,8 +75,10 @@ gp::Regressor& GaussianProcessModel::regressor() {
 Eigen::MatrixXd GaussianProcessModel::latent_covariance(
     const Eigen::Ref<const Eigen::MatrixXd>& X_star) const {
   const auto& gp = regressor();
-  require(gp.name() == "exact", "return_cov: only the exact regressor gives the covariance, this "
-          "one is '", gp.name(), "'");
+  require(gp.name() == "exact",
+          "return_cov: only the exact regressor gives the covariance, this "
+          "one is '",
+          gp.name(), "'");
   require(X_star.cols() == gp.input_dimension(), "X: has ", X_star.cols(),
           " columns, the GP was fitted on ", gp.input_dimension());
   const auto& kernel = gp.kernel();
@@ -106,8 +109,8 @@ double GaussianProcessModel::log_marginal_likelihood_at(
 void GaussianProcessModel::append(const Eigen::Ref<const Eigen::VectorXd>& x,
                                   const Eigen::Ref<const Eigen::VectorXd>& y) {
   auto& gp = regressor();
-  require(x.size() == gp.input_dimension(), "x: expected ", gp.input_dimension(),
-          " entries, got ", x.size());
+  require(x.size() == gp.input_dimension(), "x: expected ", gp.input_dimension(), " entries, got ",
+          x.size());
   require(y.size() == gp.output_dimension(), "y: expected ", gp.output_dimension(),
           " entries, got ", y.size());
   require(x.allFinite(), "x: must be finite");

@@ -7,8 +7,8 @@
 #include <pybind11/stl.h>
 
 #include "array_input.hpp"
-#include "common/errors.hpp"
 #include "bindings.hpp"
+#include "common/errors.hpp"
 #include "gaussian_process.hpp"
 #include "hyperopt/status.hpp"
 #include "kernel_bindings.hpp"
@@ -41,6 +41,9 @@ void fit(Object& self, py::handle X_object, py::handle Y_object, py::object opti
                 std::to_string(X.matrix().rows()));
   }
   FitOptions options;
+  if (!optimizer.is_none() && !py::isinstance<py::str>(optimizer)) {
+    value_error("optimizer: expected a name ('nlopt-lbfgs', 'ceres-lbfgs') or None");
+  }
   options.optimizer = optimizer.is_none() ? "none" : optimizer.cast<std::string>();
   options.restarts = restarts;
   options.seed = seed;
@@ -158,11 +161,11 @@ void bind_gaussian_process(py::module_& m) {
                      "  alpha: jitter added to the kernel matrix's diagonal (scikit-learn's alpha)."
                      "\nfit() trains theta by maximising the log marginal likelihood, then "
                      "conditions on the data; kernel_ is the fitted kernel.")
-      .def(py::init([](py::handle kernel, const std::string& regressor, long inducing,
-                       double alpha) {
-             return std::make_unique<Object>(kernel_argument(kernel, "kernel"), regressor,
-                                             inducing, alpha);
-           }),
+      .def(py::init(
+               [](py::handle kernel, const std::string& regressor, long inducing, double alpha) {
+                 return std::make_unique<Object>(kernel_argument(kernel, "kernel"), regressor,
+                                                 inducing, alpha);
+               }),
            py::arg("kernel") = "ilosa", py::arg("regressor") = "exact", py::arg("inducing") = 256,
            py::arg("alpha") = 1e-10)
       .def(
@@ -172,8 +175,8 @@ void bind_gaussian_process(py::module_& m) {
             fit(self.cast<Object&>(), X, y, std::move(optimizer), restarts, seed, threads);
             return self;
           },
-          py::arg("X"), py::arg("y"), py::arg("optimizer") = "nlopt-lbfgs",
-          py::arg("restarts") = 0, py::arg("seed") = 0, py::arg("threads") = 1,
+          py::arg("X"), py::arg("y"), py::arg("optimizer") = "nlopt-lbfgs", py::arg("restarts") = 0,
+          py::arg("seed") = 0, py::arg("threads") = 1,
           "Trains theta on (X, y) with the optimiser ('nlopt-lbfgs', 'ceres-lbfgs'; None or "
           "'none' keeps the kernel's theta) from the kernel's theta and `restarts` seeded "
           "log-uniform starts on `threads` threads (the result does not depend on threads), then "
@@ -225,8 +228,7 @@ void bind_gaussian_process(py::module_& m) {
           "n_features_in_", [](const Object& self) { return self.regressor().input_dimension(); },
           "D, the input dimension seen in fit.")
       .def_property_readonly(
-          "inducing_inputs_",
-          [](const Object& self) { return to_numpy(self.inducing_inputs()); },
+          "inducing_inputs_", [](const Object& self) { return to_numpy(self.inducing_inputs()); },
           "The trained inducing inputs of a sparse regressor (M x D; empty otherwise).")
       .def_property_readonly("training_", &training_summary,
                              "What the hyper-parameter search did: status, evaluations, seconds.")

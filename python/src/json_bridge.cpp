@@ -9,7 +9,9 @@ namespace ilosa::python {
 nlohmann::json to_json(py::handle object, const std::string& name) {
   std::string text;
   try {
-    text = py::module_::import("json").attr("dumps")(object, py::arg("allow_nan") = false).cast<std::string>();
+    text = py::module_::import("json")
+               .attr("dumps")(object, py::arg("allow_nan") = false)
+               .cast<std::string>();
   } catch (const py::error_already_set& e) {
     value_error(name + ": not representable as JSON (" + std::string(e.what()) + ")");
   }

@@ -4,8 +4,8 @@
 // text round trip costs nothing that matters and keeps the JSON rules (numbers, nesting) exact.
 #include <string>
 
-#include <nlohmann/json.hpp>
 #include <pybind11/pybind11.h>
+#include <nlohmann/json.hpp>
 
 namespace ilosa::python {
 

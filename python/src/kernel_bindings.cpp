@@ -83,13 +83,14 @@ py::list hyperparameter_list(const Kernel& kernel) {
 }  // namespace
 
 void bind_kernels(py::module_& m) {
-  py::class_<Kernel>(m, "Kernel",
-                     "A covariance function k(a, b) built from a spec string (docs/kernels.md).\n\n"
-                     "Call it like a scikit-learn kernel: K = kernel(X) (training covariance, white "
-                     "noise on the diagonal), K = kernel(X, Y) (cross covariance, no noise), "
-                     "K, dK = kernel(X, eval_gradient=True) with dK[:, :, i] = dK/dtheta_i. "
-                     "theta and bounds are in log space, as in scikit-learn. An ARD kernel takes "
-                     "its input dimension from the first inputs it sees.")
+  py::class_<Kernel>(
+      m, "Kernel",
+      "A covariance function k(a, b) built from a spec string (docs/kernels.md).\n\n"
+      "Call it like a scikit-learn kernel: K = kernel(X) (training covariance, white "
+      "noise on the diagonal), K = kernel(X, Y) (cross covariance, no noise), "
+      "K, dK = kernel(X, eval_gradient=True) with dK[:, :, i] = dK/dtheta_i. "
+      "theta and bounds are in log space, as in scikit-learn. An ARD kernel takes "
+      "its input dimension from the first inputs it sees.")
       .def("__call__", &evaluate, py::arg("X"), py::arg("Y") = py::none(),
            py::arg("eval_gradient") = false,
            "K(X, X) (with white noise) or K(X, Y) (without); with eval_gradient=True and "
@@ -157,7 +158,8 @@ void bind_kernels(py::module_& m) {
                              "The white-noise variance an observation adds.")
       .def("clone", &Kernel::clone, "A deep copy.")
       .def("__copy__", [](const Kernel& k) { return k.clone(); })
-      .def("__deepcopy__", [](const Kernel& k, py::handle) { return k.clone(); }, py::arg("memo"))
+      .def(
+          "__deepcopy__", [](const Kernel& k, py::handle) { return k.clone(); }, py::arg("memo"))
       .def_property_readonly("spec", &Kernel::to_string,
                              "A spec string that parses back to this kernel, values and bounds "
                              "included.")

@@ -7,8 +7,8 @@
 #include <pybind11/stl.h>
 
 #include "array_input.hpp"
-#include "common/errors.hpp"
 #include "bindings.hpp"
+#include "common/errors.hpp"
 #include "hyperopt/status.hpp"
 #include "json_bridge.hpp"
 #include "lasa/shape_run.hpp"
@@ -32,7 +32,7 @@ py::list positions_in_file_unit(const std::vector<Eigen::MatrixXd>& paths, doubl
 
 lasa::LasaConfig config_argument(py::handle config) {
   if (config.is_none()) return {};
-  if (py::isinstance<py::str>(config)) return lasa::read_lasa_config(config.cast<std::string>());
+  if (is_path(config)) return lasa::read_lasa_config(path_argument(config, "config"));
   if (py::isinstance<py::dict>(config)) {
     return lasa::parse_lasa_config(to_json(config, "config").dump(), "config");
   }
@@ -94,8 +94,7 @@ void bind_lasa(py::module_& m) {
           [](const ShapeRun& r, py::handle X_object) {
             const MatrixInput X(X_object, "X");
             if (X.matrix().cols() != 2) {
-              value_error("X: expected 2 columns (x, y), got " +
-                          std::to_string(X.matrix().cols()));
+              value_error("X: expected 2 columns (x, y), got " + std::to_string(X.matrix().cols()));
             }
             const auto& system = system_of(r);
             const double unit = r.shape.unit_m;
@@ -114,8 +113,7 @@ void bind_lasa(py::module_& m) {
           [](const ShapeRun& r, py::handle X_object) {
             const MatrixInput X(X_object, "X");
             if (X.matrix().cols() != 2) {
-              value_error("X: expected 2 columns (x, y), got " +
-                          std::to_string(X.matrix().cols()));
+              value_error("X: expected 2 columns (x, y), got " + std::to_string(X.matrix().cols()));
             }
             const auto& system = system_of(r);
             Eigen::VectorXd v(X.matrix().rows());
@@ -127,16 +125,19 @@ void bind_lasa(py::module_& m) {
           py::arg("X"), "The GP's latent variance Sigma(x) at the rows of X (SI: (m/s)^2).")
       .def(
           "write",
-          [](const ShapeRun& r, const std::string& dir) { lasa::write_shape_outputs(r, dir); },
+          [](const ShapeRun& r, py::handle dir) {
+            lasa::write_shape_outputs(r, path_argument(dir, "dir"));
+          },
           py::arg("dir"),
           "Writes DIR/reproductions.csv, DIR/metrics.json (and the figures if config.figures), "
           "as `ilosa lasa --out DIR`.");
 
   m.def(
       "fit",
-      [](const std::string& shape_csv, py::handle config, py::object out) {
+      [](py::handle shape, py::handle config, py::object out) {
+        const std::string shape_csv = path_argument(shape, "shape_csv");
         const lasa::LasaConfig recipe = config_argument(config);
-        const std::string dir = out.is_none() ? "" : py::str(out).cast<std::string>();
+        const std::string dir = out.is_none() ? "" : path_argument(out, "out");
         py::gil_scoped_release release;
         auto run = std::make_unique<ShapeRun>(lasa::run_shape(shape_csv, recipe));
         if (!dir.empty()) lasa::write_shape_outputs(*run, dir);

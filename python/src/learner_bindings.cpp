@@ -9,9 +9,9 @@
 #include <pybind11/stl.h>
 
 #include "array_input.hpp"
-#include "common/errors.hpp"
 #include "bindings.hpp"
 #include "common/csv_table.hpp"
+#include "common/errors.hpp"
 #include "json_bridge.hpp"
 #include "learners/config_io.hpp"
 #include "learners/demonstration.hpp"
@@ -53,20 +53,21 @@ struct LearnerObject {
 learners::LearnerConfig config_argument(py::handle config, const std::string& preset) {
   learners::LearnerConfig base = learners::learner_preset(preset);
   if (config.is_none()) return base;
-  if (py::isinstance<py::str>(config)) {
-    const auto text = config.cast<std::string>();
+  if (is_path(config)) {
+    const auto text = path_argument(config, "config");
     // A YAML/JSON file of fields over `preset`, else a preset name (the error lists them).
     if (std::filesystem::exists(text)) return learners::read_config_file(text, base);
     return learners::learner_preset(text);
   }
-  if (py::isinstance<py::dict>(config)) return learners::config_from_json(to_json(config, "config"), base);
+  if (py::isinstance<py::dict>(config))
+    return learners::config_from_json(to_json(config, "config"), base);
   value_error("config: expected None, a preset name, a config file path or a dict, got " +
               std::string(py::str(py::type::of(config).attr("__name__"))));
 }
 
 learners::Demonstration demonstration_argument(py::handle item, std::size_t index) {
   const std::string source = "demonstrations[" + std::to_string(index) + "]";
-  if (py::isinstance<py::str>(item)) return learners::read_demonstration_csv(item.cast<std::string>());
+  if (is_path(item)) return learners::read_demonstration_csv(path_argument(item, source.c_str()));
   const MatrixInput table(item, source.c_str());
   const auto& m = table.matrix();
   if (m.cols() < 9) {
@@ -90,7 +91,7 @@ learners::Demonstration demonstration_argument(py::handle item, std::size_t inde
 
 std::vector<learners::Demonstration> demonstrations_argument(py::handle object) {
   std::vector<learners::Demonstration> demos;
-  if (py::isinstance<py::str>(object) || py::isinstance<py::array>(object)) {
+  if (is_path(object) || py::isinstance<py::array>(object)) {
     demos.push_back(demonstration_argument(object, 0));
     return demos;
   }
@@ -106,7 +107,7 @@ std::vector<learners::Demonstration> demonstrations_argument(py::handle object) 
 }
 
 CsvTable events_argument(py::handle object) {
-  if (py::isinstance<py::str>(object)) return CsvTable::read(object.cast<std::string>());
+  if (is_path(object)) return CsvTable::read(path_argument(object, "events"));
   if (py::isinstance<py::dict>(object)) {
     const auto dict = py::reinterpret_borrow<py::dict>(object);
     std::vector<Eigen::VectorXd> columns;
@@ -119,7 +120,8 @@ CsvTable events_argument(py::handle object) {
       }
     }
     Eigen::MatrixXd values(columns.front().size(), static_cast<Eigen::Index>(columns.size()));
-    for (std::size_t c = 0; c < columns.size(); ++c) values.col(static_cast<Eigen::Index>(c)) = columns[c];
+    for (std::size_t c = 0; c < columns.size(); ++c)
+      values.col(static_cast<Eigen::Index>(c)) = columns[c];
     return CsvTable(kEventColumns, values);
   }
   const MatrixInput table(object, "events");
@@ -204,8 +206,8 @@ void bind_command(py::module_& m) {
       .def("__repr__", [](const Command& c) {
         return "ilosa.Command(attractor_distance=[" + std::to_string(c.attractor_distance_m(0)) +
                ", " + std::to_string(c.attractor_distance_m(1)) + ", " +
-               std::to_string(c.attractor_distance_m(2)) + "], variance=" +
-               std::to_string(c.variance) + ")";
+               std::to_string(c.attractor_distance_m(2)) +
+               "], variance=" + std::to_string(c.variance) + ")";
       });
 }
 
@@ -273,16 +275,18 @@ void bind_learner(py::module_& m) {
            "what it did: feedback, added_point, modified_existing and the increments.")
       .def(
           "save",
-          [](LearnerObject& self, const std::string& path) {
+          [](LearnerObject& self, py::handle path) {
+            const auto file = path_argument(path, "path");
             std::lock_guard<std::mutex> lock(self.mutex);
             self.require_trained();
-            learners::save_model(*self.learner, path);
+            learners::save_model(*self.learner, file);
           },
           py::arg("path"), "Writes the model file (atomically), the format of `ilosa train`.")
       .def_static(
           "load",
-          [](const std::string& path) {
-            auto object = std::make_unique<LearnerObject>(learners::load_model(path));
+          [](py::handle path) {
+            auto object =
+                std::make_unique<LearnerObject>(learners::load_model(path_argument(path, "path")));
             object->reset_workspace();
             return object;
           },
@@ -291,6 +295,7 @@ void bind_learner(py::module_& m) {
           "replay",
           [](LearnerObject& self, py::handle events, py::object out) {
             const CsvTable table = events_argument(events);
+            const std::string out_path = out.is_none() ? "" : path_argument(out, "out");
             CsvTable result;
             {
               py::gil_scoped_release release;
@@ -298,7 +303,7 @@ void bind_learner(py::module_& m) {
               result = learners::replay_events(*self.learner, table);
               self.orientation_known = false;
             }
-            if (!out.is_none()) result.write(out.cast<std::string>(), 12);
+            if (!out_path.empty()) result.write(out_path, 12);
             return table_to_dict(result);
           },
           py::arg("events"), py::arg("out") = py::none(),
@@ -306,7 +311,8 @@ void bind_learner(py::module_& m) {
           "columns t,x,y,z,ux,uy,uz,goal), as `ilosa replay`: a dict of columns "
           "t,ax,ay,az,kx,ky,kz,var,fx,fy,fz,n_data,modified; with out= also that CSV.")
       .def_property_readonly(
-          "config", [](const LearnerObject& self) {
+          "config",
+          [](const LearnerObject& self) {
             return from_json(learners::config_to_json(self.learner->config()));
           },
           "The learner's configuration as a dict.")
@@ -317,7 +323,8 @@ void bind_learner(py::module_& m) {
           "size", [](const LearnerObject& self) { return self.learner->size(); },
           "N, the database size.")
       .def_property_readonly(
-          "stabilizer_gain", [](const LearnerObject& self) { return self.learner->stabilizer_gain(); },
+          "stabilizer_gain",
+          [](const LearnerObject& self) { return self.learner->stabilizer_gain(); },
           "alpha of the stabilising prior.")
       .def_property_readonly(
           "has_nullspace", [](const LearnerObject& self) { return self.learner->has_nullspace(); },

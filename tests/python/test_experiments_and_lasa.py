@@ -13,12 +13,12 @@ import ilosa
 def test_unplug_quick_run_returns_the_summary_it_writes(root, tmp_path):
     config = os.path.join(root, "experiments", "A-unplug.yaml")
     out = tmp_path / "A"
-    summary, runs = ilosa.experiments.run(config, seed=1, quick=True, out=str(out), return_runs=True)
+    summary, runs = ilosa.experiments.run(config, seed=1, quick=True, out=out, return_runs=True)
     with open(out / "summary.json") as f:
         assert json.load(f) == summary
     assert summary["experiment"] == "A-unplug"
-    assert len(runs) == 1 and runs[0]["ok"] and runs[0]["seed"] == 1
-    group = summary["groups"]["one-demo"]
+    assert len(runs) == 1 and runs[0]["status"] == "ok" and runs[0]["seed"] == 1
+    group = summary["variants"]["one-demo"]
     assert "goal_error_m" in group["metrics"]
     assert (out / "one-demo" / "seed-1" / "model.json").exists()
     # The run's saved model loads into a Learner.
@@ -40,7 +40,7 @@ def test_experiment_dict_errors_name_the_field(tmp_path):
 def test_lasa_fit_matches_the_command_line(root, cli, tmp_path):
     shape = os.path.join(root, "data", "lasa", "Angle.csv")
     config = {"restarts": 2, "convergence_grid": 3, "figures": False}
-    fit = ilosa.lasa.fit(shape, config=config, out=str(tmp_path / "py"))
+    fit = ilosa.lasa.fit(shape, config=config, out=tmp_path / "py")
     assert fit.name == "Angle" and len(fit.reproductions) == len(fit.demonstrations) == 7
     metrics = fit.metrics
     assert metrics["dtw_mm"] > 0 and np.isfinite(metrics["end_error_mm"])
@@ -49,8 +49,10 @@ def test_lasa_fit_matches_the_command_line(root, cli, tmp_path):
                     str(tmp_path / "cfg.yaml")], check=True, capture_output=True)
     with open(tmp_path / "cli" / "metrics.json") as f:
         cli_metrics = json.load(f)
+    # The same training and roll-outs; the metrics agree to round-off (the hyper-parameter
+    # search's summation order depends on the BLAS threads, ~1e-10 relative).
     for key in ("dtw_mm", "sea_mm2", "vrms_mm_per_s", "end_error_mm"):
-        assert metrics[key] == pytest.approx(cli_metrics[key], rel=1e-12), key
+        assert metrics[key] == pytest.approx(cli_metrics[key], rel=1e-7), key
     # The field at a demonstration's start points along its first recorded step.
     start = fit.demonstrations[0][0]
     v = fit.velocity(start[None, :])[0]

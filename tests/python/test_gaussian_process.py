@@ -16,6 +16,21 @@ def fitted(regressor="exact", **kwargs):
     return gp.fit(X, Y, restarts=1, seed=3), X, Y
 
 
+def assert_gradient_matches_central_differences(gp, theta, gradient, h=1e-5):
+    for i in range(len(theta)):
+        e = np.zeros(len(theta))
+        e[i] = h
+        numeric = (gp.log_marginal_likelihood(theta + e) - gp.log_marginal_likelihood(theta - e)) / (2 * h)
+        assert gradient[i] == pytest.approx(numeric, rel=1e-5, abs=1e-6 * np.abs(gradient).max()), i
+
+
+def test_lml_gradient_matches_central_differences():
+    gp, _, _ = fitted()
+    theta = gp.kernel_.theta + 0.2
+    _, gradient = gp.log_marginal_likelihood(theta, eval_gradient=True)
+    assert_gradient_matches_central_differences(gp, theta, gradient)
+
+
 def test_predict_point_is_predict_at_one_point():
     gp, X, _ = fitted()
     x = X[10] + np.array([0.002, -0.001])
@@ -61,11 +76,10 @@ def test_append_equals_refitting_with_the_sample():
 def test_sparse_regressors_train_their_objective(regressor):
     gp, X, Y = fitted(regressor, inducing=40)
     assert gp.inducing_inputs_.shape == (40, 2)
-    lml, gradient = gp.log_marginal_likelihood(gp.kernel_.theta, eval_gradient=True)
+    theta = gp.kernel_.theta
+    lml, gradient = gp.log_marginal_likelihood(theta, eval_gradient=True)
     assert lml == pytest.approx(gp.log_marginal_likelihood_value_, rel=1e-10)
-    # A trained optimum inside the bounds: the gradient is small there.
-    inside = (gp.kernel_.theta > gp.kernel_.bounds[:, 0] + 1e-3) & (gp.kernel_.theta < gp.kernel_.bounds[:, 1] - 1e-3)
-    assert np.all(np.abs(gradient[inside]) < 1e-2 * abs(lml))
+    assert_gradient_matches_central_differences(gp, theta, gradient)
     mean = gp.predict(X[::10])
     assert np.sqrt(np.mean((mean - Y[::10]) ** 2)) < 0.5 * np.sqrt(np.mean(Y ** 2))
 
@@ -122,7 +136,7 @@ def test_bad_input_is_a_value_error_naming_the_field():
         gp.fit(X, Y, optimizer="nosuch")
     bad = X.copy()
     bad[3, 1] = np.nan
-    with pytest.raises(ValueError, match="not finite|non-finite|finite"):
+    with pytest.raises(ValueError, match=r"input \(3, 1\) is nan"):
         gp.fit(bad, Y, optimizer=None)
     with pytest.raises(ValueError, match="X: expected a numeric array"):
         gp.fit("not an array", Y)

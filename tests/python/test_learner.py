@@ -65,7 +65,7 @@ def test_corrected_saved_and_loaded_learner_commands_like_the_command_line(cli, 
     d = files["dir"]
     cli_train(cli, files["demo"], d / "model.json")
     learner = ilosa.Learner.load(str(d / "model.json"))
-    assert learner.trained and learner.config["update_rule"] == "pseudo-inverse"
+    assert learner.trained and learner.config["optimizer_restarts"] == 20
     # Replay from Python equals `ilosa replay` on the same files (12 significant digits in CSV).
     expected = cli_replay(cli, d / "model.json", files["events"], d / "cli_out.csv", d / "cli_corrected.json")
     replayed = as_matrix(learner.replay(files["events"], out=str(d / "py_out.csv")))
