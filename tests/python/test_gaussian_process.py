@@ -10,9 +10,9 @@ import ilosa
 from conftest import lasa_training_set
 
 
-def fitted(regressor="exact", **kwargs):
+def fitted(regressor="exact", kernel="const*matern32(ard)+white", **kwargs):
     X, Y = lasa_training_set("Angle")
-    gp = ilosa.GaussianProcess("const*matern32(ard)+white", regressor=regressor, **kwargs)
+    gp = ilosa.GaussianProcess(kernel, regressor=regressor, **kwargs)
     return gp.fit(X, Y, restarts=1, seed=3), X, Y
 
 
@@ -74,11 +74,15 @@ def test_append_equals_refitting_with_the_sample():
 
 @pytest.mark.parametrize("regressor", ["sparse-vfe", "sparse-fitc"])
 def test_sparse_regressors_train_their_objective(regressor):
-    gp, X, Y = fitted(regressor, inducing=40)
+    # ILoSA's kernel and bounds: with the default wide bounds the optimum sits at the noise's
+    # lower bound with length scales far beyond the data, where K_uu needs the jitter ladder and
+    # the bound stops being smooth in theta.
+    gp, X, Y = fitted(regressor, kernel="ilosa", inducing=40)
     assert gp.inducing_inputs_.shape == (40, 2)
-    theta = gp.kernel_.theta
-    lml, gradient = gp.log_marginal_likelihood(theta, eval_gradient=True)
-    assert lml == pytest.approx(gp.log_marginal_likelihood_value_, rel=1e-10)
+    assert gp.log_marginal_likelihood(gp.kernel_.theta) == pytest.approx(
+        gp.log_marginal_likelihood_value_, rel=1e-10)
+    theta = gp.kernel_.theta - 0.3
+    _, gradient = gp.log_marginal_likelihood(theta, eval_gradient=True)
     assert_gradient_matches_central_differences(gp, theta, gradient)
     mean = gp.predict(X[::10])
     assert np.sqrt(np.mean((mean - Y[::10]) ** 2)) < 0.5 * np.sqrt(np.mean(Y ** 2))

@@ -41,6 +41,24 @@ def cli_replay(cli, model, events, out, save=None):
     return values
 
 
+def assert_documents_close(a, b, rtol=1e-12, atol=1e-15, where="model"):
+    """Equal JSON documents, numbers to `rtol`: the module and the `ilosa` program link the same
+    libraries but resolve BLAS symbols in a different library order, so the last bit of a
+    Cholesky can differ (docs/python.md)."""
+    if isinstance(a, dict):
+        assert isinstance(b, dict) and sorted(a) == sorted(b), where
+        for key in a:
+            assert_documents_close(a[key], b[key], rtol, atol, f"{where}.{key}")
+    elif isinstance(a, list):
+        assert isinstance(b, list) and len(a) == len(b), where
+        for i, (x, y) in enumerate(zip(a, b)):
+            assert_documents_close(x, y, rtol, atol, f"{where}[{i}]")
+    elif isinstance(a, float) or isinstance(b, float):
+        assert a == pytest.approx(b, rel=rtol, abs=atol), where
+    else:
+        assert a == b, where
+
+
 def as_matrix(replayed):
     assert list(replayed) == REPLAY_COLUMNS
     return np.column_stack([replayed[c] for c in REPLAY_COLUMNS])
@@ -53,7 +71,7 @@ def test_train_gives_the_model_file_of_the_command_line(cli, files):
     learner.save(files["dir"] / "python.json")
     cli_train(cli, files["demo"], files["dir"] / "cli.json")
     with open(files["dir"] / "python.json") as a, open(files["dir"] / "cli.json") as b:
-        assert json.load(a) == json.load(b)
+        assert_documents_close(json.load(a), json.load(b))
     # An array with the CSV's columns trains the same learner.
     demo = np.loadtxt(files["demo"], delimiter=",", skiprows=1)
     from_array = ilosa.Learner(preset="reference")
@@ -69,11 +87,12 @@ def test_corrected_saved_and_loaded_learner_commands_like_the_command_line(cli, 
     # Replay from Python equals `ilosa replay` on the same files (12 significant digits in CSV).
     expected = cli_replay(cli, d / "model.json", files["events"], d / "cli_out.csv", d / "cli_corrected.json")
     replayed = as_matrix(learner.replay(files["events"], out=str(d / "py_out.csv")))
-    np.testing.assert_allclose(replayed, expected, rtol=1e-11, atol=1e-13)
+    np.testing.assert_allclose(replayed, expected, rtol=1e-9, atol=1e-12)
     assert read_csv(d / "py_out.csv")[0] == REPLAY_COLUMNS
     learner.save(str(d / "py_corrected.json"))
     with open(d / "py_corrected.json") as a, open(d / "cli_corrected.json") as b:
-        assert json.load(a) == json.load(b)
+        # Stiffness targets (up to 1400 N/m) back at 0 keep round-off of ~1e-13 N/m.
+        assert_documents_close(json.load(a), json.load(b), rtol=1e-9, atol=1e-9)
 
     # Corrections from Python's command/correct, then saved: the command line replays the saved
     # model exactly as Python replays the one in memory.
@@ -89,7 +108,7 @@ def test_corrected_saved_and_loaded_learner_commands_like_the_command_line(cli, 
     corrected.save(str(d / "corrected.json"))
     from_cli = cli_replay(cli, d / "corrected.json", files["events"], d / "corrected_out.csv")
     from_python = as_matrix(ilosa.Learner.load(str(d / "corrected.json")).replay(files["events"]))
-    np.testing.assert_allclose(from_python, from_cli, rtol=1e-11, atol=1e-13)
+    np.testing.assert_allclose(from_python, from_cli, rtol=1e-9, atol=1e-12)
     in_memory = as_matrix(corrected.replay(files["events"]))
     np.testing.assert_allclose(in_memory, from_cli, rtol=1e-9, atol=1e-12)
 
