@@ -1,13 +1,14 @@
 #!/usr/bin/python3
 """The Python call overhead of the control-step calls: GaussianProcess.predict_point and
 Learner.command timed from Python, minus the same C++ call timed in a C++ loop on the same
-object (target: <= 5 us per call).
+object (target: <= 5 us per call). Both in thread CPU time.
 
 Usage: PYTHONPATH=build/release/python /usr/bin/python3 bench/python/python_overhead.py [--n 500]
 """
 import argparse
 import os
 import sys
+import time
 import timeit
 
 import numpy as np
@@ -26,8 +27,9 @@ def trajectory(n):
 
 
 def per_call(function, repeats):
-    """The best of 5 runs of `repeats` calls, in seconds per call."""
-    return min(timeit.repeat(function, number=repeats, repeat=5)) / repeats
+    """The best of 5 runs of `repeats` calls, in seconds of this thread's CPU time per call (the
+    C++ side is timed the same way), so that a busy machine's descheduling counts on neither."""
+    return min(timeit.repeat(function, number=repeats, repeat=5, timer=time.thread_time)) / repeats
 
 
 def report(name, python_s, cpp_s):
