@@ -37,10 +37,12 @@ MatrixInput::MatrixInput(py::handle object, const char* name, bool allow_vector)
   const bool fortran = ndim == 1 ? array_.strides(0) == itemsize
                                  : (array_.strides(0) == itemsize || rows_ <= 1) &&
                                        (array_.strides(1) == itemsize * rows_ || cols_ <= 1);
-  if (fortran) {
+  if (fortran && array_.ptr() == object.ptr()) {
     data_ = array_.data();
     return;
   }
+  // Not the caller's buffer as it is (another memory order, or numpy converted the dtype into
+  // a temporary): one column-major copy that this object owns.
   owned_.resize(rows_, cols_);
   if (ndim == 1) {
     auto view = array_.unchecked<1>();

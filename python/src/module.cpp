@@ -4,6 +4,7 @@
 // NumericalError (e.g. a kernel matrix that cannot be factorised) -> ArithmeticError.
 #include <pybind11/pybind11.h>
 
+#include "array_input.hpp"
 #include "bindings.hpp"
 #include "common/errors.hpp"
 
@@ -22,6 +23,12 @@ PYBIND11_MODULE(_ilosa, module) {
       PyErr_SetString(PyExc_ArithmeticError, e.what());
     }
   });
+  module.def(
+      "_maps_in_place",
+      [](py::handle array) { return ilosa::python::MatrixInput(array, "X", true).mapped(); },
+      py::arg("array"),
+      "Test support: whether the C++ core reads this array in place (no copy), as it does for a "
+      "float64 Fortran-ordered 2-D array or a contiguous float64 1-D one.");
   auto kernels = module.def_submodule("kernels", "Covariance functions from spec strings.");
   ilosa::python::bind_kernels(kernels);
   ilosa::python::bind_gaussian_process(module);

@@ -155,3 +155,14 @@ def test_bad_input_is_a_value_error_naming_the_field():
         gp.append([0.0, 0.0], [1.0])
     with pytest.raises(ValueError, match="return_std, return_cov"):
         gp.predict(X, return_std=True, return_cov=True)
+
+
+def test_float64_fortran_arrays_are_read_in_place():
+    X, _ = lasa_training_set("Angle")
+    assert ilosa._ilosa._maps_in_place(np.asfortranarray(X))
+    assert ilosa._ilosa._maps_in_place(np.ascontiguousarray(X[:, 0]))
+    assert ilosa._ilosa._maps_in_place(np.ascontiguousarray(X[:, :1]))  # one column: both orders
+    # The core stores column-major matrices: C order, other dtypes and strided views are copied.
+    assert not ilosa._ilosa._maps_in_place(np.ascontiguousarray(X))
+    assert not ilosa._ilosa._maps_in_place(np.asfortranarray(X, dtype=np.float32))
+    assert not ilosa._ilosa._maps_in_place(np.asfortranarray(X)[::2])
