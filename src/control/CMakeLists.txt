@@ -10,6 +10,8 @@ ilosa_add_library(control
     impedance_command.cpp
     cartesian_impedance_controller.cpp
     external_forces.cpp
+    reflexes.cpp
+    table.cpp
     simbody_panda.cpp
     simbody_scene.cpp
     simbody_arm_model.cpp

@@ -62,6 +62,25 @@ void ActuationForce::calcForce(const SimTK::State& state,
   }
 }
 
+void TableForce::calcForce(const SimTK::State& state,
+                           SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                           SimTK::Vector_<SimTK::Vec3>& /*particle_forces*/,
+                           SimTK::Vector& /*mobility_forces*/) const {
+  for (const CollisionSphere& sphere : spheres_) {
+    const SimTK::MobilizedBody& link = joints_[sphere.link - 1];
+    const SimTK::Transform& X_WL = link.getBodyTransform(state);
+    const SimTK::Vec3 p_L = to_simtk(sphere.p_L_m);
+    const SimTK::Vec3 c_W = X_WL.shiftFrameStationToBase(p_L);
+    if (c_W[2] - sphere.radius_m >= table_.z_m) continue;  // the usual case: clear of it
+    const Eigen::Vector3d f =
+        table_force_on_sphere(table_, to_eigen(c_W), sphere.radius_m,
+                              to_eigen(link.findStationVelocityInGround(state, p_L)));
+    const SimTK::Vec3 contact_W = c_W - SimTK::Vec3(0.0, 0.0, sphere.radius_m);
+    link.applyForceToBodyPoint(state, X_WL.shiftBaseStationToFrame(contact_W), to_simtk(f),
+                               body_forces);
+  }
+}
+
 SimbodyArmModel::SimbodyArmModel(const SimTK::MultibodySystem& system,
                                  const std::array<SimTK::MobilizedBody, kNumJoints>& joints,
                                  const SimTK::Transform& X_7E, const SimTK::State& state,

@@ -38,6 +38,10 @@ void SimbodyPandaOptions::validate() const {
           "simbody panda: controller.control_period_s (", controller.control_period_s,
           ") must equal control_period_s (", control_period_s, ")");
   controller.validate();
+  table.validate();
+  require(cartesian_limits.translation_m_per_s > 0.0 && cartesian_limits.rotation_rad_per_s > 0.0,
+          "simbody panda: cartesian_limits must be > 0, got ", cartesian_limits.translation_m_per_s,
+          " m/s and ", cartesian_limits.rotation_rad_per_s, " rad/s");
 }
 
 namespace {
@@ -81,6 +85,10 @@ SimbodyPanda::Impl::Impl(SimbodyPanda& owner_in, const SimbodyPandaOptions& opti
   actuation.friction = options.joint_friction;
   actuation.params = &params;
   SimTK::Force::Custom(forces, new detail::ActuationForce(actuation, joints, scene.X_7E.p()));
+  if (options.table.enabled) {
+    table_spheres = options.table.spheres;
+    SimTK::Force::Custom(forces, new detail::TableForce(options.table, joints, table_spheres));
+  }
   fixed_clique = SimTK::ContactSurface::createNewContactClique();
 
   gripper_target_m = options.gripper_width_initial_m;
@@ -224,9 +232,8 @@ void SimbodyPanda::Impl::tick(const PolicyCallback& policy) {
   }
   const Clock::time_point t1 = timing_enabled ? Clock::now() : Clock::time_point{};
   Vector7d tau = Vector7d::Zero();
-  if (options.controller_enabled) {
-    tau = controller.compute(*model, s.q_rad, s.qd_rad_per_s).tau_total_nm;
-  }
+  const bool motors_on = options.controller_enabled && !reflex;
+  if (motors_on) tau = controller.compute(*model, s.q_rad, s.qd_rad_per_s).tau_total_nm;
   Vector6d F_ext = Vector6d::Zero();
   for (const auto& source : wrench_sources) F_ext += source->wrench(s);
   require(
@@ -234,15 +241,18 @@ void SimbodyPanda::Impl::tick(const PolicyCallback& policy) {
       "simbody panda: an external wrench source returned a non-finite wrench at t = ", s.time_s);
   actuation.tau_motor_nm = tau;
   actuation.F_ext_W = F_ext;
-  robot_state.tau_J_d_nm =
-      options.controller_enabled ? controller.output().tau_d_nm : Vector7d::Zero();
+  previous_tau_d_nm = robot_state.tau_J_d_nm;
+  robot_state.tau_J_d_nm = motors_on ? controller.output().tau_d_nm : Vector7d::Zero();
   robot_state.tau_J_nm = tau;
   robot_state.F_ext_WE = F_ext;
   robot_state.has_external_wrench = true;
   const Clock::time_point t2 = timing_enabled ? Clock::now() : Clock::time_point{};
 
   const double h = options.control_period_s / options.substeps;
-  for (int k = 0; k < options.substeps; ++k) step_dynamics(h);
+  for (int k = 0; k < options.substeps; ++k) {
+    step_dynamics(h);
+    if (reflex) hold_on_brakes();
+  }
   ++ticks;
   state.setTime(static_cast<double>(ticks) * options.control_period_s);
 
@@ -253,12 +263,30 @@ void SimbodyPanda::Impl::tick(const PolicyCallback& policy) {
   const Clock::time_point t3 = timing_enabled ? Clock::now() : Clock::time_point{};
   refresh_state();
   check_divergence();
+  if (!reflex && options.reflexes == ReflexMode::kFranka) check_reflexes();
   if (timing_enabled) {
     const Clock::time_point t4 = Clock::now();
     timing.model_s += std::chrono::duration<double>(t1 - t0).count() +
                       std::chrono::duration<double>(t4 - t3).count();
     timing.controller_s += std::chrono::duration<double>(t2 - t1).count();
     ++timing.ticks;
+  }
+}
+
+void SimbodyPanda::Impl::check_reflexes() {
+  reflex = check_reflex_limits(params, options.cartesian_limits, robot_state, previous_tau_d_nm,
+                               options.control_period_s);
+  if (!reflex) return;
+  // The motion is aborted where it is: the brakes hold the joints from the next step on.
+  braked_q_rad = robot_state.q_rad;
+}
+
+void SimbodyPanda::Impl::hold_on_brakes() {
+  SimTK::Vector& q = state.updQ();
+  SimTK::Vector& u = state.updU();
+  for (int i = 0; i < kNumJoints; ++i) {
+    q[q_index[i]] = braked_q_rad[i];
+    u[u_index[i]] = 0.0;
   }
 }
 
@@ -329,7 +357,23 @@ void SimbodyPanda::set_joint_state(const Vector7d& q_rad, const Vector7d& qd_rad
   }
   m.refresh_state();
   m.controller.reset(m.controller.command(), Vector7d::Zero());
+  m.reflex.reset();
+  m.previous_tau_d_nm.setZero();
+  m.robot_state.tau_J_d_nm.setZero();
 }
+
+void SimbodyPanda::add_held_sphere(const Eigen::Vector3d& p_E_m, double radius_m) {
+  Impl& m = *impl_;
+  m.require_scene_open("held spheres");
+  require(p_E_m.allFinite() && radius_m > 0.0 && radius_m < 0.5,
+          "simbody panda: a held sphere needs a finite centre and a radius in (0, 0.5), got ",
+          radius_m);
+  require(m.options.table.enabled, "simbody panda: a held sphere needs the table (table.enabled)");
+  const Eigen::Vector3d p_7 = m.nominal.X_7E() * p_E_m;
+  m.table_spheres.push_back(CollisionSphere{kNumJoints, p_7, radius_m});
+}
+
+const std::optional<Reflex>& SimbodyPanda::reflex() const { return impl_->reflex; }
 
 double SimbodyPanda::total_energy() const {
   impl_->ensure_initialized();

@@ -19,8 +19,10 @@
 #include "control/cartesian_impedance_controller.hpp"
 #include "control/external_forces.hpp"
 #include "control/panda_model.hpp"
+#include "control/reflexes.hpp"
 #include "control/robot.hpp"
 #include "control/scene.hpp"
+#include "control/table.hpp"
 
 namespace ilosa::control {
 
@@ -58,6 +60,12 @@ struct SimbodyPandaOptions {
   /// Gaz et al. joint friction (off by default: the real robot's controller sees it, but the
   /// paper's experiments are not about it).
   bool joint_friction = false;
+  /// The robot's own limits below the controller (reflexes.hpp): a broken one stops the arm on
+  /// its brakes until set_joint_state (the error recovery).
+  ReflexMode reflexes = ReflexMode::kFranka;
+  CartesianLimits cartesian_limits;
+  /// The table plane the links and held objects collide with (table.hpp).
+  TableOptions table;
   /// false: zero motor torque (a passive arm), for tests of the bare dynamics.
   bool controller_enabled = true;
   ControllerModel controller_model = ControllerModel::kNominal;
@@ -115,7 +123,15 @@ class SimbodyPanda final : public Robot {
   void add_tcp_wrench_source(std::shared_ptr<TcpWrenchSource> source);
   void clear_tcp_wrench_sources();
 
+  /// A sphere on the held object (centre in the TCP frame E) that the table stops too, e.g. a
+  /// plug's tip; before the first run().
+  void add_held_sphere(const Eigen::Vector3d& p_E_m, double radius_m);
+
+  /// The reflex that stopped the arm, if one did since the last set_joint_state.
+  const std::optional<Reflex>& reflex() const;
+
   /// Sets the joint state (and time keeps running); the controller's torque memory is reset.
+  /// It is also the error recovery after a reflex: the brakes let go.
   void set_joint_state(const Vector7d& q_rad, const Vector7d& qd_rad_per_s);
 
   /// Total mechanical energy (kinetic + gravity + stop potential) and kinetic energy (J).

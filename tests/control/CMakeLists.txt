@@ -5,6 +5,8 @@ ilosa_add_test(control_test
     external_forces_test.cpp
     simbody_panda_test.cpp
     simbody_scene_test.cpp
+    reflexes_test.cpp
+    table_test.cpp
   DEPS ilosa::control)
 
 # The `ilosa sim` contract: other programs parse its JSON keys (nlohmann::json prints them in

@@ -25,13 +25,15 @@ struct EnergyRun {
   double max_qd_rad_per_s = 0.0;
 };
 
-// Passive arm: no controller, stops or friction.
+// Passive arm: no controller, stops, friction, table or reflexes (the bare dynamics).
 EnergyRun passive_energy(bool gravity, const Vector7d& q0, const Vector7d& qd0, int substeps,
                          double seconds) {
   SimbodyPandaOptions options;
   options.controller_enabled = false;
   options.joint_stops = false;
   options.joint_friction = false;
+  options.table.enabled = false;
+  options.reflexes = ReflexMode::kOff;
   options.gravity = gravity;
   options.substeps = substeps;
   SimbodyPanda robot(options);

@@ -6,6 +6,7 @@
 #include <array>
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "control/simbody_panda.hpp"
@@ -38,6 +39,24 @@ class ActuationForce final : public SimTK::Force::Custom::Implementation {
   const ActuationInputs& inputs_;
   std::array<SimTK::MobilizedBody, kNumJoints> joints_;
   SimTK::Vec3 p_7E_;
+};
+
+/// The table under the arm: a penalty force on the collision spheres of the links (table.hpp).
+class TableForce final : public SimTK::Force::Custom::Implementation {
+ public:
+  TableForce(const TableOptions& table, const std::array<SimTK::MobilizedBody, kNumJoints>& joints,
+             const std::vector<CollisionSphere>& spheres)
+      : table_(table), joints_(joints), spheres_(spheres) {}
+  void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                 SimTK::Vector_<SimTK::Vec3>& particle_forces,
+                 SimTK::Vector& mobility_forces) const override;
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
+  bool dependsOnlyOnPositions() const override { return false; }
+
+ private:
+  const TableOptions& table_;
+  std::array<SimTK::MobilizedBody, kNumJoints> joints_;
+  const std::vector<CollisionSphere>& spheres_;
 };
 
 /// Bodies the scene refers to by BodyId, shared by the scene API and scene forces.
@@ -116,6 +135,8 @@ class SimbodyPanda::Impl {
   void reset_controller();
   void require_scene_open(const char* what) const;
   void ensure_contact();
+  void check_reflexes();
+  void hold_on_brakes();
 
   SimbodyPanda& owner;
   SimbodyPandaOptions options;
@@ -143,6 +164,13 @@ class SimbodyPanda::Impl {
   std::unique_ptr<detail::SimbodyArmModel> arm_model;
 
   RobotState robot_state;
+  /// The table's spheres: the options' and those of held objects (add_held_sphere).
+  std::vector<CollisionSphere> table_spheres;
+  /// The reflex that stopped the arm (until set_joint_state, the error recovery), and the
+  /// joint positions the brakes hold.
+  std::optional<Reflex> reflex;
+  Vector7d braked_q_rad = Vector7d::Zero();
+  Vector7d previous_tau_d_nm = Vector7d::Zero();
   std::vector<std::shared_ptr<TcpWrenchSource>> wrench_sources;
   double gripper_target_m = 0.08;
   long ticks = 0;

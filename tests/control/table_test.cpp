@@ -1,0 +1,101 @@
+// The table under the simulated Panda: no force above it, the arm and held objects stop on it,
+// and the largest force the controller can press with sinks a sphere less than the stated bound.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "control/simbody_panda.hpp"
+#include "control/table.hpp"
+
+namespace ilosa::control {
+namespace {
+
+/// Lowest point of all the table's spheres at the arm's current pose (m, in W).
+double lowest_sphere_point(const SimbodyPanda& robot, const std::vector<CollisionSphere>& extra) {
+  const PandaModel& model = robot.nominal_model();
+  double lowest = 1e9;
+  std::vector<CollisionSphere> spheres = robot.options().table.spheres;
+  spheres.insert(spheres.end(), extra.begin(), extra.end());
+  for (const CollisionSphere& s : spheres) {
+    const Eigen::Vector3d c = model.X_W_link(s.link) * s.p_L_m;
+    lowest = std::min(lowest, c.z() - s.radius_m);
+  }
+  return lowest;
+}
+
+TEST(Table, ForceOnlyWhereASphereIsBelowThePlane) {
+  TableOptions table;
+  table.z_m = 0.1;
+  const Eigen::Vector3d v(0.2, -0.1, -0.3);
+  // A grid of centres from 0.5 m below to 0.5 m above, over 2 m: force iff the sphere dips in.
+  for (double x = -1.0; x <= 1.0; x += 0.25)
+    for (double z = -0.4; z <= 0.6; z += 0.01) {
+      const Eigen::Vector3d f = table_force_on_sphere(table, Eigen::Vector3d(x, 0.3, z), 0.05, v);
+      if (z - 0.05 >= 0.1 - 1e-12) {
+        EXPECT_EQ(f.norm(), 0.0) << "x " << x << " z " << z;
+      } else {
+        EXPECT_GT(f.z(), 0.0) << "x " << x << " z " << z;
+        EXPECT_LE(f.head<2>().norm(), table.friction * f.z() + 1e-12);
+      }
+    }
+}
+
+TEST(Table, APassiveArmDroppedOntoTheTableComesToRestOnIt) {
+  SimbodyPandaOptions options;
+  options.controller_enabled = false;   // motors off: gravity drops the arm
+  options.reflexes = ReflexMode::kOff;  // (the real arm would brake; here it must fall)
+  options.joint_friction = true;
+  SimbodyPanda robot(options);
+  double lowest = 1e9, last_second_speed = 0.0;
+  const int ticks = 6000;
+  for (int k = 0; k < ticks; ++k) {
+    robot.run_ticks(1);
+    lowest = std::min(lowest, lowest_sphere_point(robot, {}));
+    if (k >= ticks - 1000)
+      last_second_speed =
+          std::max(last_second_speed, robot.state().qd_rad_per_s.cwiseAbs().maxCoeff());
+  }
+  std::printf(
+      "dropped arm: lowest sphere point %.4f m, TCP z %.4f m, |qd| <= %.2g rad/s in the "
+      "last second\n",
+      lowest, robot.state().p_WE_m.z(), last_second_speed);
+  const double resting = lowest_sphere_point(robot, {});
+  EXPECT_GT(lowest, -0.015);   // stated bound for the impact of a ~3 m/s fall: 1.5 cm
+  EXPECT_GT(resting, -0.002);  // at rest: the arm's weight sinks it less than 2 mm
+  EXPECT_LT(resting, 0.0);     // it did reach the table and lies on it
+  EXPECT_LT(last_second_speed, 0.02);
+}
+
+TEST(Table, TheLargestControllerPressSinksLessThanTheStatedBound) {
+  // The attractor goes down at 0.2 m/s to 30 cm below the table under the TCP: the clipped
+  // error makes 2000 N/m x 0.05 m = 100 N, the largest push the arm can hold with the tool
+  // pointing down (the push acts 8.8 cm off joint 6's axis: 8.8 Nm of its 12; at 5000 N/m the
+  // wrist saturates and buckles, and a faster descent breaks the joint velocity limit).
+  SimbodyPandaOptions options;
+  SimbodyPanda robot(options);
+  const Eigen::Vector3d held_tip_E(0.0, 0.0, 0.05);  // a held rod 5 cm beyond the TCP
+  robot.add_held_sphere(held_tip_E, 0.005);
+  const CollisionSphere held{7, robot.nominal_model().X_7E() * held_tip_E, 0.005};
+  ImpedanceCommand cmd = robot.command();
+  cmd.p_WD = robot.state().p_WE_m;
+  cmd.stiffness << 2000, 2000, 2000, 30, 30, 30;
+  double lowest = 1e9;
+  for (int k = 0; k < 5000; ++k) {
+    if (k % 10 == 0) {
+      cmd.p_WD.z() = std::max(-0.3, cmd.p_WD.z() - 0.2 * 0.01);
+      robot.set_command(cmd);
+    }
+    robot.run_ticks(1);
+    lowest = std::min(lowest, lowest_sphere_point(robot, {held}));
+  }
+  const double tip_z = (robot.state().p_WE_m + robot.state().Q_WE * held_tip_E).z() - 0.005;
+  std::printf("pressing 100 N: lowest point %.4f m, held tip %.4f m, reflex: %s\n", lowest, tip_z,
+              robot.reflex() ? robot.reflex()->limit.c_str() : "none");
+  EXPECT_FALSE(robot.reflex());
+  EXPECT_GT(lowest, -0.0025);  // stated: 1 mm at 100 N (1e5 N/m), 2.5 mm in the impact
+  EXPECT_GT(tip_z, -0.0012);
+  EXPECT_LT(tip_z, 0.0);  // it is the held tip that stands on the table
+}
+
+}  // namespace
+}  // namespace ilosa::control
