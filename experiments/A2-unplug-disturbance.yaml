@@ -7,6 +7,9 @@ task:
   name: unplug
   parameters: {release_force_n: 30}
 teacher: {profile: expert, demonstrations: 1}
+# The most faithful plant: the arm's measured joint friction (Gaz et al.) and the Panda's
+# reflexes (the default) on.
+robot: {joint_friction: true, reflexes: franka}
 learner:
   preset: default
   # ℓ ≤ 0.1 m as in the authors' 2022 code (the reference ℓ ≤ 0.2 m is where every trained

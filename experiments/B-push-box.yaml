@@ -10,6 +10,9 @@ task:
   name: push-box
   parameters: {remove_box_at_s: -1}
 teacher: {profile: expert, demonstrations: 1}
+# The most faithful plant: the arm's measured joint friction (Gaz et al.) and the Panda's
+# reflexes (the default) on.
+robot: {joint_friction: true, reflexes: franka}
 learner:
   preset: default
   # ℓ ≤ 0.1 m as in the authors' 2022 code (the reference ℓ ≤ 0.2 m is where every trained

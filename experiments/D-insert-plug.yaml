@@ -6,6 +6,9 @@ description: insert a plug (2 mm tolerance), 15 simulated users
 task:
   name: insert-plug
 teacher: {profile: population, population_seed: 1, demonstrations: 1}
+# The most faithful plant: the arm's measured joint friction (Gaz et al.) and the Panda's
+# reflexes (the default) on.
+robot: {joint_friction: true, reflexes: franka}
 learner:
   preset: default
   # ℓ ≤ 0.1 m as in the authors' 2022 code (the reference ℓ ≤ 0.2 m is where every trained

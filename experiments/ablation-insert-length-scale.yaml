@@ -9,6 +9,9 @@ description: attractor length-scale bound (0.1, 0.05, 0.03 m) on plug insertion,
 task:
   name: insert-plug
 teacher: {profile: population, population_seed: 1, demonstrations: 1}
+# The most faithful plant: the arm's measured joint friction (Gaz et al.) and the Panda's
+# reflexes (the default) on.
+robot: {joint_friction: true, reflexes: franka}
 learner:
   preset: default
   attractor_kernel: ilosa-2022

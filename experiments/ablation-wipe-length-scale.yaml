@@ -11,6 +11,9 @@ task:
   name: wipe-board
   parameters: {loops: 5, min_force_n: 5}
 teacher: {profile: expert, demonstrations: 1}
+# The most faithful plant: the arm's measured joint friction (Gaz et al.) and the Panda's
+# reflexes (the default) on.
+robot: {joint_friction: true, reflexes: franka}
 learner:
   preset: default
   attractor_kernel: ilosa-2022

@@ -9,6 +9,7 @@ ilosa_add_library(experiments
     experiment_config.cpp
     json_reader.cpp
     metrics.cpp
+    reflex_record.cpp
     result_files.cpp
     run_plan.cpp
     runner.cpp

@@ -8,6 +8,7 @@
 #include "common/errors.hpp"
 #include "control/simbody_panda.hpp"
 #include "experiments/episode_metrics.hpp"
+#include "experiments/reflex_record.hpp"
 #include "experiments/teacher_selection.hpp"
 #include "learners/model_file.hpp"
 #include "tasks/task_registry.hpp"
@@ -102,6 +103,8 @@ class Episode {
     out.record.config = config_.to_json();
     out.record.config["teacher"]["profile_used"] = teacher_->profile().name;
     out.record.metrics = metrics_.finish(*learner_, recorder_, config_, task_->intent(0).loops > 1);
+    add_reflex_metrics(reflexes_, out.record.metrics);
+    out.record.reflexes = reflexes_to_json(reflexes_);
     out.record.wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     out.timeseries = recorder_.table();
@@ -182,6 +185,8 @@ class Episode {
     try {
       while (robot_->state().time_s - t0 < duration_s - 1e-9) {
         robot_->run(std::min(kChunkS, duration_s - (robot_->state().time_s - t0)), policy);
+        // A reflex aborts the motion: the arm is on its brakes, the roll-out is over.
+        if (robot_->reflex()) break;
         const auto p = task_->progress();
         if (p.done && done_since < 0) done_since = robot_->state().time_s;
         if (!p.done) done_since = -1;
@@ -195,7 +200,19 @@ class Episode {
       say(std::string("roll-out diverged: ") + e.what());
     }
     robot_->clear_tcp_wrench_sources();
-    metrics_.add_rollout(phase, episode, task_->progress(), robot_->state().time_s - t0, diverged,
+    tasks::TaskProgress progress = task_->progress();
+    last_reflex_ = robot_->reflex().has_value();
+    if (last_reflex_) {
+      // A roll-out that ends in a reflex is a failure, whatever the task saw before it.
+      progress.success = false;
+      control::Reflex r = *robot_->reflex();
+      r.at_s -= t0;
+      reflexes_.push_back({phase, episode, r});
+      say("reflex: " + r.limit + (r.joint > 0 ? " of joint " + std::to_string(r.joint) : "") +
+          " at " + std::to_string(r.at_s) + " s (" + std::to_string(r.value) + ", limit " +
+          std::to_string(r.limit_value) + ")");
+    }
+    metrics_.add_rollout(phase, episode, progress, robot_->state().time_s - t0, diverged,
                          any_feedback);
     return any_feedback;
   }
@@ -208,7 +225,7 @@ class Episode {
       say("round " + std::to_string(round + 1) + ": " +
           std::to_string(learner_->counters().feedback_steps - before) + " feedback steps, " +
           (task_->progress().success ? "success" : "no success"));
-      if (!feedback && task_->progress().success) break;
+      if (!feedback && task_->progress().success && !last_reflex_) break;
     }
   }
 
@@ -236,8 +253,8 @@ class Episode {
       rollout_with(k, disturbance);
       const auto p = task_->progress();
       say("evaluation " + std::to_string(k + 1) + "/" + std::to_string(ec.rollouts) + ": " +
-          (p.success ? "success" : "failure") + ", goal error " + std::to_string(p.goal_error_m) +
-          " m");
+          (p.success && !last_reflex_ ? "success" : "failure") + ", goal error " +
+          std::to_string(p.goal_error_m) + " m");
     }
   }
 
@@ -258,6 +275,8 @@ class Episode {
   learners::Command command_;
   TimeseriesRecorder recorder_;
   EpisodeMetrics metrics_;
+  std::vector<ReflexEvent> reflexes_;
+  bool last_reflex_ = false;  ///< the last roll-out ended in a reflex
 };
 
 }  // namespace
@@ -268,6 +287,7 @@ control::SimbodyPandaOptions robot_options_for_run(control::SimbodyPandaOptions 
   // Off by default, as the tasks' own options have it; a config may give the plant the real
   // arm's joint friction (Gaz et al., docs/panda.md).
   task_options.joint_friction = task_options.joint_friction || robot.joint_friction;
+  task_options.reflexes = robot.reflexes;
   return task_options;
 }
 

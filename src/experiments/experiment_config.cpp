@@ -116,7 +116,8 @@ nlohmann::json RunConfig::to_json() const {
                   {"parameters", teacher.parameters},
                   {"population_seed", teacher.population_seed}};
   d["robot"] = {{"max_position_error_m", robot.max_position_error_m},
-                {"joint_friction", robot.joint_friction}};
+                {"joint_friction", robot.joint_friction},
+                {"reflexes", control::reflex_mode_name(robot.reflexes)}};
   d["learner"] = learners::config_to_json(learner);
   d["learner"]["preset"] = learner_preset;
   d["interaction"] = {{"max_correction_rounds", interaction.max_correction_rounds},
@@ -183,6 +184,9 @@ RunConfig parse_run_config(const nlohmann::json& run_part, const std::string& pa
     c.robot.max_position_error_m =
         r.number_in("max_position_error_m", c.robot.max_position_error_m, 1e-3, 10);
     c.robot.joint_friction = r.boolean("joint_friction", c.robot.joint_friction);
+    c.robot.reflexes = control::parse_reflex_mode(
+        r.string("reflexes", control::reflex_mode_name(c.robot.reflexes)),
+        r.field_path("reflexes"));
     r.finish();
   }
   c.learner = parse_learner(root.raw("learner"), root.field_path("learner"), c.learner_preset);

@@ -24,6 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include "control/external_forces.hpp"
+#include "control/reflexes.hpp"
 #include "learners/learner_config.hpp"
 
 namespace ilosa::experiments {
@@ -48,6 +49,8 @@ struct RobotConfig {
   double max_position_error_m = 0.05;
   /// The Gaz et al. joint friction of the real arm (docs/panda.md) in the simulated plant.
   bool joint_friction = false;
+  /// The robot's reflexes (`franka`: a broken Panda limit ends the roll-out as a failure).
+  control::ReflexMode reflexes = control::ReflexMode::kFranka;
 };
 
 struct InteractionConfig {

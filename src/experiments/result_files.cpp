@@ -8,6 +8,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/errors.hpp"
+#include "experiments/reflex_record.hpp"
 
 namespace ilosa::experiments {
 namespace fs = std::filesystem;
@@ -56,6 +57,7 @@ nlohmann::json RunRecord::to_json() const {
   nlohmann::json m = nlohmann::json::object();
   for (const auto& [key, value] : metrics) m[key] = number_or_null(value);
   d["metrics"] = m;
+  d["reflexes"] = reflexes;
   return d;
 }
 
@@ -73,6 +75,7 @@ RunRecord RunRecord::from_json(const nlohmann::json& d, const std::string& sourc
     r.error = d.value("error", "");
     r.model_error = d.value("model_error", "");
     r.wall_s = d.value("wall_s", 0.0);
+    r.reflexes = d.value("reflexes", nlohmann::json::array());
     for (auto it = d.at("metrics").begin(); it != d.at("metrics").end(); ++it)
       r.metrics[it.key()] = number_from(*it, source, "metrics." + it.key());
   } catch (const nlohmann::json::exception& e) {
@@ -109,10 +112,9 @@ nlohmann::json Summary::to_json() const {
     for (const auto& [key, ms] : g.metrics)
       metrics[key] = {
           {"mean", number_or_null(ms.mean)}, {"std", number_or_null(ms.std)}, {"n", ms.n}};
-    variants[name] = {{"variant", g.variant},
-                      {"sweep_point", g.sweep_point},
-                      {"runs", g.runs},
-                      {"failed", g.failed},
+    variants[name] = {{"variant", g.variant},   {"sweep_point", g.sweep_point},
+                      {"runs", g.runs},         {"failed", g.failed},
+                      {"reflexes", g.reflexes}, {"reflex_limits", g.reflex_limits},
                       {"metrics", metrics}};
   }
   return {
@@ -135,6 +137,8 @@ Summary Summary::from_json(const nlohmann::json& d, const std::string& source) {
       g.sweep_point = it->at("sweep_point");
       g.runs = it->at("runs").get<int>();
       g.failed = it->at("failed").get<int>();
+      g.reflexes = it->value("reflexes", 0);
+      g.reflex_limits = it->value("reflex_limits", std::map<std::string, int>());
       for (auto m = it->at("metrics").begin(); m != it->at("metrics").end(); ++m) {
         MeanStd ms;
         ms.mean = number_from(m->at("mean"), source, m.key() + ".mean");
@@ -165,6 +169,10 @@ Summary summarize(const std::vector<RunRecord>& records, const std::string& expe
     if (!r.ok) {
       ++g.failed;
       continue;
+    }
+    for (const auto& [limit, count] : count_evaluation_reflexes(r.reflexes)) {
+      g.reflexes += count;
+      g.reflex_limits[limit] += count;
     }
     for (const auto& [key, value] : r.metrics) values[r.group][key].push_back(value);
   }

@@ -38,6 +38,8 @@ struct RunRecord {
   std::string model_error;
   /// Metric name → value (numbers only; a metric that does not apply is absent).
   std::map<std::string, double> metrics;
+  /// The roll-outs a reflex ended (experiments/reflex_record.hpp), a JSON list.
+  nlohmann::json reflexes = nlohmann::json::array();
   double wall_s = 0;
 
   nlohmann::json to_json() const;
@@ -58,6 +60,9 @@ struct GroupSummary {
   int runs = 0;    ///< runs found
   int failed = 0;  ///< … of which failed (their metrics are not aggregated)
   std::map<std::string, MeanStd> metrics;
+  /// Evaluation roll-outs ended by a reflex, over the group's runs, and per limit.
+  int reflexes = 0;
+  std::map<std::string, int> reflex_limits;
 };
 
 struct Summary {

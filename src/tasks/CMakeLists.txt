@@ -9,6 +9,7 @@ ilosa_add_library(tasks
     teacher_profile.cpp
     teacher.cpp
     unplug_task.cpp
+    unplug_socket.cpp
     push_box_task.cpp
     wipe_board_contact.cpp
     wipe_board_loops.cpp

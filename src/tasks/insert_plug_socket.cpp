@@ -41,9 +41,21 @@ PlugContact evaluate_plug_contact(const PlugSocketContact& s, const control::Bod
   out.depth_m = s.face_z_m - out.p_W_tip.z();
   out.lateral_offset_m = (out.p_W_tip.head<2>() - s.hole_xy_m).norm();
   out.p_W_mouth = out.p_W_tip;
-  if (out.depth_m <= 0.0 || out.lateral_offset_m > s.face_radius_m) return out;
+  const Eigen::Vector2d r = out.p_W_tip.head<2>() - s.hole_xy_m;
+  const double side = s.block_half_size_m - std::max(std::abs(r.x()), std::abs(r.y()));
+  if (out.depth_m <= 0.0 || side < 0.0) return out;
   const Eigen::Vector3d v_tip = point_velocity(tcp, out.p_W_tip);
   const double outside = out.lateral_offset_m - s.tolerance_m;
+  if (outside > 0.0 && side < outside && side < out.depth_m) {
+    // Against the block's side: pushed out horizontally (the block's plastic, like the face).
+    const int axis = std::abs(r.x()) >= std::abs(r.y()) ? 0 : 1;
+    const double sign = r[axis] >= 0.0 ? 1.0 : -1.0;
+    const double f_n = std::max(
+        0.0, s.wall_stiffness_n_per_m * side - s.contact_damping_ns_per_m * sign * v_tip[axis]);
+    out.on_side = true;
+    out.f_W_tip[axis] = sign * f_n;
+    return out;
+  }
   if (outside > 0.0 && out.depth_m < outside) {
     // On the face: held up, with friction against sliding over it.
     const double f_n = std::max(
@@ -77,7 +89,7 @@ PlugContact evaluate_plug_contact(const PlugSocketContact& s, const control::Bod
   const double below_bottom = out.depth_m - s.depth_m;
   if (below_bottom > 0.0) {
     axial += std::max(
-        0.0, s.bottom_stiffness_n_per_m * below_bottom - s.contact_damping_ns_per_m * v_tip.z());
+        0.0, s.bottom_stiffness_n_per_m * below_bottom - s.bottom_damping_ns_per_m * v_tip.z());
   }
   out.axial_force_n = axial;
   out.f_W_tip.z() += axial;
@@ -87,7 +99,7 @@ PlugContact evaluate_plug_contact(const PlugSocketContact& s, const control::Bod
 control::SceneForce make_plug_socket_force(const PlugSocketContact& socket) {
   return [socket](control::ForceContext& context) {
     const PlugContact c = evaluate_plug_contact(socket, context.body(control::kHand));
-    if (!c.on_face && !c.in_hole) return;
+    if (!c.on_face && !c.in_hole && !c.on_side) return;
     context.apply_force(control::kHand, c.p_W_tip, c.f_W_tip);
     if (!c.f_W_mouth.isZero()) context.apply_force(control::kHand, c.p_W_mouth, c.f_W_mouth);
   };

@@ -2,10 +2,13 @@
 // The contact physics of the insert-plug task as a pure function of the TCP's kinematics (the
 // scene force and the task's bookkeeping evaluate the same law). The plug is held rigidly by
 // the gripper: its axis is the TCP's z axis and its tip lies `tip_offset_m` beyond the TCP. The
-// socket is a vertical hole in a fixed block whose top face is at z = face_z_m:
-//  * face: where the tip is laterally outside the tolerance, the face holds it up (penalty
-//    spring-damper); a tip below the face is on the face or in the hole, whichever surface it
-//    has penetrated less (the usual nearest-surface rule of penalty contact);
+// socket is a vertical hole in a fixed block whose top face is at z = face_z_m; the block is a
+// square of ±block_half_size_m about the hole's axis standing on the table:
+//  * a tip below the face inside the block's square and off the axis by more than the tolerance
+//    is inside the solid: it is pushed out through the surface it has penetrated least — the
+//    face (held up), the hole's wall (in the hole) or the block's side (pushed out sideways) —
+//    the usual nearest-surface rule of penalty contact. Outside the square nothing acts: a plug
+//    that misses the block falls beside it onto the table (the robot's table, a held sphere);
 //  * walls: the plug's tip and the point of its axis at the hole's mouth are pushed back towards
 //    the hole's axis where they are more than `tolerance_m` off it (the clearance), and the
 //    wall's normal force brings regularised Coulomb friction along the axis (a skewed plug jams);
@@ -24,14 +27,17 @@ struct PlugSocketContact {
   double depth_m = 0.02;            ///< full insertion depth of the tip
   double tolerance_m = 0.002;       ///< lateral clearance of the plug's axis in the hole
   double tip_offset_m = 0.03;       ///< plug tip beyond the TCP along the TCP's z axis
-  double face_radius_m = 0.04;      ///< the socket block's face reaches this far from the axis
+  double block_half_size_m = 0.04;  ///< the block's face: a square of this half side
   double insertion_force_n = 10.0;  ///< peak resistance of the detent
   double detent_start_m = 0.004;
   double detent_width_m = 0.008;
   double face_stiffness_n_per_m = 100000.0;  ///< 0.5 mm under 50 N (ω·h = 0.22 at 2 kg)
   double wall_stiffness_n_per_m = 100000.0;  ///< the block's plastic, like the face
-  double bottom_stiffness_n_per_m = 40000.0;
-  double contact_damping_ns_per_m = 100.0;  ///< of the face, walls and bottom (normal only)
+  /// The bottom: 100 N (the most the arm pushes along the tool axis, docs/tasks.md) sink it
+  /// 0.5 mm; critically damped for the hand's ~2 kg (ω·h = 0.32), so a plug does not bounce.
+  double bottom_stiffness_n_per_m = 200000.0;
+  double bottom_damping_ns_per_m = 1200.0;
+  double contact_damping_ns_per_m = 100.0;  ///< of the face, walls and sides (normal only)
   double axial_damping_ns_per_m = 20.0;     ///< rubbing inside the hole
   double wall_friction = 0.3;
   double slip_speed_m_per_s = 0.01;  ///< Coulomb regularisation below this slip speed
@@ -45,6 +51,7 @@ struct PlugContact {
   double depth_m = 0.0;           ///< of the tip below the face (< 0 above it)
   double lateral_offset_m = 0.0;  ///< of the tip from the hole's axis
   bool on_face = false;           ///< held up by the face (outside the tolerance)
+  bool on_side = false;           ///< pushed out of the block's side
   bool in_hole = false;           ///< below the face, inside the hole
   Eigen::Vector3d p_W_tip = Eigen::Vector3d::Zero();
   Eigen::Vector3d f_W_tip = Eigen::Vector3d::Zero();    ///< force on the plug at the tip

@@ -23,6 +23,7 @@ PlugSocketContact socket_of(const TaskParameters& p) {
   s.tip_offset_m = p.get("tip_offset_m");
   s.insertion_force_n = p.get("insertion_force_n");
   s.wall_friction = p.get("wall_friction");
+  s.block_half_size_m = p.get("block_half_size_m");
   // The detent sits in the middle of the hole: 20 % to 60 % of the depth.
   s.detent_start_m = 0.2 * s.depth_m;
   s.detent_width_m = 0.4 * s.depth_m;
@@ -47,7 +48,12 @@ std::vector<ParameterSpec> InsertPlugTask::parameter_specs() {
       {"start_height_m", 0.10, 0.02, 0.4, "start height of the tip above the face"},
       {"approach_duration_s", 3.0, 0.5, 20.0, "duration of the intent's approach"},
       {"insertion_duration_s", 2.0, 0.5, 20.0, "duration of the intent's descent into the hole"},
-      {"success_depth_margin_m", 0.001, 0.0001, 0.005, "full depth is reached within this"},
+      {"success_depth_margin_m", 0.001, 0.0001, 0.005,
+       "seated: the tip's depth within this of the hole's depth (either way)"},
+      {"max_axis_angle_rad", 0.087, 0.005, 0.5, "seated: the plug's axis within this of vertical"},
+      {"max_contact_force_n", 100.0, 10.0, 1000.0,
+       "success needs the socket's force on the plug below this throughout the episode"},
+      {"block_half_size_m", 0.04, 0.01, 0.2, "the socket block's face: a square of this half side"},
       {"path_variation_m", 0.01, 0.0, 0.05,
        "lateral bend of the demonstrations' approach (index > 0)"},
       {"path_seed", 1, 0, 1e9, "seed of the demonstrations' variations", true},
@@ -81,6 +87,7 @@ control::SimbodyPandaOptions InsertPlugTask::robot_options() const {
 }
 
 void InsertPlugTask::build_scene(control::SimbodyPanda& robot) {
+  robot.add_held_sphere(Eigen::Vector3d(0.0, 0.0, socket_.tip_offset_m), 0.005);  // plug tip
   robot.add_scene_force(make_plug_socket_force(socket_));
 }
 
@@ -147,6 +154,7 @@ void InsertPlugTask::reset(control::SimbodyPanda& robot) {
   progress_.goal_error_m = (robot.state().p_WE_m - goal_W_m_).norm();
   max_face_force_n_ = max_wall_force_n_ = max_axial_force_n_ = 0.0;
   max_depth_m_ = 0.0;
+  max_contact_force_n_ = 0.0;
   inserted_at_s_ = -1.0;
 }
 
@@ -161,12 +169,20 @@ void InsertPlugTask::observe(const control::RobotState& state, control::SimbodyP
   max_wall_force_n_ = std::max(max_wall_force_n_, c.wall_force_n);
   max_axial_force_n_ = std::max(max_axial_force_n_, std::abs(c.axial_force_n));
   max_depth_m_ = std::max(max_depth_m_, c.depth_m);
-  const bool inserted =
-      c.in_hole && c.depth_m >= socket_.depth_m - parameters_.get("success_depth_margin_m");
+  max_contact_force_n_ = std::max(max_contact_force_n_, c.total_force_W().norm());
+  // Success means seated: the tip at the hole's depth (within the margin, either way: a plug
+  // pressed or bounced past the bottom is not seated), the axis upright, at rest, and the
+  // socket never pushing harder than a Panda insertion can (a plug thrown in fails).
+  const double axis_angle = std::acos(std::clamp(-tcp.X_WB.linear()(2, 2), -1.0, 1.0));
+  const bool at_depth = c.in_hole && std::abs(c.depth_m - socket_.depth_m) <=
+                                         parameters_.get("success_depth_margin_m");
+  const bool inserted = at_depth && axis_angle <= parameters_.get("max_axis_angle_rad");
   if (inserted && inserted_at_s_ < 0.0) inserted_at_s_ = t;
+  const bool at_rest = state.V_WE.head<3>().norm() < kRestSpeedMps;
   progress_.time_s = t;
-  progress_.success = inserted;
-  progress_.done = inserted && state.V_WE.head<3>().norm() < kRestSpeedMps;
+  progress_.success =
+      inserted && at_rest && max_contact_force_n_ <= parameters_.get("max_contact_force_n");
+  progress_.done = progress_.success;
   progress_.goal_error_m = (state.p_WE_m - goal_W_m_).norm();
   progress_.contact_force_W_n = c.total_force_W();
   std::map<std::string, double>& m = progress_.metrics;
@@ -180,6 +196,9 @@ void InsertPlugTask::observe(const control::RobotState& state, control::SimbodyP
   m["max_face_force_n"] = max_face_force_n_;
   m["max_wall_force_n"] = max_wall_force_n_;
   m["max_axial_force_n"] = max_axial_force_n_;
+  m["max_contact_force_n"] = max_contact_force_n_;
+  m["axis_angle_rad"] = axis_angle;
+  m["on_side"] = c.on_side ? 1.0 : 0.0;
 }
 
 TaskProgress InsertPlugTask::progress() const { return progress_; }

@@ -50,6 +50,7 @@ class InsertPlugTask final : public Task {
   double max_wall_force_n_ = 0.0;
   double max_axial_force_n_ = 0.0;
   double max_depth_m_ = 0.0;
+  double max_contact_force_n_ = 0.0;
   double inserted_at_s_ = -1.0;
 };
 

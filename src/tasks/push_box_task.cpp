@@ -76,6 +76,10 @@ SphereBoxContact sphere_box(const Eigen::Vector3d& c_W, double r, const Eigen::I
 }
 
 constexpr double kRestSpeedMps = 0.02;
+/// Success: the box's centre within this of its resting height on the table (m) and its axis
+/// within this of vertical (rad).
+constexpr double kOnTableToleranceM = 0.005;
+constexpr double kUprightToleranceRad = 0.1;
 /// Regularisation of the pusher's Coulomb friction: full friction above this slip speed (m/s).
 constexpr double kFrictionSlipMps = 0.01;
 
@@ -108,6 +112,8 @@ class PushBoxTask final : public Task {
     const double omega = std::sqrt(parameters_.get("pusher_stiffness_n_per_m") / m);
     options.substeps = std::max(1, static_cast<int>(std::ceil(omega * 1e-3 / 0.5)));
     options.gripper_width_initial_m = 0.0;
+    // The robot stands at the table: its links and the pusher stop on the table's surface.
+    options.table.z_m = parameters_.get("table_z_m");
     return options;
   }
 
@@ -241,7 +247,11 @@ class PushBoxTask final : public Task {
     const bool at_rest = speed < kRestSpeedMps;
     if (remove_at < 0.0) {
       out.goal_error_m = (p_box - goal_W_).head<2>().norm();
-      out.success = out.goal_error_m <= tol;
+      // Success means the box stands upright on the table at the goal (a box tipped over or
+      // thrown off the table does not count, wherever its centre is).
+      const bool on_table =
+          std::abs(p_box.z() - (p.get("table_z_m") + half_)) <= kOnTableToleranceM;
+      out.success = out.goal_error_m <= tol && tilt_rad <= kUprightToleranceRad && on_table;
       const bool fallen = tilt_rad > 0.5 || p_box.z() < p.get("table_z_m");
       out.done = (out.success && at_rest && box.V_WB.head<3>().norm() < 0.01) || fallen;
     } else {

@@ -6,6 +6,7 @@
 #include "common/errors.hpp"
 #include "tasks/seeded_random.hpp"
 #include "tasks/start_pose.hpp"
+#include "tasks/unplug_socket.hpp"
 
 namespace ilosa::tasks {
 namespace {
@@ -20,6 +21,12 @@ std::vector<ParameterSpec> unplug_specs() {
       {"socket_damping_ns_per_m", 50.0, 0.0, 500.0,
        "damping of the socket's springs, the plug's friction in it (Ns/m)"},
       {"socket_depth_m", 0.015, 0.002, 0.05, "plug length inside the socket (m)"},
+      {"hole_clearance_m", 0.004, 0.0005, 0.02,
+       "free play of the plug's tip about the hole's axis; beyond it the hole's wall (m)"},
+      {"block_half_size_m", 0.03, 0.01, 0.2,
+       "the socket block's face: a square of this half side (m)"},
+      {"max_contact_force_n", 100.0, 10.0, 1000.0,
+       "success needs the socket's force on the plug below this throughout (N)"},
       {"socket_x_m", 0.45, 0.25, 0.7, "seated plug (TCP) position in W, x (m)"},
       {"socket_y_m", 0.0, -0.4, 0.4, "seated plug position, y (m)"},
       {"socket_z_m", 0.2, 0.05, 0.6, "seated plug position, z (m)"},
@@ -35,12 +42,11 @@ std::vector<ParameterSpec> unplug_specs() {
   };
 }
 
-/// What the detent force shares with the task (the force runs inside the simulator).
+/// What the socket's force shares with the task (the force runs inside the simulator).
 struct DetentState {
-  bool released = false;
-  double release_time_s = -1.0;    // robot time
-  double peak_pull_force_n = 0.0;  // largest holding force while latched
+  DetentLatch latch;  // release time in robot time
   Eigen::Vector3d force_on_plug_W = Eigen::Vector3d::Zero();
+  double peak_force_n = 0.0;
 };
 
 constexpr double kRestSpeedMps = 0.02;
@@ -53,6 +59,14 @@ class UnplugTask final : public Task {
     seat_W_ = Eigen::Vector3d(p.get("socket_x_m"), p.get("socket_y_m"), p.get("socket_z_m"));
     goal_W_ = seat_W_ + Eigen::Vector3d(p.get("goal_dx_m"), p.get("goal_dy_m"), p.get("goal_dz_m"));
     q_start_ = joint_configuration_for(seat_W_, Q_WE_);
+    socket_.seat_W_m = seat_W_;
+    socket_.plug_length_m = p.get("socket_depth_m");
+    socket_.hole_clearance_m = p.get("hole_clearance_m");
+    socket_.block_half_size_m = p.get("block_half_size_m");
+    socket_.release_force_n = p.get("release_force_n");
+    socket_.detent_stiffness_n_per_m = p.get("detent_stiffness_n_per_m");
+    socket_.lateral_stiffness_n_per_m = p.get("lateral_stiffness_n_per_m");
+    socket_.damping_ns_per_m = p.get("socket_damping_ns_per_m");
   }
 
   std::string name() const override { return "unplug"; }
@@ -66,38 +80,16 @@ class UnplugTask final : public Task {
   }
 
   void build_scene(control::SimbodyPanda& robot) override {
-    const double release_n = parameters_.get("release_force_n");
-    const double k_d = parameters_.get("detent_stiffness_n_per_m");
-    const double k_l = parameters_.get("lateral_stiffness_n_per_m");
-    const double c = parameters_.get("socket_damping_ns_per_m");
-    const double depth = parameters_.get("socket_depth_m");
-    const Eigen::Vector3d seat = seat_W_;
-    const Eigen::Vector3d a = Eigen::Vector3d::UnitZ();
+    const UnplugSocket socket = socket_;
     std::shared_ptr<DetentState> detent = detent_;
-    robot.add_scene_force([=](control::ForceContext& context) {
-      const control::BodyKinematics plug = context.body(control::kHand);
-      const Eigen::Vector3d p = plug.X_WB.translation();
-      const Eigen::Vector3d v = plug.V_WB.head<3>();
-      const double s = (p - seat).dot(a);
-      const double v_a = v.dot(a);
-      Eigen::Vector3d f = Eigen::Vector3d::Zero();
-      if (!detent->released && k_d * s > release_n) {
-        detent->released = true;
-        detent->release_time_s = context.time_s();
-      }
-      if (!detent->released) {
-        f -= (k_d * s + c * v_a) * a;
-        detent->peak_pull_force_n = std::max(detent->peak_pull_force_n, k_d * s);
-      } else if (s < 0.0) {
-        f -= std::max(0.0, k_d * s + c * v_a) * a;  // the floor pushes, never pulls
-      }
-      if (s < depth) {
-        const Eigen::Vector3d r = (p - seat) - s * a;
-        const Eigen::Vector3d v_r = v - v_a * a;
-        f -= k_l * r + c * v_r;
-      }
-      detent->force_on_plug_W = f;
-      context.apply_force(control::kHand, p, f);
+    robot.add_held_sphere(Eigen::Vector3d(0.0, 0.0, socket.plug_length_m), 0.005);  // plug tip
+    robot.add_scene_force([socket, detent](control::ForceContext& context) {
+      const UnplugContact c = evaluate_unplug_contact(socket, context.body(control::kHand),
+                                                      &detent->latch, context.time_s());
+      detent->force_on_plug_W = c.f_W;
+      if (c.f_W.isZero()) return;
+      detent->peak_force_n = std::max(detent->peak_force_n, c.f_W.norm());
+      context.apply_force(control::kHand, c.p_W_tip, c.f_W);
     });
   }
 
@@ -150,17 +142,26 @@ class UnplugTask final : public Task {
   void observe(const control::RobotState& state, control::SimbodyPanda& /*robot*/) override {
     const Eigen::Vector3d& p = state.p_WE_m;
     const double speed = state.V_WE.head<3>().norm();
-    if (detent_->released) peak_speed_after_release_ = std::max(peak_speed_after_release_, speed);
+    const DetentLatch& latch = detent_->latch;
+    if (latch.released) peak_speed_after_release_ = std::max(peak_speed_after_release_, speed);
+    control::BodyKinematics tcp;
+    tcp.X_WB.translation() = p;
+    tcp.X_WB.linear() = state.Q_WE.toRotationMatrix();
+    const UnplugContact now = evaluate_unplug_contact(socket_, tcp, nullptr, 0.0);
     TaskProgress& out = progress_;
     out.time_s = state.time_s - start_time_s_;
     out.goal_error_m = (p - goal_W_).norm();
-    out.success = detent_->released && out.goal_error_m <= parameters_.get("goal_tolerance_m");
+    // Success means the plug was pulled out (released, out of the hole), is at the goal, and
+    // the socket never had to push harder than max_contact_force_n.
+    out.success = latch.released && !now.in_hole && !now.in_solid &&
+                  out.goal_error_m <= parameters_.get("goal_tolerance_m") &&
+                  detent_->peak_force_n <= parameters_.get("max_contact_force_n");
     out.done = out.success && speed < kRestSpeedMps;
     out.contact_force_W_n = detent_->force_on_plug_W;
-    out.metrics["released"] = detent_->released ? 1.0 : 0.0;
-    out.metrics["release_time_s"] =
-        detent_->released ? detent_->release_time_s - start_time_s_ : -1.0;
-    out.metrics["peak_pull_force_n"] = detent_->peak_pull_force_n;
+    out.metrics["released"] = latch.released ? 1.0 : 0.0;
+    out.metrics["release_time_s"] = latch.released ? latch.release_time_s - start_time_s_ : -1.0;
+    out.metrics["peak_pull_force_n"] = latch.peak_pull_force_n;
+    out.metrics["peak_socket_force_n"] = detent_->peak_force_n;
     out.metrics["peak_speed_after_release_mps"] = peak_speed_after_release_;
     out.metrics["plug_travel_m"] = (p - seat_W_).dot(Eigen::Vector3d::UnitZ());
   }
@@ -174,6 +175,7 @@ class UnplugTask final : public Task {
   const Eigen::Quaterniond Q_WE_{0.0, 1.0, 0.0, 0.0};  // pointing down, as the start pose
   Eigen::Vector3d seat_W_;
   Eigen::Vector3d goal_W_;
+  UnplugSocket socket_;
   control::Vector7d q_start_;
   double start_time_s_ = 0.0;
   double peak_speed_after_release_ = 0.0;

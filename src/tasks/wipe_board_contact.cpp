@@ -25,11 +25,31 @@ PadContact evaluate_pad_contact(const SpongeBoardContact& contact,
   out.p_W_pad = pad_center(contact, tcp.X_WB);
   out.p_W_contact = Eigen::Vector3d(out.p_W_pad.x(), out.p_W_pad.y(), contact.surface_z_m);
   const Eigen::Vector2d offset = out.p_W_pad.head<2>() - contact.board_center_xy_m;
-  const bool over_board = std::abs(offset.x()) <= contact.board_half_size_m.x() &&
-                          std::abs(offset.y()) <= contact.board_half_size_m.y();
+  const Eigen::Vector2d to_edge = contact.board_half_size_m - offset.cwiseAbs();
   const double penetration = contact.surface_z_m - out.p_W_pad.z();
-  if (!over_board || penetration <= 0.0) return out;
+  const double from_below = contact.thickness_m - penetration;
+  if (to_edge.minCoeff() < 0.0 || penetration <= 0.0 || from_below < 0.0) return out;
   const Eigen::Vector3d v = point_velocity(tcp, out.p_W_pad);
+  const int edge_axis = to_edge.x() <= to_edge.y() ? 0 : 1;
+  const double edge = to_edge[edge_axis];
+  if (edge < penetration || from_below < penetration) {
+    // Through an edge or the underside: a normal spring-damper, never pulling.
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();
+    double depth = from_below;
+    if (edge < from_below) {
+      n[edge_axis] = offset[edge_axis] >= 0.0 ? 1.0 : -1.0;
+      depth = edge;
+    } else {
+      n.z() = -1.0;
+    }
+    const double f =
+        std::max(0.0, contact.stiffness_n_per_m * depth - contact.damping_ns_per_m * v.dot(n));
+    out.in_contact = false;  // not the wiping face's contact: no wiping, no normal force
+    out.penetration_m = depth;
+    out.p_W_contact = out.p_W_pad;
+    out.f_W = f * n;
+    return out;
+  }
   // Spring-damper in the compression; the damper may not make the board pull the pad.
   const double f_n =
       std::max(0.0, contact.stiffness_n_per_m * penetration - contact.damping_ns_per_m * v.z());
@@ -89,7 +109,7 @@ ObstacleContact evaluate_obstacle_contact(const HandObstacleContact& contact,
 control::SceneForce make_pad_contact_force(const SpongeBoardContact& contact) {
   return [contact](control::ForceContext& context) {
     const PadContact c = evaluate_pad_contact(contact, context.body(control::kHand));
-    if (c.in_contact) context.apply_force(control::kHand, c.p_W_contact, c.f_W);
+    if (!c.f_W.isZero()) context.apply_force(control::kHand, c.p_W_contact, c.f_W);
   };
 }
 

@@ -13,13 +13,17 @@
 
 namespace ilosa::tasks {
 
-/// A horizontal board (its surface at z = surface_z_m, the solid below) and a sponge pad on the
-/// TCP. The pad's face is a disc of pad_radius_m centred pad_offset_m beyond the TCP along the
-/// TCP's z axis (the approach axis, pointing down at the start pose).
+/// A horizontal board (a slab: its surface at z = surface_z_m, `thickness_m` thick, of half
+/// sizes board_half_size_m) and a sponge pad on the TCP. The pad's centre inside the slab is
+/// pushed out through the surface it has penetrated least: the top (the wiping contact, with
+/// friction), an edge (sideways) or the underside (down); outside the slab nothing acts. The pad's
+/// face is a disc of pad_radius_m centred pad_offset_m beyond the TCP along the TCP's z axis (the
+/// approach axis, pointing down at the start pose).
 struct SpongeBoardContact {
   Eigen::Vector2d board_center_xy_m = Eigen::Vector2d(0.45, 0.0);
   Eigen::Vector2d board_half_size_m = Eigen::Vector2d(0.2, 0.15);  ///< beyond it, no board
   double surface_z_m = 0.25;
+  double thickness_m = 0.02;
   double pad_offset_m = 0.02;
   double pad_radius_m = 0.03;
   /// Sponge compression: a kitchen sponge is about 5 kN/m; with the arm's 600 N/m in series a
@@ -37,9 +41,9 @@ struct SpongeBoardContact {
 
 /// One evaluation of the pad–board contact.
 struct PadContact {
-  bool in_contact = false;
-  double normal_force_n = 0.0;                            ///< ≥ 0, along +z on the pad
-  double penetration_m = 0.0;                             ///< sponge compression (> 0 in contact)
+  bool in_contact = false;      ///< the wiping face on the board's top (not an edge or underside)
+  double normal_force_n = 0.0;  ///< ≥ 0, along +z on the pad
+  double penetration_m = 0.0;   ///< sponge compression (> 0 in contact)
   Eigen::Vector3d p_W_pad = Eigen::Vector3d::Zero();      ///< pad centre
   Eigen::Vector3d p_W_contact = Eigen::Vector3d::Zero();  ///< pad centre projected on the board
   Eigen::Vector3d f_W = Eigen::Vector3d::Zero();  ///< force of the board on the pad (N, in W)

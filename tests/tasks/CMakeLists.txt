@@ -8,7 +8,8 @@ add_executable(tasks_test
   push_box_task_test.cpp
   teacher_test.cpp
   wipe_board_test.cpp
-  insert_plug_test.cpp)
+  insert_plug_test.cpp
+  scene_contact_test.cpp)
 target_link_libraries(tasks_test PRIVATE ilosa::tasks ilosa_test_support GTest::gtest_main
   ilosa_compile_options)
 gtest_discover_tests(tasks_test TEST_PREFIX "tasks." WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}

@@ -1,0 +1,43 @@
+#include "experiments/reflex_record.hpp"
+
+#include <limits>
+
+namespace ilosa::experiments {
+
+nlohmann::json reflexes_to_json(const std::vector<ReflexEvent>& events) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const ReflexEvent& e : events) {
+    list.push_back({{"phase", e.phase == Phase::kEvaluation ? "evaluation" : "interaction"},
+                    {"episode", e.episode},
+                    {"reflex", e.reflex.limit},
+                    {"joint", e.reflex.joint},
+                    {"reflex_at_s", e.reflex.at_s},
+                    {"reflex_limit", e.reflex.limit_value},
+                    {"reflex_value", e.reflex.value}});
+  }
+  return list;
+}
+
+void add_reflex_metrics(const std::vector<ReflexEvent>& events,
+                        std::map<std::string, double>& metrics) {
+  int evaluation = 0;
+  for (const ReflexEvent& e : events) {
+    if (e.phase != Phase::kEvaluation) continue;
+    if (evaluation++ == 0) {
+      metrics["reflex_at_s"] = e.reflex.at_s;
+      metrics["reflex_limit"] = e.reflex.limit_value;
+      metrics["reflex_value"] = e.reflex.value;
+    }
+  }
+  metrics["reflex"] = evaluation;
+}
+
+std::map<std::string, int> count_evaluation_reflexes(const nlohmann::json& reflexes) {
+  std::map<std::string, int> counts;
+  if (!reflexes.is_array()) return counts;
+  for (const auto& e : reflexes)
+    if (e.value("phase", "") == "evaluation") ++counts[e.value("reflex", "unknown")];
+  return counts;
+}
+
+}  // namespace ilosa::experiments

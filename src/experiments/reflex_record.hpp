@@ -1,0 +1,35 @@
+#pragma once
+// The reflexes of a run's roll-outs (control/reflexes.hpp) as the run's record keeps them:
+// metrics.json's `reflexes` list (one entry per roll-out that a reflex ended: phase, episode,
+// `reflex` the limit's name, `joint`, `reflex_at_s` since the roll-out's start, `reflex_limit`,
+// `reflex_value`) and four numbers among its metrics: `reflex` (evaluation roll-outs ended by
+// a reflex) and `reflex_at_s`, `reflex_limit`, `reflex_value` of the first of them (absent
+// without one). summary.json counts them per variant (`reflexes`, `reflex_limits`).
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "control/reflexes.hpp"
+#include "experiments/timeseries.hpp"
+
+namespace ilosa::experiments {
+
+struct ReflexEvent {
+  Phase phase = Phase::kEvaluation;
+  int episode = 0;
+  control::Reflex reflex;  ///< at_s counted from the roll-out's start
+};
+
+/// The `reflexes` list of metrics.json.
+nlohmann::json reflexes_to_json(const std::vector<ReflexEvent>& events);
+
+/// Adds `reflex`, `reflex_at_s`, `reflex_limit`, `reflex_value` to a run's metrics.
+void add_reflex_metrics(const std::vector<ReflexEvent>& events,
+                        std::map<std::string, double>& metrics);
+
+/// Evaluation reflexes of a `reflexes` list per limit name (for summary.json).
+std::map<std::string, int> count_evaluation_reflexes(const nlohmann::json& reflexes);
+
+}  // namespace ilosa::experiments
