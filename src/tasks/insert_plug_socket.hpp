@@ -34,9 +34,10 @@ struct PlugSocketContact {
   double face_stiffness_n_per_m = 100000.0;  ///< 0.5 mm under 50 N (ω·h = 0.22 at 2 kg)
   double wall_stiffness_n_per_m = 100000.0;  ///< the block's plastic, like the face
   /// The bottom: 100 N (the most the arm pushes along the tool axis, docs/tasks.md) sink it
-  /// 0.5 mm; critically damped for the hand's ~2 kg (ω·h = 0.32), so a plug does not bounce.
+  /// 0.5 mm (ω·h = 0.32 on the hand's ~2 kg); damping ratio 0.3, so a plug arriving at
+  /// 0.3 m/s meets 120 N of damping, not the 360 N of critical damping, and settles at once.
   double bottom_stiffness_n_per_m = 200000.0;
-  double bottom_damping_ns_per_m = 1200.0;
+  double bottom_damping_ns_per_m = 400.0;
   double contact_damping_ns_per_m = 100.0;  ///< of the face, walls and sides (normal only)
   double axial_damping_ns_per_m = 20.0;     ///< rubbing inside the hole
   double wall_friction = 0.3;

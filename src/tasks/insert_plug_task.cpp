@@ -51,8 +51,9 @@ std::vector<ParameterSpec> InsertPlugTask::parameter_specs() {
       {"success_depth_margin_m", 0.001, 0.0001, 0.005,
        "seated: the tip's depth within this of the hole's depth (either way)"},
       {"max_axis_angle_rad", 0.087, 0.005, 0.5, "seated: the plug's axis within this of vertical"},
-      {"max_contact_force_n", 100.0, 10.0, 1000.0,
-       "success needs the socket's force on the plug below this throughout the episode"},
+      {"max_contact_force_n", 250.0, 10.0, 1000.0,
+       "success needs the socket's force on the plug below this throughout the episode (the "
+       "most the controller commands along an axis, 5000 N/m x 0.05 m)"},
       {"block_half_size_m", 0.04, 0.01, 0.2, "the socket block's face: a square of this half side"},
       {"path_variation_m", 0.01, 0.0, 0.05,
        "lateral bend of the demonstrations' approach (index > 0)"},
