@@ -1,5 +1,8 @@
 # Experiment A′ of the ILoSA paper: the unplugging task evaluated under random pushes of
 # N(10, 5) N per axis every 0.2 s, with the stabilising prior (Eq. 6) on and off, five runs each.
+# One policy per seed: both variants teach alike (with the prior, as ILoSA runs) and differ only
+# in what the evaluation executes; the seeded pushes are the same for both. Each run records the
+# policy's policy_sha256 and the report checks that the two variants of a seed share it.
 # Paper: mean goal error 33.7 cm without the prior (3 of 5 runs diverged), 3.3 cm with it.
 name: A2-unplug-disturbance
 description: unplug under random disturbance, stabilising prior on vs off
@@ -14,6 +17,7 @@ learner:
   attractor_kernel: ilosa-2022
   update_rule: pseudo-inverse
   optimizer_restarts: 5
+  stabilizer: variance-gradient
 interaction: {max_correction_rounds: 2, duration_s: 12}
 evaluation:
   rollouts: 1
@@ -21,8 +25,8 @@ evaluation:
   disturbance: {mean_n: 10, stddev_n: 5, period_s: 0.2, hold_s: 0.2, random_sign: true}
 seeds: [1, 2, 3, 4, 5]
 variants:
-  prior-on: {learner: {stabilizer: variance-gradient}}
-  prior-off: {learner: {stabilizer: none}}
+  prior-on: {evaluation: {stabilizer: variance-gradient}}
+  prior-off: {evaluation: {stabilizer: none}}
 quick:
   seeds: [1]
   learner: {optimizer_restarts: 1}

@@ -2,6 +2,9 @@
 # pressing normal to it (every cell of the target area must see >= 5 N during a loop); then the
 # same with a shelf above the board's far side that limits the motion. Paper: consistency (max
 # RMSE between loops) 0.3 cm, data efficiency 98.5 % (83.1 % when adapting to the obstacle).
+# The obstacle variant is the paper's adaptation (Fig. 7): the free loop is demonstrated, the
+# shelf is placed afterwards, and the person corrects the running policy around it (up to 3
+# rounds); its data efficiency is that of the adaptation.
 name: C-wipe-board
 description: periodic wiping (5 loops), consistency; obstacle adaptation
 task:
@@ -22,7 +25,10 @@ evaluation: {rollouts: 1, duration_s: 26}
 seeds: {first: 1, count: 10}
 variants:
   free: {}
-  obstacle: {task: {parameters: {obstacle: 1}}}
+  obstacle:
+    task: {parameters: {obstacle: 1}}
+    teacher: {demonstration_task_parameters: {obstacle: 0}}
+    interaction: {max_correction_rounds: 3}
 quick:
   seeds: [1]
   task: {parameters: {loops: 2}}

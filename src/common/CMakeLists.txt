@@ -1,3 +1,3 @@
 ilosa_add_library(common
-  SOURCES csv_table.cpp atomic_file.cpp
+  SOURCES csv_table.cpp atomic_file.cpp sha256.cpp
   PUBLIC_DEPS Eigen3::Eigen)

@@ -85,11 +85,17 @@ class Episode {
 
   EpisodeOutput run() {
     const auto start = std::chrono::steady_clock::now();
-    build_scene(config_.task_parameters);
-    teacher_ = std::make_unique<tasks::ScriptedTeacher>(
-        *task_, teacher_for_run(config_.teacher, run_.seed_index), run_.seed);
-
+    const bool own_demonstration_scene = !config_.teacher.demonstration_task_parameters.empty();
+    build_scene(demonstration_task_parameters(config_));
+    make_teacher();
     demonstrate_and_train();
+    if (own_demonstration_scene) {
+      // The scene changes after the demonstrations; the person now corrects in the new one
+      // (the demonstration scene stays alive: nothing refers to it any more).
+      retire_scene();
+      build_scene(config_.task_parameters);
+      make_teacher();
+    }
     interact();
     evaluate();
 
@@ -100,8 +106,10 @@ class Episode {
     out.record.sweep_point = run_.sweep_point;
     out.record.seed = run_.seed;
     out.record.config = config_.to_json();
-    out.record.config["teacher"]["profile_used"] = teacher_->profile().name;
+    out.record.config["teacher"]["profile_used"] = profile_used_;
     out.record.metrics = metrics_.finish(*learner_, recorder_, config_, task_->intent(0).loops > 1);
+    out.record.text_metrics["policy_sha256"] = policy_sha256_;
+    out.loops = metrics_.loops_table();
     out.record.wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     out.timeseries = recorder_.table();
@@ -112,6 +120,20 @@ class Episode {
  private:
   void say(const std::string& line) const {
     if (progress_) progress_(run_.id() + ": " + line);
+  }
+
+  void make_teacher() {
+    teacher_ = std::make_unique<tasks::ScriptedTeacher>(
+        *task_, teacher_for_run(config_.teacher, run_.seed_index), run_.seed);
+    profile_used_ = teacher_->profile().name;
+  }
+
+  // Keeps the current scene alive (a teacher or the recorder may still refer to it) but
+  // unused.
+  void retire_scene() {
+    retired_teachers_.push_back(std::move(teacher_));
+    retired_tasks_.push_back(std::move(task_));
+    retired_robots_.push_back(std::move(robot_));
   }
 
   void build_scene(const nlohmann::json& parameters) {
@@ -126,7 +148,7 @@ class Episode {
     for (int i = 0; i < config_.teacher.demonstrations; ++i) {
       task_->reset(*robot_);
       const auto recording = teacher_->demonstrate(*robot_, i);
-      metrics_.add_demonstration(recording.duration_s());
+      metrics_.add_demonstration(recording);
       demos.push_back(to_demonstration(recording));
     }
     say("recorded " + std::to_string(demos.size()) + " demonstration(s), " +
@@ -217,12 +239,11 @@ class Episode {
     if (!ec.task_parameters.empty()) {
       // A fresh scene for the evaluation's parameters; the teaching scene stays alive (the
       // teacher refers to its task) but is not used again.
-      nlohmann::json parameters = config_.task_parameters;
-      parameters.merge_patch(ec.task_parameters);
-      teaching_task_ = std::move(task_);
-      teaching_robot_ = std::move(robot_);
-      build_scene(parameters);
+      retire_scene();
+      build_scene(evaluation_task_parameters(config_));
     }
+    if (!ec.stabilizer.empty()) learner_->set_stabilizer(ec.stabilizer);
+    policy_sha256_ = learners::policy_sha256(*learner_);
     for (int k = 0; k < ec.rollouts; ++k) {
       std::shared_ptr<RecordedDisturbance> disturbance;
       if (ec.disturbance) {
@@ -251,9 +272,13 @@ class Episode {
   ProgressSink progress_;
   std::unique_ptr<tasks::Task> task_;
   std::unique_ptr<control::SimbodyPanda> robot_;
-  std::unique_ptr<tasks::Task> teaching_task_;
-  std::unique_ptr<control::SimbodyPanda> teaching_robot_;
   std::unique_ptr<tasks::ScriptedTeacher> teacher_;
+  // Scenes no longer used, in the order they were retired (a teacher before its task).
+  std::vector<std::unique_ptr<tasks::ScriptedTeacher>> retired_teachers_;
+  std::vector<std::unique_ptr<tasks::Task>> retired_tasks_;
+  std::vector<std::unique_ptr<control::SimbodyPanda>> retired_robots_;
+  std::string policy_sha256_;
+  std::string profile_used_;
   std::unique_ptr<learners::IlosaLearner> learner_;
   learners::Command command_;
   TimeseriesRecorder recorder_;
@@ -278,6 +303,7 @@ EpisodeOutput run_episode(const PlannedRun& run, const ProgressSink& progress) {
 void write_episode(EpisodeOutput& output, const std::string& dir) {
   std::filesystem::create_directories(dir);
   if (output.timeseries.rows() > 0) output.timeseries.write(dir + "/timeseries.csv", 9);
+  if (output.loops.rows() > 0) output.loops.write(dir + "/loops.csv", 9);
   if (output.learner) {
     try {
       learners::save_model(*output.learner, dir + "/model.json");

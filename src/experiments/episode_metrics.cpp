@@ -2,38 +2,34 @@
 
 #include <cmath>
 #include <limits>
-
-#include <Eigen/Eigenvalues>
-
-#include "experiments/metrics.hpp"
+#include <set>
 
 namespace ilosa::experiments {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double ratio_or_nan(double a, double b) { return b > 0 && std::isfinite(a) ? a / b : kNaN; }
+}  // namespace
+
+bool per_loop_metric(const std::string& key, int& loop, std::string& field) {
+  if (key.rfind("loop_", 0) != 0) return false;
+  const auto end = key.find('_', 5);
+  if (end == std::string::npos || end == 5) return false;
+  const std::string digits = key.substr(5, end - 5);
+  if (digits.find_first_not_of("0123456789") != std::string::npos) return false;
+  loop = std::stoi(digits);
+  field = key.substr(end + 1);
+  return !field.empty();
+}
+
+void EpisodeMetrics::add_demonstration(const tasks::DemonstrationRecording& recording) {
+  demo_time_s_ += recording.duration_s();
+  if (recording.time_s.size() > 1) demo_speed_.add(recording.time_s, recording.positions_m);
 }
 
 void EpisodeMetrics::add_rollout(Phase phase, int episode, const tasks::TaskProgress& progress,
                                  double duration_s, bool diverged, bool feedback) {
   rollouts_.push_back({phase, episode, progress, duration_s, diverged, feedback});
-}
-
-std::pair<double, int> loop_consistency(const Eigen::Ref<const Eigen::MatrixXd>& positions,
-                                        const Eigen::Ref<const Eigen::MatrixXd>& contact_forces,
-                                        double contact_n) {
-  Eigen::Index first = 0;
-  while (first < positions.rows() && contact_forces.row(first).norm() < contact_n) ++first;
-  if (positions.rows() - first < 3) return {kNaN, 0};
-  const Eigen::MatrixXd p = positions.bottomRows(positions.rows() - first);
-  const Eigen::MatrixXd centred = p.rowwise() - p.colwise().mean();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(centred.transpose() * centred);
-  // Eigenvalues ascend: the last two eigenvectors span the plane of the loops.
-  const Eigen::MatrixXd planar = centred * eig.eigenvectors().rightCols(2);
-  const auto bounds = loop_boundaries(planar, 0, 1);
-  std::vector<Eigen::MatrixXd> loops;
-  for (std::size_t k = 0; k + 1 < bounds.size(); ++k)
-    loops.emplace_back(p.middleRows(bounds[k], bounds[k + 1] - bounds[k] + 1));
-  if (loops.size() < 2) return {kNaN, static_cast<int>(loops.size())};
-  return {consistency_m(loops), static_cast<int>(loops.size())};
 }
 
 std::map<std::string, double> EpisodeMetrics::finish(const learners::IlosaLearner& learner,
@@ -54,28 +50,52 @@ std::map<std::string, double> EpisodeMetrics::finish(const learners::IlosaLearne
 
   double interaction_s = 0;
   int rounds = 0, correction_rounds = 0;
+  bool last_round_had_feedback = false;
   std::vector<const Rollout*> evaluation;
   for (const auto& r : rollouts_) {
     if (r.phase == Phase::kInteraction) {
       interaction_s += r.duration_s;
       ++rounds;
       if (r.feedback) ++correction_rounds;
+      last_round_had_feedback = r.feedback || !r.progress.success;
     } else {
       evaluation.push_back(&r);
     }
   }
   m["interaction_rounds"] = rounds;
   m["correction_rounds"] = correction_rounds;
+  // The teaching stopped because the cap was reached, not because a round went without
+  // feedback and succeeded: the rounds and the teaching time are censored at the cap.
+  m["rounds_at_cap"] =
+      rounds >= config.interaction.max_correction_rounds && last_round_had_feedback ? 1 : 0;
   m["interaction_time_s"] = interaction_s;
   m["total_teaching_time_s"] = demo_time_s_ + interaction_s;
 
   double successes = 0, goal_error = 0, diverged = 0;
   std::map<std::string, std::vector<double>> task_metrics;
+  std::vector<double> consistency;
+  double consistency_loops = 0;
+  SpeedSummary eval_speed;
   for (const Rollout* r : evaluation) {
-    successes += r->progress.success && !r->diverged ? 1 : 0;
+    const bool success = r->progress.success && !r->diverged;
+    successes += success ? 1 : 0;
     goal_error += r->progress.goal_error_m;
     diverged += r->diverged ? 1 : 0;
-    for (const auto& [key, value] : r->progress.metrics) task_metrics[key].push_back(value);
+    int loop = 0;
+    std::string field;
+    for (const auto& [key, value] : r->progress.metrics)
+      if (!per_loop_metric(key, loop, field)) task_metrics[key].push_back(value);
+    if (periodic && success) {
+      const auto it = r->progress.metrics.find("consistency_m");
+      const auto wiped = r->progress.metrics.find("loops_wiped");
+      if (it != r->progress.metrics.end() && std::isfinite(it->second)) {
+        consistency.push_back(it->second);
+        consistency_loops += wiped != r->progress.metrics.end() ? wiped->second : 0;
+      }
+    }
+    const auto [first, last] = series.range(Phase::kEvaluation, r->episode);
+    if (last - first > 1)
+      eval_speed.add(series.column("t", first, last), series.columns({"x", "y", "z"}, first, last));
   }
   const double n = static_cast<double>(evaluation.size());
   m["success_rate"] = n > 0 ? successes / n : kNaN;
@@ -83,21 +103,51 @@ std::map<std::string, double> EpisodeMetrics::finish(const learners::IlosaLearne
   m["diverged_rollouts"] = diverged;
   for (const auto& [key, values] : task_metrics)
     if (!m.count(key)) m[key] = mean_and_std(values).mean;
-
   if (periodic) {
-    std::vector<double> consistency, loops;
-    for (const Rollout* r : evaluation) {
-      const auto [first, last] = series.range(Phase::kEvaluation, r->episode);
-      if (last - first < 3) continue;
-      const auto [cons, count] = loop_consistency(series.columns({"x", "y", "z"}, first, last),
-                                                  series.columns({"fx", "fy", "fz"}, first, last));
-      consistency.push_back(cons);
-      loops.push_back(count);
-    }
+    // Over the wiped loops of successful roll-outs only: loops that did not do the task, or
+    // roll-outs that wiped nothing, have no consistency to contribute.
     m["consistency_m"] = consistency.empty() ? kNaN : mean_and_std(consistency).mean;
-    m["loops_completed"] = loops.empty() ? 0 : mean_and_std(loops).mean;
+    m["consistency_loops"] = consistency_loops;
   }
+  m["demo_peak_speed_mps"] = demo_speed_.peak_mps();
+  m["demo_mean_speed_mps"] = demo_speed_.mean_mps();
+  m["eval_peak_speed_mps"] = eval_speed.peak_mps();
+  m["eval_mean_speed_mps"] = eval_speed.mean_mps();
+  m["eval_demo_peak_speed_ratio"] = ratio_or_nan(eval_speed.peak_mps(), demo_speed_.peak_mps());
+  m["eval_demo_mean_speed_ratio"] = ratio_or_nan(eval_speed.mean_mps(), demo_speed_.mean_mps());
   return m;
+}
+
+CsvTable EpisodeMetrics::loops_table() const {
+  std::set<std::string> fields;
+  std::vector<std::map<std::string, double>> rows;
+  for (const auto& r : rollouts_) {
+    if (r.phase != Phase::kEvaluation) continue;
+    std::map<int, std::map<std::string, double>> loops;
+    int loop = 0;
+    std::string field;
+    for (const auto& [key, value] : r.progress.metrics)
+      if (per_loop_metric(key, loop, field)) {
+        loops[loop][field] = value;
+        fields.insert(field);
+      }
+    for (auto& [k, values] : loops) {
+      values["rollout"] = r.episode;
+      values["loop"] = k;
+      rows.push_back(values);
+    }
+  }
+  std::vector<std::string> header = {"rollout", "loop"};
+  header.insert(header.end(), fields.begin(), fields.end());
+  Eigen::MatrixXd values(static_cast<Eigen::Index>(rows.size()),
+                         static_cast<Eigen::Index>(header.size()));
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    for (std::size_t j = 0; j < header.size(); ++j) {
+      const auto it = rows[i].find(header[j]);
+      values(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
+          it != rows[i].end() ? it->second : kNaN;
+    }
+  return CsvTable(header, values);
 }
 
 }  // namespace ilosa::experiments

@@ -8,12 +8,24 @@
 #include "experiments/teacher_selection.hpp"
 #include "experiments/yaml_json.hpp"
 #include "learners/config_io.hpp"
+#include "learners/stabilizer.hpp"
 #include "tasks/task_registry.hpp"
 
 namespace ilosa::experiments {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// A mapping of numbers (task parameters and their patches); {} when absent.
+nlohmann::json numeric_mapping(JsonReader& r, const std::string& key) {
+  const auto& mapping = r.raw(key);
+  if (mapping.is_null()) return nlohmann::json::object();
+  if (!mapping.is_object()) fail_field(r.field_path(key), "must be a mapping", mapping);
+  for (auto it = mapping.begin(); it != mapping.end(); ++it)
+    if (!it->is_number())
+      fail_field(join_path(r.field_path(key), it.key()), "must be a number", *it);
+  return mapping;
+}
 
 // The learner's messages read "learner config: <field> <rule>"; say it as "<path>.<field>: <rule>".
 [[noreturn]] void rethrow_learner_error(const InvalidInput& e, const std::string& path) {
@@ -114,7 +126,8 @@ nlohmann::json RunConfig::to_json() const {
   d["teacher"] = {{"profile", teacher.profiles},
                   {"demonstrations", teacher.demonstrations},
                   {"parameters", teacher.parameters},
-                  {"population_seed", teacher.population_seed}};
+                  {"population_seed", teacher.population_seed},
+                  {"demonstration_task_parameters", teacher.demonstration_task_parameters}};
   d["robot"] = {{"max_position_error_m", robot.max_position_error_m},
                 {"joint_friction", robot.joint_friction}};
   d["learner"] = learners::config_to_json(learner);
@@ -124,6 +137,7 @@ nlohmann::json RunConfig::to_json() const {
   d["evaluation"] = {{"rollouts", evaluation.rollouts},
                      {"duration_s", evaluation.duration_s},
                      {"task_parameters", evaluation.task_parameters}};
+  if (!evaluation.stabilizer.empty()) d["evaluation"]["stabilizer"] = evaluation.stabilizer;
   if (evaluation.disturbance) {
     d["evaluation"]["disturbance"] = {
         {"mean_n", o.mean_n},           {"stddev_n", o.stddev_n},
@@ -137,6 +151,18 @@ nlohmann::json RunConfig::to_json() const {
   return d;
 }
 
+nlohmann::json demonstration_task_parameters(const RunConfig& config) {
+  nlohmann::json parameters = config.task_parameters;
+  parameters.merge_patch(config.teacher.demonstration_task_parameters);
+  return parameters;
+}
+
+nlohmann::json evaluation_task_parameters(const RunConfig& config) {
+  nlohmann::json parameters = config.task_parameters;
+  parameters.merge_patch(config.evaluation.task_parameters);
+  return parameters;
+}
+
 RunConfig parse_run_config(const nlohmann::json& run_part, const std::string& path) {
   JsonReader root(run_part, path);
   RunConfig c;
@@ -148,15 +174,7 @@ RunConfig parse_run_config(const nlohmann::json& run_part, const std::string& pa
     if (!name.is_string() || name.get<std::string>().empty())
       fail_field(r.field_path("name"), "must be a task name", name);
     c.task = name.get<std::string>();
-    const auto& parameters = r.raw("parameters");
-    if (!parameters.is_null() && !parameters.is_object())
-      fail_field(r.field_path("parameters"), "must be a mapping", parameters);
-    if (parameters.is_object()) {
-      for (auto it = parameters.begin(); it != parameters.end(); ++it)
-        if (!it->is_number())
-          fail_field(join_path(r.field_path("parameters"), it.key()), "must be a number", *it);
-      c.task_parameters = parameters;
-    }
+    c.task_parameters = numeric_mapping(r, "parameters");
     r.finish();
   }
   {
@@ -166,16 +184,9 @@ RunConfig parse_run_config(const nlohmann::json& run_part, const std::string& pa
         static_cast<int>(r.integer_at_least("demonstrations", c.teacher.demonstrations, 1));
     if (c.teacher.demonstrations > 20)
       fail_field(r.field_path("demonstrations"), "must be <= 20", c.teacher.demonstrations);
-    const auto& parameters = r.raw("parameters");
-    if (!parameters.is_null() && !parameters.is_object())
-      fail_field(r.field_path("parameters"), "must be a mapping", parameters);
-    if (parameters.is_object()) {
-      for (auto it = parameters.begin(); it != parameters.end(); ++it)
-        if (!it->is_number())
-          fail_field(join_path(r.field_path("parameters"), it.key()), "must be a number", *it);
-      c.teacher.parameters = parameters;
-    }
+    c.teacher.parameters = numeric_mapping(r, "parameters");
     c.teacher.population_seed = r.seed("population_seed", c.teacher.population_seed);
+    c.teacher.demonstration_task_parameters = numeric_mapping(r, "demonstration_task_parameters");
     r.finish();
   }
   {
@@ -198,14 +209,14 @@ RunConfig parse_run_config(const nlohmann::json& run_part, const std::string& pa
     c.evaluation.rollouts =
         static_cast<int>(r.integer_at_least("rollouts", c.evaluation.rollouts, 1));
     c.evaluation.duration_s = r.number_in("duration_s", c.evaluation.duration_s, 0.01, 3600);
-    const auto& evaluation_parameters = r.raw("task_parameters");
-    if (!evaluation_parameters.is_null()) {
-      if (!evaluation_parameters.is_object())
-        fail_field(r.field_path("task_parameters"), "must be a mapping", evaluation_parameters);
-      for (auto it = evaluation_parameters.begin(); it != evaluation_parameters.end(); ++it)
-        if (!it->is_number())
-          fail_field(join_path(r.field_path("task_parameters"), it.key()), "must be a number", *it);
-      c.evaluation.task_parameters = evaluation_parameters;
+    c.evaluation.task_parameters = numeric_mapping(r, "task_parameters");
+    const auto& stabilizer = r.raw("stabilizer");
+    if (!stabilizer.is_null()) {
+      const auto names = learners::stabilizer_names();
+      if (!stabilizer.is_string() ||
+          std::find(names.begin(), names.end(), stabilizer.get<std::string>()) == names.end())
+        fail_field(r.field_path("stabilizer"), "must be a stabiliser name", stabilizer);
+      c.evaluation.stabilizer = stabilizer.get<std::string>();
     }
     const auto& disturbance = r.raw("disturbance");
     c.evaluation.disturbance = !disturbance.is_null();
@@ -224,6 +235,7 @@ RunConfig parse_run_config(const nlohmann::json& run_part, const std::string& pa
   } catch (const InvalidInput& e) {
     throw InvalidInput(root.field_path("task") + ": " + e.what());
   }
+  const tasks::ParameterMap teaching_parameters = parameters;
   for (auto it = c.evaluation.task_parameters.begin(); it != c.evaluation.task_parameters.end();
        ++it)
     parameters[it.key()] = it->get<double>();
@@ -231,6 +243,15 @@ RunConfig parse_run_config(const nlohmann::json& run_part, const std::string& pa
     tasks::make_task(c.task, parameters);
   } catch (const InvalidInput& e) {
     throw InvalidInput(root.field_path("evaluation.task_parameters") + ": " + e.what());
+  }
+  parameters = teaching_parameters;
+  for (auto it = c.teacher.demonstration_task_parameters.begin();
+       it != c.teacher.demonstration_task_parameters.end(); ++it)
+    parameters[it.key()] = it->get<double>();
+  try {
+    tasks::make_task(c.task, parameters);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(root.field_path("teacher.demonstration_task_parameters") + ": " + e.what());
   }
   for (std::size_t k = 0; k < c.teacher.profiles.size(); ++k)
     teacher_for_run(c.teacher, k, root.field_path("teacher"));

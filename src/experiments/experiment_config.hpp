@@ -39,6 +39,11 @@ struct TeacherConfig {
   /// Seed of the user population for the profile name `population`: run k is taught by
   /// tasks::sample_user(k, population_seed) (experiment D's 15 participants).
   std::uint64_t population_seed = 1;
+  /// Task parameters of the scene the demonstrations are given in (a patch over
+  /// task.parameters; empty: the run's scene). Experiment C's obstacle variant demonstrates the
+  /// free loop and places the shelf afterwards, for the person to correct the running policy
+  /// around it (the paper's Fig. 7).
+  nlohmann::json demonstration_task_parameters = nlohmann::json::object();
 };
 
 /// Robot options the runner may change (the task gives the rest).
@@ -69,6 +74,10 @@ struct EvaluationConfig {
   /// The paper's random pushes (A′); seeded per run and roll-out.
   bool disturbance = false;
   control::RandomForceDisturbance::Options disturbance_options;
+  /// The stabiliser the evaluation executes ("variance-gradient", "none"; empty: the learner's).
+  /// The stabilising prior is an execution component: A′ evaluates one taught policy with it
+  /// on and off.
+  std::string stabilizer;
 };
 
 struct RunConfig {
@@ -84,6 +93,12 @@ struct RunConfig {
   /// Every resolved field (learner: every LearnerConfig field), as results record it.
   nlohmann::json to_json() const;
 };
+
+/// The task parameters of each phase: the demonstrations' scene (task.parameters patched by
+/// teacher.demonstration_task_parameters), the interaction's (task.parameters) and the
+/// evaluation's (patched by evaluation.task_parameters).
+nlohmann::json demonstration_task_parameters(const RunConfig& config);
+nlohmann::json evaluation_task_parameters(const RunConfig& config);
 
 /// Parses the run part (keys task, teacher, learner, robot, interaction, evaluation); `path`
 /// prefixes every error's field path.

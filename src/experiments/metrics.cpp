@@ -1,5 +1,6 @@
 #include "experiments/metrics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -20,8 +21,7 @@ MeanStd mean_and_std(const std::vector<double>& values) {
       ++out.n;
     }
   if (out.n == 0) {
-    out.mean = kNaN;
-    out.std = kNaN;
+    out.mean = out.std = out.median = out.q1 = out.q3 = kNaN;
     return out;
   }
   out.mean = sum / static_cast<double>(out.n);
@@ -29,7 +29,52 @@ MeanStd mean_and_std(const std::vector<double>& values) {
   for (double x : values)
     if (std::isfinite(x)) squares += (x - out.mean) * (x - out.mean);
   out.std = out.n > 1 ? std::sqrt(squares / static_cast<double>(out.n - 1)) : 0.0;
+  std::vector<double> sorted;
+  for (double x : values)
+    if (std::isfinite(x)) sorted.push_back(x);
+  std::sort(sorted.begin(), sorted.end());
+  const auto quantile = [&](double q) {
+    const double s = q * static_cast<double>(sorted.size() - 1);
+    const auto i = static_cast<std::size_t>(s);
+    const double w = s - static_cast<double>(i);
+    return i + 1 < sorted.size() ? (1 - w) * sorted[i] + w * sorted[i + 1] : sorted[i];
+  };
+  out.median = quantile(0.5);
+  out.q1 = quantile(0.25);
+  out.q3 = quantile(0.75);
   return out;
+}
+
+SpeedSummary::SpeedSummary(double window_s, double moving_mps)
+    : window_s_(window_s), moving_mps_(moving_mps) {
+  require(window_s > 0 && moving_mps >= 0,
+          "speed summary: window must be > 0 and threshold >= 0, got ", window_s, " and ",
+          moving_mps);
+}
+
+void SpeedSummary::add(const Eigen::Ref<const Eigen::VectorXd>& t,
+                       const Eigen::Ref<const Eigen::MatrixXd>& positions) {
+  require(t.size() == positions.rows(), "speed summary: ", t.size(), " times but ",
+          positions.rows(), " position rows");
+  Eigen::Index j = 0;
+  for (Eigen::Index i = 0; i < t.size(); ++i) {
+    // The first sample at least one window later (a round-off below a sample period counts).
+    j = std::max(j, i + 1);
+    while (j < t.size() && t(j) - t(i) < window_s_ - 1e-9) ++j;
+    if (j >= t.size()) break;
+    const double speed = (positions.row(j) - positions.row(i)).norm() / (t(j) - t(i));
+    peak_ = std::max(peak_, speed);
+    if (speed > moving_mps_) {
+      moving_sum_ += speed;
+      ++moving_windows_;
+    }
+  }
+}
+
+double SpeedSummary::peak_mps() const { return peak_ >= 0 ? peak_ : kNaN; }
+
+double SpeedSummary::mean_mps() const {
+  return moving_windows_ > 0 ? moving_sum_ / static_cast<double>(moving_windows_) : kNaN;
 }
 
 double rmse(const Eigen::Ref<const Eigen::MatrixXd>& a,

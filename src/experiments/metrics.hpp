@@ -12,9 +12,36 @@ struct MeanStd {
   double mean = 0;
   double std = 0;  ///< sample standard deviation (n − 1); 0 for a single value
   std::size_t n = 0;
+  /// Robust companions, for metrics a few runaways dominate: median and the quartiles (linear
+  /// interpolation between order statistics); NaN without values.
+  double median = 0;
+  double q1 = 0;
+  double q3 = 0;
 };
-/// Mean and sample standard deviation; NaNs are skipped (n counts the finite values).
+/// Mean, sample standard deviation, median and quartiles; NaNs are skipped (n counts the
+/// finite values).
 MeanStd mean_and_std(const std::vector<double>& values);
+
+/// The speed of a recorded motion, estimated alike for a 10 Hz demonstration and a 100 Hz
+/// roll-out: |p(t + w) − p(t)| / w over a window w (0.1 s: one sample of a demonstration).
+/// Peak: the largest windowed speed; mean: over the windows in which the TCP moved faster than
+/// `moving_mps` (standing at the goal is not part of how fast a motion was executed).
+class SpeedSummary {
+ public:
+  explicit SpeedSummary(double window_s = 0.1, double moving_mps = 0.01);
+  /// Adds one motion: times (increasing) and T × 3 positions.
+  void add(const Eigen::Ref<const Eigen::VectorXd>& t,
+           const Eigen::Ref<const Eigen::MatrixXd>& positions);
+  double peak_mps() const;  ///< NaN before any window
+  double mean_mps() const;  ///< NaN without a moving window
+
+ private:
+  double window_s_;
+  double moving_mps_;
+  double peak_ = -1;
+  double moving_sum_ = 0;
+  long moving_windows_ = 0;
+};
 
 /// Root mean square of the row-wise Euclidean distances of two T × D arrays.
 double rmse(const Eigen::Ref<const Eigen::MatrixXd>& a, const Eigen::Ref<const Eigen::MatrixXd>& b);

@@ -55,6 +55,7 @@ nlohmann::json RunRecord::to_json() const {
   if (!model_error.empty()) d["model_error"] = model_error;
   nlohmann::json m = nlohmann::json::object();
   for (const auto& [key, value] : metrics) m[key] = number_or_null(value);
+  for (const auto& [key, value] : text_metrics) m[key] = value;
   d["metrics"] = m;
   return d;
 }
@@ -73,8 +74,12 @@ RunRecord RunRecord::from_json(const nlohmann::json& d, const std::string& sourc
     r.error = d.value("error", "");
     r.model_error = d.value("model_error", "");
     r.wall_s = d.value("wall_s", 0.0);
-    for (auto it = d.at("metrics").begin(); it != d.at("metrics").end(); ++it)
-      r.metrics[it.key()] = number_from(*it, source, "metrics." + it.key());
+    for (auto it = d.at("metrics").begin(); it != d.at("metrics").end(); ++it) {
+      if (it->is_string())
+        r.text_metrics[it.key()] = it->get<std::string>();
+      else
+        r.metrics[it.key()] = number_from(*it, source, "metrics." + it.key());
+    }
   } catch (const nlohmann::json::exception& e) {
     throw InvalidInput(source + ": malformed run record: " + e.what());
   }
@@ -107,8 +112,12 @@ nlohmann::json Summary::to_json() const {
   for (const auto& [name, g] : groups) {
     nlohmann::json metrics = nlohmann::json::object();
     for (const auto& [key, ms] : g.metrics)
-      metrics[key] = {
-          {"mean", number_or_null(ms.mean)}, {"std", number_or_null(ms.std)}, {"n", ms.n}};
+      metrics[key] = {{"mean", number_or_null(ms.mean)},
+                      {"std", number_or_null(ms.std)},
+                      {"n", ms.n},
+                      {"median", number_or_null(ms.median)},
+                      {"q1", number_or_null(ms.q1)},
+                      {"q3", number_or_null(ms.q3)}};
     variants[name] = {{"variant", g.variant},
                       {"sweep_point", g.sweep_point},
                       {"runs", g.runs},
@@ -140,6 +149,12 @@ Summary Summary::from_json(const nlohmann::json& d, const std::string& source) {
         ms.mean = number_from(m->at("mean"), source, m.key() + ".mean");
         ms.std = number_from(m->at("std"), source, m.key() + ".std");
         ms.n = m->at("n").get<std::size_t>();
+        // Summaries written before the robust statistics have none: NaN, not made up.
+        for (auto [field, target] : {std::pair<const char*, double*>{"median", &ms.median},
+                                     {"q1", &ms.q1},
+                                     {"q3", &ms.q3}})
+          *target = m->contains(field) ? number_from(m->at(field), source, m.key() + "." + field)
+                                       : std::numeric_limits<double>::quiet_NaN();
         g.metrics[m.key()] = ms;
       }
       s.groups[it.key()] = std::move(g);

@@ -38,6 +38,8 @@ struct RunRecord {
   std::string model_error;
   /// Metric name → value (numbers only; a metric that does not apply is absent).
   std::map<std::string, double> metrics;
+  /// Metrics that are text, in the same "metrics" object (e.g. policy_sha256); not summarised.
+  std::map<std::string, std::string> text_metrics;
   double wall_s = 0;
 
   nlohmann::json to_json() const;

@@ -88,6 +88,14 @@ IlosaLearner::IlosaLearner(LearnerConfig config, const LearnerState& state)
   counters_ = state.counters;
 }
 
+void IlosaLearner::set_stabilizer(const std::string& name) {
+  if (name == config_.stabilizer) return;
+  auto stabilizer = make_stabilizer(name);
+  if (trained()) stabilizer->calibrate(*policy_gp_, config_.max_stabilizing_force_n);
+  stabilizer_ = std::move(stabilizer);
+  config_.stabilizer = name;
+}
+
 HyperparameterTrainingSummary IlosaLearner::train(const TrainingSet& data) {
   const Eigen::Index n = data.positions_m.rows();
   require(n > 0 && data.positions_m.cols() == 3, "train: positions must be N x 3 with N > 0, got ",

@@ -121,6 +121,11 @@ class IlosaLearner {
   CorrectionResult correct(const Eigen::Vector3d& x, const Eigen::Vector3d& input,
                            bool goal_pressed);
 
+  /// Executes with another stabiliser (an execution component: the databases and the policy stay
+  /// as taught). The same name keeps the calibrated one; another one is calibrated on the
+  /// current policy GP. Throws InvalidInput for an unknown name.
+  void set_stabilizer(const std::string& name);
+
   bool trained() const { return policy_gp_->size() > 0; }
   Eigen::Index size() const { return n_; }
   const LearnerConfig& config() const { return config_; }

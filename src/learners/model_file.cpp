@@ -4,6 +4,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/errors.hpp"
+#include "common/sha256.hpp"
 #include "kernels/kernel_registry.hpp"
 #include "learners/config_io.hpp"
 
@@ -172,6 +173,13 @@ std::unique_ptr<IlosaLearner> model_from_json(const json& doc) {
   s.counters.additions = count(member(c, "additions", "counters"), "additions");
   s.counters.goal_labels = count(member(c, "goal_labels", "counters"), "goal_labels");
   return std::make_unique<IlosaLearner>(config, s);
+}
+
+std::string policy_sha256(const IlosaLearner& learner) {
+  nlohmann::json doc = model_to_json(learner);
+  doc["config"].erase("stabilizer");
+  doc.erase("stabilizer_gain");
+  return sha256_hex(doc.dump());
 }
 
 void save_model(const IlosaLearner& learner, const std::string& path) {

@@ -34,6 +34,11 @@ inline constexpr int kModelVersion = 2;
 nlohmann::json model_to_json(const IlosaLearner& learner);
 std::unique_ptr<IlosaLearner> model_from_json(const nlohmann::json& document);
 
+/// SHA-256 (hex) of the policy a learner executes: model_to_json without the execution
+/// components (config.stabilizer, stabilizer_gain), so that one taught model run with the
+/// stabilising prior on and off has one fingerprint.
+std::string policy_sha256(const IlosaLearner& learner);
+
 /// Atomic write of model_to_json.
 void save_model(const IlosaLearner& learner, const std::string& path);
 /// Reads and validates; errors name `path`.

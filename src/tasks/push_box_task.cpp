@@ -28,6 +28,9 @@ std::vector<ParameterSpec> push_box_specs() {
       {"pusher_friction", 0.2, 0.0, 1.0, "pusher–box friction coefficient"},
       {"remove_box_at_s", -1.0, -1.0, 600.0,
        "episode time at which the box is taken away (s); negative: never"},
+      {"remove_box_at_progress", -1.0, -1.0, 1.0,
+       "the box is taken away once it has travelled this fraction of push_distance_m (while "
+       "robot and box move); negative: never"},
       {"duration_s", 6.0, 1.0, 60.0, "duration of the intended motion (s)"},
       {"path_variation_m", 0.005, 0.0, 0.05,
        "demonstrations 1, 2, …: the pusher touches the box up to this far off centre (m)"},
@@ -210,6 +213,8 @@ class PushBoxTask final : public Task {
     *pusher_ = PusherState{};
     start_time_s_ = robot.state().time_s;
     removed_ = false;
+    contact_loss_at_s_ = speed_at_contact_loss_ = box_speed_at_contact_loss_ = 0.0;
+    progress_at_contact_loss_ = 0.0;
     peak_speed_after_loss_ = 0.0;
     overshoot_m_ = 0.0;
     progress_ = TaskProgress{};
@@ -220,14 +225,26 @@ class PushBoxTask final : public Task {
     const TaskParameters& p = parameters_;
     const double t = state.time_s - start_time_s_;
     const double remove_at = p.get("remove_box_at_s");
-    if (!removed_ && remove_at >= 0.0 && t >= remove_at) {
+    const double remove_at_progress = p.get("remove_box_at_progress");
+    const bool removal = remove_at >= 0.0 || remove_at_progress >= 0.0;
+    const control::BodyKinematics box_now = robot.body(box_);
+    const double push_progress =
+        (box_now.X_WB.translation() - box_start_W_).head<2>().norm() / p.get("push_distance_m");
+    const double speed = state.V_WE.head<3>().norm();
+    if (!removed_ && ((remove_at >= 0.0 && t >= remove_at) ||
+                      (remove_at_progress >= 0.0 && push_progress >= remove_at_progress))) {
+      // What the person saw when taking the box away: how far the push had come, how fast
+      // hand and box moved.
+      contact_loss_at_s_ = t;
+      speed_at_contact_loss_ = speed;
+      box_speed_at_contact_loss_ = box_now.V_WB.head<3>().norm();
+      progress_at_contact_loss_ = push_progress;
       control::BodyKinematics parked;
       parked.X_WB.translation() = box_parked_W_;
       robot.set_body(box_, parked);
       pusher_->enabled = false;
       removed_ = true;
     }
-    const double speed = state.V_WE.head<3>().norm();
     if (removed_) peak_speed_after_loss_ = std::max(peak_speed_after_loss_, speed);
     overshoot_m_ = std::max(overshoot_m_, (state.p_WE_m - tcp_end_W_).y());
     const control::BodyKinematics box = robot.body(box_);
@@ -239,7 +256,7 @@ class PushBoxTask final : public Task {
     out.contact_force_W_n = pusher_->force_on_hand_W;
     const double tol = p.get("goal_tolerance_m");
     const bool at_rest = speed < kRestSpeedMps;
-    if (remove_at < 0.0) {
+    if (!removal) {
       out.goal_error_m = (p_box - goal_W_).head<2>().norm();
       out.success = out.goal_error_m <= tol;
       const bool fallen = tilt_rad > 0.5 || p_box.z() < p.get("table_z_m");
@@ -247,7 +264,7 @@ class PushBoxTask final : public Task {
     } else {
       out.goal_error_m = (state.p_WE_m - tcp_end_W_).norm();
       out.success = removed_ && at_rest && overshoot_m_ <= tol;
-      out.done = removed_ && at_rest && t > remove_at + 1.0;
+      out.done = removed_ && at_rest && t > contact_loss_at_s_ + 1.0;
     }
     out.metrics["box_removed"] = removed_ ? 1.0 : 0.0;
     out.metrics["box_x_m"] = p_box.x();
@@ -260,6 +277,11 @@ class PushBoxTask final : public Task {
     out.metrics["peak_speed_after_contact_loss_mps"] =
         removed_ ? peak_speed_after_loss_ : std::numeric_limits<double>::quiet_NaN();
     out.metrics["overshoot_m"] = overshoot_m_;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    out.metrics["contact_loss_at_s"] = removed_ ? contact_loss_at_s_ : nan;
+    out.metrics["speed_at_contact_loss_mps"] = removed_ ? speed_at_contact_loss_ : nan;
+    out.metrics["box_speed_at_contact_loss_mps"] = removed_ ? box_speed_at_contact_loss_ : nan;
+    out.metrics["push_progress_at_contact_loss"] = removed_ ? progress_at_contact_loss_ : nan;
   }
 
   TaskProgress progress() const override { return progress_; }
@@ -274,6 +296,10 @@ class PushBoxTask final : public Task {
   control::BodyId box_ = 0;
   double start_time_s_ = 0.0;
   bool removed_ = false;
+  double contact_loss_at_s_ = 0.0;
+  double speed_at_contact_loss_ = 0.0;
+  double box_speed_at_contact_loss_ = 0.0;
+  double progress_at_contact_loss_ = 0.0;
   double peak_speed_after_loss_ = 0.0;
   double overshoot_m_ = 0.0;
   TaskProgress progress_;

@@ -38,8 +38,8 @@ std::vector<ParameterSpec> unplug_specs() {
 /// What the detent force shares with the task (the force runs inside the simulator).
 struct DetentState {
   bool released = false;
-  double release_time_s = -1.0;    // robot time
-  double peak_pull_force_n = 0.0;  // largest holding force while latched
+  double release_time_s = -1.0;      // robot time
+  double peak_detent_force_n = 0.0;  // largest holding force while latched
   Eigen::Vector3d force_on_plug_W = Eigen::Vector3d::Zero();
 };
 
@@ -87,7 +87,7 @@ class UnplugTask final : public Task {
       }
       if (!detent->released) {
         f -= (k_d * s + c * v_a) * a;
-        detent->peak_pull_force_n = std::max(detent->peak_pull_force_n, k_d * s);
+        detent->peak_detent_force_n = std::max(detent->peak_detent_force_n, k_d * s);
       } else if (s < 0.0) {
         f -= std::max(0.0, k_d * s + c * v_a) * a;  // the floor pushes, never pulls
       }
@@ -143,13 +143,28 @@ class UnplugTask final : public Task {
     *detent_ = DetentState{};
     start_time_s_ = robot.state().time_s;
     peak_speed_after_release_ = 0.0;
+    peak_pull_force_n_ = 0.0;
     progress_ = TaskProgress{};
     observe(robot.state(), robot);
   }
 
-  void observe(const control::RobotState& state, control::SimbodyPanda& /*robot*/) override {
+  void observe(const control::RobotState& state, control::SimbodyPanda& robot) override {
     const Eigen::Vector3d& p = state.p_WE_m;
     const double speed = state.V_WE.head<3>().norm();
+    // The pull over the whole release, until the plug is clear of the socket: the latch's
+    // holding force alone never exceeds the release force, so the robot's pull is its
+    // impedance spring along the axis (the controller's clip of the position error applied).
+    const double axial = (p - seat_W_).z();
+    if (axial < parameters_.get("socket_depth_m")) {
+      double pull = detent_->released ? 0.0 : detent_->peak_detent_force_n;
+      if (robot.mode() == control::ControlMode::kImpedance) {
+        const control::ImpedanceCommand& command = robot.command();
+        const double clip = robot.options().controller.max_position_error_m;
+        pull = std::max(pull,
+                        command.stiffness(2) * std::clamp(command.p_WD.z() - p.z(), -clip, clip));
+      }
+      peak_pull_force_n_ = std::max(peak_pull_force_n_, pull);
+    }
     if (detent_->released) peak_speed_after_release_ = std::max(peak_speed_after_release_, speed);
     TaskProgress& out = progress_;
     out.time_s = state.time_s - start_time_s_;
@@ -160,7 +175,8 @@ class UnplugTask final : public Task {
     out.metrics["released"] = detent_->released ? 1.0 : 0.0;
     out.metrics["release_time_s"] =
         detent_->released ? detent_->release_time_s - start_time_s_ : -1.0;
-    out.metrics["peak_pull_force_n"] = detent_->peak_pull_force_n;
+    out.metrics["peak_pull_force_n"] = peak_pull_force_n_;
+    out.metrics["peak_detent_force_n"] = detent_->peak_detent_force_n;
     out.metrics["peak_speed_after_release_mps"] = peak_speed_after_release_;
     out.metrics["plug_travel_m"] = (p - seat_W_).dot(Eigen::Vector3d::UnitZ());
   }
@@ -177,6 +193,7 @@ class UnplugTask final : public Task {
   control::Vector7d q_start_;
   double start_time_s_ = 0.0;
   double peak_speed_after_release_ = 0.0;
+  double peak_pull_force_n_ = 0.0;
   TaskProgress progress_;
 };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "common/errors.hpp"
 
@@ -46,7 +47,7 @@ void WipeLoopTracker::reset() {
   samples_.clear();
   loops_.clear();
   wiped_cells_.assign(static_cast<std::size_t>(options_.area.cell_count()), 0);
-  samples_in_loop_ = contact_samples_ = 0;
+  samples_in_loop_ = contact_samples_ = pressing_samples_ = 0;
   force_sum_ = force_max_ = 0.0;
 }
 
@@ -79,12 +80,15 @@ void WipeLoopTracker::add(double t_s, const Eigen::Vector3d& p_WE, const PadCont
   last_angle_ = angle;
   samples_.push_back(Sample{t_s, unwrapped_, p_WE});
   ++samples_in_loop_;
+  force_sum_ += contact.normal_force_n;  // 0 while lifted: the mean is over time
   if (contact.in_contact) {
     ++contact_samples_;
-    force_sum_ += contact.normal_force_n;
     force_max_ = std::max(force_max_, contact.normal_force_n);
   }
-  if (pressing) mark_cells(contact.p_W_contact);
+  if (pressing) {
+    ++pressing_samples_;
+    mark_cells(contact.p_W_contact);
+  }
   const double loops_done = static_cast<double>(loops_.size());
   if (std::abs(unwrapped_) >= kTwoPi * (loops_done + 1.0)) finish_loop(t_s);
 }
@@ -97,12 +101,13 @@ void WipeLoopTracker::finish_loop(double end_s) {
   loop.end_s = end_s;
   loop.cells_total = options_.area.cell_count();
   loop.cells_wiped = static_cast<int>(std::count(wiped_cells_.begin(), wiped_cells_.end(), 1));
-  loop.wiped = loop.cells_wiped == loop.cells_total;
   loop.max_normal_force_n = force_max_;
-  loop.mean_contact_normal_force_n =
-      contact_samples_ > 0 ? force_sum_ / static_cast<double>(contact_samples_) : 0.0;
-  loop.contact_fraction =
-      samples_in_loop_ > 0 ? static_cast<double>(contact_samples_) / samples_in_loop_ : 0.0;
+  const double samples = std::max(1, samples_in_loop_);
+  loop.mean_normal_force_n = force_sum_ / samples;
+  loop.contact_fraction = contact_samples_ / samples;
+  loop.pressing_fraction = pressing_samples_ / samples;
+  loop.task_loop = loop.pressing_fraction >= options_.min_pressing_fraction;
+  loop.wiped = loop.task_loop && loop.cells_wiped == loop.cells_total;
   // Resample by phase: for each target phase, the first segment whose phases bracket it.
   const int n = options_.phase_samples;
   loop.path_by_phase_m.reserve(static_cast<std::size_t>(n));
@@ -127,9 +132,14 @@ void WipeLoopTracker::finish_loop(double end_s) {
       samples_.begin(),
       samples_.end() - std::min<std::ptrdiff_t>(2, static_cast<std::ptrdiff_t>(samples_.size())));
   std::fill(wiped_cells_.begin(), wiped_cells_.end(), 0);
-  samples_in_loop_ = contact_samples_ = 0;
+  samples_in_loop_ = contact_samples_ = pressing_samples_ = 0;
   force_sum_ = force_max_ = 0.0;
   loop_start_s_ = end_s;
+}
+
+int WipeLoopTracker::task_loops() const {
+  return static_cast<int>(
+      std::count_if(loops_.begin(), loops_.end(), [](const WipeLoop& l) { return l.task_loop; }));
 }
 
 int WipeLoopTracker::wiped_loops() const {
@@ -146,10 +156,12 @@ double WipeLoopTracker::current_coverage() const {
 }
 
 double WipeLoopTracker::consistency_m() const {
-  double worst = 0.0;
+  double worst = std::numeric_limits<double>::quiet_NaN();
   for (std::size_t a = 0; a < loops_.size(); ++a) {
     for (std::size_t b = a + 1; b < loops_.size(); ++b) {
-      worst = std::max(worst, path_rmse_m(loops_[a].path_by_phase_m, loops_[b].path_by_phase_m));
+      if (!loops_[a].wiped || !loops_[b].wiped) continue;
+      const double rmse = path_rmse_m(loops_[a].path_by_phase_m, loops_[b].path_by_phase_m);
+      worst = std::isnan(worst) ? rmse : std::max(worst, rmse);
     }
   }
   return worst;

@@ -266,7 +266,8 @@ void WipeBoardTask::observe(const control::RobotState& state, control::SimbodyPa
   std::map<std::string, double>& m = progress_.metrics;
   m.clear();
   const std::vector<WipeLoop>& done = tracker_.loops();
-  m["loops_completed"] = static_cast<double>(done.size());
+  m["loops_completed"] = tracker_.task_loops();
+  m["turns_about_centre"] = static_cast<double>(done.size());
   m["loops_wiped"] = tracker_.wiped_loops();
   m["consistency_m"] = tracker_.consistency_m();
   m["current_loop_coverage"] = tracker_.current_coverage();
@@ -281,7 +282,10 @@ void WipeBoardTask::observe(const control::RobotState& state, control::SimbodyPa
     m[prefix + "start_s"] = done[k].start_s;
     m[prefix + "end_s"] = done[k].end_s;
     m[prefix + "coverage"] = static_cast<double>(done[k].cells_wiped) / done[k].cells_total;
-    m[prefix + "mean_normal_force_n"] = done[k].mean_contact_normal_force_n;
+    m[prefix + "mean_normal_force_n"] = done[k].mean_normal_force_n;
+    m[prefix + "pressing_fraction"] = done[k].pressing_fraction;
+    m[prefix + "task_loop"] = done[k].task_loop ? 1.0 : 0.0;
+    m[prefix + "wiped"] = done[k].wiped ? 1.0 : 0.0;
   }
 }
 

@@ -98,6 +98,34 @@ TEST(PushBoxTask, RemovingTheBoxMidPushIsAContactLoss) {
   EXPECT_LT(careful.task->progress().metrics.at("box_travel_m"), 1e-9);
 }
 
+// A push that ends within about a second (as a learned policy's does): a removal by the clock
+// at 3 s would take away a box at rest; removal by progress happens half way, while both move.
+TEST(PushBoxTask, RemovalByProgressHappensWhileRobotAndBoxMove) {
+  Scene scene({{"remove_box_at_progress", 0.5}});
+  scene.drive(scene.path_end() + Eigen::Vector3d(0, 0.01, 0), 1000, 1.0, 3.0);
+  const TaskProgress p = scene.task->progress();
+  std::printf("removed at %.3f s, progress %.3f, TCP %.3f m/s, box %.3f m/s\n",
+              p.metrics.at("contact_loss_at_s"), p.metrics.at("push_progress_at_contact_loss"),
+              p.metrics.at("speed_at_contact_loss_mps"),
+              p.metrics.at("box_speed_at_contact_loss_mps"));
+  EXPECT_EQ(p.metrics.at("box_removed"), 1.0);
+  EXPECT_NEAR(p.metrics.at("push_progress_at_contact_loss"), 0.5, 0.02);
+  EXPECT_LT(p.metrics.at("contact_loss_at_s"), 1.5);
+  EXPECT_GT(p.metrics.at("speed_at_contact_loss_mps"), 0.05);
+  EXPECT_GT(p.metrics.at("box_speed_at_contact_loss_mps"), 0.05);
+
+  Scene clock({{"remove_box_at_s", 3.0}});  // the same fast push, removal by the clock
+  clock.drive(clock.path_end() + Eigen::Vector3d(0, 0.01, 0), 1000, 1.0, 3.1);
+  const TaskProgress late = clock.task->progress();
+  EXPECT_EQ(late.metrics.at("box_removed"), 1.0);
+  EXPECT_LT(late.metrics.at("box_speed_at_contact_loss_mps"), 0.01);  // the box was at rest
+
+  Scene none;  // no removal: no contact-loss numbers at all
+  none.drive(none.path_end(), 1000, 1.0, 1.2);
+  EXPECT_TRUE(std::isnan(none.task->progress().metrics.at("contact_loss_at_s")));
+  EXPECT_TRUE(std::isnan(none.task->progress().metrics.at("push_progress_at_contact_loss")));
+}
+
 TEST(PushBoxTask, BadParametersAreRejectedWithTheirValues) {
   EXPECT_THAT(
       [] {

@@ -65,6 +65,7 @@ TEST(UnplugTask, TheDetentHoldsBelowTheReleaseForceAndLetsGoAboveIt) {
               p.metrics.at("peak_pull_force_n"), p.metrics.at("plug_travel_m"));
   EXPECT_EQ(p.metrics.at("released"), 0.0);
   EXPECT_NEAR(p.metrics.at("peak_pull_force_n"), 20.0, 2.0);
+  EXPECT_NEAR(p.metrics.at("peak_detent_force_n"), 20.0, 2.0);
   EXPECT_NEAR(p.contact_force_W_n.z(), -20.0, 2.0);  // the socket pulls the plug back
 
   scene.drive(above, 1000, 0.01, 1.0);  // up to 50 N
@@ -75,7 +76,10 @@ TEST(UnplugTask, TheDetentHoldsBelowTheReleaseForceAndLetsGoAboveIt) {
       p.metrics.at("release_time_s"), p.metrics.at("peak_pull_force_n"),
       p.metrics.at("peak_speed_after_release_mps"));
   EXPECT_EQ(p.metrics.at("released"), 1.0);
-  EXPECT_NEAR(p.metrics.at("peak_pull_force_n"), 30.0, 0.5);
+  // The latch held at most its release force; the robot pulled with its full 50 N through the
+  // release (the pull is not clipped at the force where the latch lets go).
+  EXPECT_NEAR(p.metrics.at("peak_detent_force_n"), 30.0, 0.5);
+  EXPECT_NEAR(p.metrics.at("peak_pull_force_n"), 50.0, 2.0);
   EXPECT_GT(p.metrics.at("release_time_s"), 1.8);
   EXPECT_LT(p.contact_force_W_n.norm(), 1e-9);  // out of the socket: no force at all
   EXPECT_GT(p.metrics.at("peak_speed_after_release_mps"), 0.1);  // the recoil

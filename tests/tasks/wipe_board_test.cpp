@@ -73,17 +73,48 @@ TEST(WipeBoardLoops, ALoopWipesOnlyTheCellsUnderThePadWhileItPresses) {
   };
   run_loop(0.0, 0.02, true);
   ASSERT_EQ(tracker.loops().size(), 1u);
+  EXPECT_TRUE(tracker.loops()[0].task_loop);
   EXPECT_TRUE(tracker.loops()[0].wiped);
   EXPECT_NEAR(tracker.loops()[0].end_s, 4.0, 0.02 + 1e-9);
-  run_loop(4.04, 0.021, false);  // 1 mm higher, half pressed
+  EXPECT_NEAR(tracker.loops()[0].mean_normal_force_n, 8.0, 1e-9);
+  EXPECT_TRUE(std::isnan(tracker.consistency_m()));  // one wiped loop: nothing to compare
+  run_loop(4.04, 0.021, false);  // 1 mm higher, half pressed: a turn, not a task loop
   ASSERT_EQ(tracker.loops().size(), 2u);
+  EXPECT_FALSE(tracker.loops()[1].task_loop);
   EXPECT_FALSE(tracker.loops()[1].wiped);
+  EXPECT_NEAR(tracker.loops()[1].pressing_fraction, 0.5, 0.02);
+  // Over time: half the samples at 8 N, half at 1 N.
+  EXPECT_NEAR(tracker.loops()[1].mean_normal_force_n, 4.5, 0.1);
   EXPECT_GT(tracker.loops()[1].cells_wiped, 0);
   EXPECT_LT(tracker.loops()[1].cells_wiped, 18);
   EXPECT_EQ(tracker.wiped_loops(), 1);
-  // Same path 1 mm higher: the RMSE between the two loops is 1 mm (to 1 %: the samples that
-  // bracket the second loop's start belong to the first).
+  EXPECT_EQ(tracker.task_loops(), 1);
+  EXPECT_TRUE(std::isnan(tracker.consistency_m()));  // the half-pressed turn is not compared
+  run_loop(8.08, 0.021, true);  // 1 mm higher than the first, pressed all round
+  ASSERT_EQ(tracker.loops().size(), 3u);
+  EXPECT_TRUE(tracker.loops()[2].wiped);
+  // The wiped loops' RMSE is 1 mm (to 1 %: the samples that bracket a loop's start belong to
+  // the loop before).
   EXPECT_NEAR(tracker.consistency_m(), 1e-3, 1e-5);
+}
+
+// Circles about a point of the area that is not its centre: turns about the motion's own
+// centre, but the phase about the board's loop centre only swings back and forth.
+TEST(WipeBoardLoops, ASelfCentredSpiralOffTheLoopCentreIsNoTaskLoop) {
+  WipeLoopTracker tracker(WipeLoopTracker::Options{});
+  for (int i = 0; i <= 2000; ++i) {
+    const double phase = kTwoPi * i / 100.0;  // 20 turns of its own
+    const double r = 0.005 + 0.005 * i / 2000.0;
+    PadContact c;
+    c.p_W_pad = Eigen::Vector3d(0.48 + r * std::cos(phase), 0.01 + r * std::sin(phase), 0.25);
+    c.p_W_contact = c.p_W_pad;
+    c.normal_force_n = 8.0;
+    c.in_contact = true;
+    tracker.add(0.01 * i, c.p_W_pad, c);
+  }
+  EXPECT_TRUE(tracker.started());
+  EXPECT_EQ(tracker.loops().size(), 0u);
+  EXPECT_EQ(tracker.task_loops(), 0);
 }
 
 TEST(WipeBoardLoops, NothingCountsBeforeThePadFirstPressesInsideTheArea) {
