@@ -1,6 +1,6 @@
-// `ilosa paper [--out DIR] [--quick] [--jobs J] [--experiments FOLDER]`: the project's main job.
-// Runs the default experiments A, A′, B, C, D (experiments/*.yaml) in simulation and writes
-// DIR/report.md and a self-contained DIR/report.html (tables beside the paper's numbers, the
+// `ilosa paper [--out DIR] [--quick] [--jobs J] [--experiments FOLDER] [--resume]`: the project's
+// main job. Runs the default experiments A, A′, B, C, D (experiments/*.yaml) in simulation and
+// writes DIR/report.md and a self-contained DIR/report.html (tables beside the paper's numbers, the
 // findings checked, the figures, configurations, seeds, library versions, run time), with the
 // runs under DIR/runs/. Progress goes to stderr. Exit code 1 if a run failed, 2 for bad input.
 #include <iostream>
@@ -20,6 +20,7 @@ struct PaperArgs {
   std::string out = "out/paper";
   std::string experiments = "experiments";
   bool quick = false;
+  bool resume = false;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 };
 
@@ -29,6 +30,8 @@ void add_paper(CLI::App& app) {
       "paper", "Run the paper's experiments in simulation and write the report (the main job)");
   cmd->add_option("--out", args->out, "report directory")->capture_default_str();
   cmd->add_flag("--quick", args->quick, "the configs' quick patches (about a minute)");
+  cmd->add_flag("--resume", args->resume,
+                "reuse the complete runs under --out (rebuild the report only where they exist)");
   cmd->add_option("--jobs", args->jobs, "local worker threads")->capture_default_str();
   cmd->add_option("--experiments", args->experiments, "folder of the experiment configs")
       ->capture_default_str();
@@ -38,6 +41,7 @@ void add_paper(CLI::App& app) {
     options.suite.experiments_dir = args->experiments;
     options.suite.quick = args->quick;
     options.suite.jobs = args->jobs;
+    options.suite.resume = args->resume;
     options.suite.progress = &std::cerr;
     const report::PaperReportResult result = report::write_paper_report(options);
     int failed = 0, drawn = 0;

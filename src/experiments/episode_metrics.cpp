@@ -46,6 +46,9 @@ std::map<std::string, double> EpisodeMetrics::finish(const learners::IlosaLearne
   m["feedback_time_s"] = c.feedback_time_s(config.learner.control_rate_hz);
   // Without feedback the ratio is 0/0: absent, not the learner's vacuous 1.
   m["data_efficiency"] = c.feedback_steps > 0 ? c.data_efficiency() : kNaN;
+  m["goal_modifications"] = static_cast<double>(c.goal_modifications);
+  m["correction_data_efficiency"] =
+      c.feedback_steps > c.goal_labels ? c.correction_data_efficiency() : kNaN;
   m["database_size"] = static_cast<double>(learner.size());
 
   double interaction_s = 0;

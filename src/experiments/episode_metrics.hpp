@@ -7,7 +7,8 @@
 //                         last sample (the paper's "goal error": where the motion ended)
 //   data_efficiency       the paper's: feedback steps that modified existing data / feedback
 //                         steps (absent without feedback); goal presses are feedback steps too
-//                         and are counted apart in goal_labels
+//                         and are counted apart in goal_labels; correction_data_efficiency is the
+//                         same ratio without them (goal_modifications of goal_labels)
 //   feedback_time_s       learner: feedback steps / control rate (100 Hz)
 //   demo_time_s           total duration of the kinesthetic demonstrations
 //   total_teaching_time_s demo_time_s + the simulated time of the interaction rounds

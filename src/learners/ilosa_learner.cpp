@@ -264,6 +264,7 @@ CorrectionResult IlosaLearner::correct(const Eigen::Vector3d& x, const Eigen::Ve
   } else {
     change_targets(new_target_);
     ++counters_.modifications;
+    if (goal) ++counters_.goal_modifications;
     result.modified_existing = true;
   }
   have_prediction_ = false;

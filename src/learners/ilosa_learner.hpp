@@ -68,12 +68,16 @@ struct CorrectionResult {
 
 /// Data-efficiency and feedback-time bookkeeping (§6).
 struct LearnerCounters {
-  long feedback_steps = 0;  ///< correct() calls that carried feedback
-  long modifications = 0;   ///< … of which changed existing targets
-  long additions = 0;       ///< … of which added a point
-  long goal_labels = 0;     ///< … of which were goal labels
+  long feedback_steps = 0;      ///< correct() calls that carried feedback
+  long modifications = 0;       ///< … of which changed existing targets
+  long additions = 0;           ///< … of which added a point
+  long goal_labels = 0;         ///< … of which were goal labels
+  long goal_modifications = 0;  ///< … goal labels that changed existing targets
+  /// The paper's ratio over the person's corrections alone (goal presses set apart): (
+  /// modifications − goal_modifications) / (feedback_steps − goal_labels); 1 before any.
   /// modifications / feedback_steps (1 before any feedback).
   double data_efficiency() const;
+  double correction_data_efficiency() const;
   /// feedback_steps / control_rate_hz.
   double feedback_time_s(double control_rate_hz) const;
 };

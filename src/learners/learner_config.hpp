@@ -35,7 +35,8 @@ struct LearnerConfig {
   // --- attractor ---
   /// Δ_lim: attractor distance limit per axis (m); also the scale of the teleoperation input.
   double attractor_distance_limit_m = 0.04;
-  /// s: the attractor target of a demonstration sample is the displacement s samples ahead.
+  /// s, the authors' resample(step): the attractor target of a demonstration sample is the
+  /// displacement s samples ahead (at 10 Hz, s/10 s); a larger s commands a faster motion.
   int resampling_step = 2;
   /// Largest orientation step per command, as a fraction of π/2 (saturated slerp, §4).
   double max_orientation_step_fraction = 0.1;

@@ -20,6 +20,12 @@ double LearnerCounters::data_efficiency() const {
   return feedback_steps > 0 ? static_cast<double>(modifications) / feedback_steps : 1.0;
 }
 
+double LearnerCounters::correction_data_efficiency() const {
+  const long corrections = feedback_steps - goal_labels;
+  return corrections > 0 ? static_cast<double>(modifications - goal_modifications) / corrections
+                         : 1.0;
+}
+
 double LearnerCounters::feedback_time_s(double control_rate_hz) const {
   return static_cast<double>(feedback_steps) / control_rate_hz;
 }

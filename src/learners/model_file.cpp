@@ -126,7 +126,8 @@ json model_to_json(const IlosaLearner& learner) {
   doc["counters"] = {{"feedback_steps", s.counters.feedback_steps},
                      {"modifications", s.counters.modifications},
                      {"additions", s.counters.additions},
-                     {"goal_labels", s.counters.goal_labels}};
+                     {"goal_labels", s.counters.goal_labels},
+                     {"goal_modifications", s.counters.goal_modifications}};
   return doc;
 }
 
@@ -172,6 +173,9 @@ std::unique_ptr<IlosaLearner> model_from_json(const json& doc) {
   s.counters.modifications = count(member(c, "modifications", "counters"), "modifications");
   s.counters.additions = count(member(c, "additions", "counters"), "additions");
   s.counters.goal_labels = count(member(c, "goal_labels", "counters"), "goal_labels");
+  // Files written before goal labels were told apart have no such count.
+  if (c.contains("goal_modifications"))
+    s.counters.goal_modifications = count(c.at("goal_modifications"), "goal_modifications");
   return std::make_unique<IlosaLearner>(config, s);
 }
 

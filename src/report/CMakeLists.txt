@@ -4,6 +4,7 @@
 ilosa_add_library(report
   SOURCES
     dependency_versions.cpp
+    findings.cpp
     learner_plane.cpp
     paper_figures.cpp
     paper_reference.cpp

@@ -1,57 +1,8 @@
 #include "report/paper_reference.hpp"
 
-#include <cstdio>
 #include <map>
 
 namespace ilosa::report {
-namespace {
-
-std::string format(const char* pattern, double a, double b = 0, double c = 0) {
-  char text[256];
-  std::snprintf(text, sizeof text, pattern, a, b, c);
-  return text;
-}
-
-const experiments::Summary* find_summary(
-    const std::vector<std::pair<std::string, experiments::Summary>>& summaries,
-    const std::string& key) {
-  for (const auto& [k, s] : summaries) {
-    if (k == key) return &s;
-  }
-  return nullptr;
-}
-
-// The mean of `metric` in `group` of `summary`, if the run measured it.
-std::optional<double> mean_of(const experiments::Summary* summary, const std::string& group,
-                              const std::string& metric) {
-  if (summary == nullptr) return std::nullopt;
-  const auto g = summary->groups.find(group);
-  if (g == summary->groups.end()) return std::nullopt;
-  const auto m = g->second.metrics.find(metric);
-  if (m == g->second.metrics.end() || m->second.n == 0) return std::nullopt;
-  return m->second.mean;
-}
-
-FindingCheck ratio_check(const experiments::Summary* s, const std::string& experiment,
-                         const std::string& claim, const std::string& metric,
-                         const std::string& numerator, const std::string& denominator, double bound,
-                         bool at_least, const char* unit, double scale) {
-  FindingCheck check{experiment, claim, "not measured in this run", std::nullopt};
-  const auto a = mean_of(s, numerator, metric), b = mean_of(s, denominator, metric);
-  if (!a || !b) return check;
-  check.measured = numerator + " " + format("%.3g", *a * scale) + " " + unit + ", " + denominator +
-                   " " + format("%.3g", *b * scale) + " " + unit;
-  if (!(*b > 0)) {  // no ratio: e.g. the attractor-only runs never reached the contact loss
-    check.measured += ": no ratio (the second is 0)";
-    return check;
-  }
-  const double ratio = *a / *b;
-  check.measured += ": ratio " + format("%.3g", ratio);
-  check.holds = at_least ? ratio >= bound : ratio <= bound;
-  return check;
-}
-
-}  // namespace
 
 const std::vector<PaperValue>& paper_values() {
   static const std::vector<PaperValue> values = {
@@ -106,6 +57,15 @@ MetricDisplay metric_display(const std::string& metric) {
       {"loops_completed", {"loops completed", 1}},
       {"loops_wiped", {"loops wiped (every cell)", 1}},
       {"diverged_rollouts", {"diverged roll-outs", 1}},
+      {"correction_data_efficiency", {"data efficiency without goal presses [%]", 100}},
+      {"goal_labels", {"goal presses", 1}},
+      {"rounds_at_cap", {"runs whose teaching the round cap ended", 1}},
+      {"push_progress_at_contact_loss", {"push progress at contact loss [%]", 100}},
+      {"speed_at_contact_loss_mps", {"TCP speed at contact loss [m/s]", 1}},
+      {"box_speed_at_contact_loss_mps", {"box speed at contact loss [m/s]", 1}},
+      {"peak_pull_force_n", {"peak pull force over the release [N]", 1}},
+      {"mean_normal_force_n", {"mean normal force over time [N]", 1}},
+      {"obstacle_hit", {"runs hitting the obstacle [%]", 100}},
   };
   const auto it = known.find(metric);
   if (it != known.end()) return it->second;
@@ -114,78 +74,26 @@ MetricDisplay metric_display(const std::string& metric) {
 
 const std::vector<std::string>& table_metrics(const std::string& experiment) {
   static const std::map<std::string, std::vector<std::string>> tables = {
-      {"A", {"success_rate", "demo_time_s", "feedback_time_s", "data_efficiency", "goal_error_m"}},
+      {"A",
+       {"success_rate", "demo_time_s", "feedback_time_s", "data_efficiency",
+        "correction_data_efficiency", "goal_labels", "goal_error_m", "peak_pull_force_n"}},
       {"A2", {"success_rate", "goal_error_m", "diverged_rollouts"}},
       {"B",
        {"success_rate", "feedback_time_s", "data_efficiency", "goal_error_m",
-        "peak_speed_after_contact_loss_mps"}},
-      {"C", {"success_rate", "loops_completed", "loops_wiped", "consistency_m", "data_efficiency"}},
+        "push_progress_at_contact_loss", "box_speed_at_contact_loss_mps",
+        "peak_speed_after_contact_loss_mps", "rounds_at_cap"}},
+      {"C",
+       {"success_rate", "loops_completed", "loops_wiped", "consistency_m", "data_efficiency",
+        "obstacle_hit"}},
       {"D",
-       {"success_rate", "total_teaching_time_s", "correction_rounds", "data_efficiency",
-        "feedback_time_s"}},
+       {"success_rate", "total_teaching_time_s", "correction_rounds", "rounds_at_cap",
+        "data_efficiency", "feedback_time_s", "goal_error_m"}},
       {"C-ls", {"success_rate", "loops_completed", "loops_wiped", "consistency_m"}},
       {"D-ls", {"success_rate", "goal_error_m", "correction_rounds", "data_efficiency"}},
   };
   static const std::vector<std::string> none;
   const auto it = tables.find(experiment);
   return it == tables.end() ? none : it->second;
-}
-
-std::vector<FindingCheck> check_findings(
-    const std::vector<std::pair<std::string, experiments::Summary>>& summaries) {
-  std::vector<FindingCheck> out;
-  out.push_back(ratio_check(find_summary(summaries, "A2"), "A2",
-                            "the stabilising prior reduces the mean goal error under disturbance "
-                            "at least 5× (paper: 33.7 cm → 3.3 cm)",
-                            "goal_error_m", "prior-off", "prior-on", 5.0, true, "cm", 100));
-  out.push_back(ratio_check(find_summary(summaries, "B"), "B",
-                            "after contact loss, the peak TCP speed with variable stiffness and "
-                            "bounded attractor is ≤ 0.6× that of attractor-only (paper: < 0.5×)",
-                            "peak_speed_after_contact_loss_mps", "variable-stiffness-contact-loss",
-                            "attractor-only-contact-loss", 0.6, false, "m/s", 1));
-  {
-    const auto* c = find_summary(summaries, "C");
-    FindingCheck check{"C", "at least 5 wiped loops with consistency ≤ 1 cm (paper: 0.3 cm)",
-                       "not measured in this run", std::nullopt};
-    const auto loops = mean_of(c, "free", "loops_wiped");
-    const auto consistency = mean_of(c, "free", "consistency_m");
-    if (loops && consistency) {
-      check.measured = format("%.3g loops wiped, consistency %.3g cm", *loops, *consistency * 100);
-      check.holds = *loops >= 5 && *consistency <= 0.01;
-    } else if (loops) {  // consistency needs two loops
-      check.measured =
-          format("%.3g loops wiped; consistency not measured (fewer than two loops)", *loops);
-      check.holds = false;
-    }
-    out.push_back(check);
-  }
-  for (const char* key : {"A", "D"}) {
-    const auto* s = find_summary(summaries, key);
-    FindingCheck check{key,
-                       "success in every run, with data efficiency ≥ 90 % under the paper's "
-                       "update rule",
-                       "not measured in this run", std::nullopt};
-    if (s != nullptr && !s->groups.empty()) {
-      bool holds = true;
-      std::string measured;
-      for (const auto& [group, g] : s->groups) {
-        const auto success = mean_of(s, group, "success_rate");
-        const auto efficiency = mean_of(s, group, "data_efficiency");
-        if (!success || !efficiency) {
-          holds = false;
-          measured += group + ": not measured; ";
-          continue;
-        }
-        measured += group + format(": success %.0f %%, data efficiency %.1f %%; ", *success * 100,
-                                   *efficiency * 100);
-        holds = holds && *success == 1.0 && *efficiency >= 0.9 && g.failed == 0;
-      }
-      check.measured = measured.substr(0, measured.size() - 2);
-      check.holds = holds;
-    }
-    out.push_back(check);
-  }
-  return out;
 }
 
 }  // namespace ilosa::report

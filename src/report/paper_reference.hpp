@@ -32,16 +32,4 @@ MetricDisplay metric_display(const std::string& metric);
 /// The metrics each experiment's table shows, in order (others are listed after them).
 const std::vector<std::string>& table_metrics(const std::string& experiment);
 
-/// A finding of the paper checked on this run's summaries.
-struct FindingCheck {
-  std::string experiment;
-  std::string claim;     ///< "the prior reduces the mean goal error at least 5× (paper: 10×)"
-  std::string measured;  ///< what this run shows, with numbers; "not measured" if absent
-  std::optional<bool> holds;  ///< empty when the run has no data for it
-};
-
-/// Evaluates every finding of issue 6 on the summaries, keyed by experiment key.
-std::vector<FindingCheck> check_findings(
-    const std::vector<std::pair<std::string, experiments::Summary>>& summaries);
-
 }  // namespace ilosa::report

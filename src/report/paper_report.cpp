@@ -2,13 +2,16 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <map>
 #include <ostream>
 
 #include "common/atomic_file.hpp"
 #include "report/dependency_versions.hpp"
+#include "report/findings.hpp"
 #include "report/paper_reference.hpp"
 
 namespace ilosa::report {
@@ -27,50 +30,108 @@ std::string utc_now() {
   return text;
 }
 
-// The rows of one experiment's table: per group, the metrics of the paper's table.
+bool measured(const experiments::MeanStd& m) { return m.n > 0 && std::isfinite(m.mean); }
+
+// The rows of one experiment's table: per group, the metrics of the paper's table, with the
+// median and quartiles beside mean ± sd (a few runaways can carry a mean).
 std::vector<std::vector<std::string>> experiment_rows(const PaperExperimentResult& e) {
   std::vector<std::vector<std::string>> rows;
   for (const auto& [group, g] : e.result.summary.groups) {
     for (const std::string& metric : table_metrics(e.spec.key)) {
       const auto it = g.metrics.find(metric);
       const MetricDisplay display = metric_display(metric);
-      std::string measured = "–";
+      std::string mean = "–", median = "–";
       std::string n = "0";
-      if (it != g.metrics.end() && it->second.n > 0) {
-        measured = number(it->second.mean * display.scale) + " ± " +
-                   number(it->second.std * display.scale);
-        n = std::to_string(it->second.n);
+      if (it != g.metrics.end() && measured(it->second)) {
+        const auto& m = it->second;
+        mean = number(m.mean * display.scale) + " ± " + number(m.std * display.scale);
+        if (std::isfinite(m.median))
+          median = number(m.median * display.scale) + " [" + number(m.q1 * display.scale) + ", " +
+                   number(m.q3 * display.scale) + "]";
+        n = std::to_string(m.n);
       }
       const auto paper = paper_value(e.spec.key, group, metric);
       rows.push_back(
-          {group, display.label, measured, n, paper ? number(*paper * display.scale) : ""});
+          {group, display.label, mean, median, n, paper ? number(*paper * display.scale) : ""});
     }
     rows.push_back({group, "runs (failed)",
-                    std::to_string(g.runs) + " (" + std::to_string(g.failed) + ")", "", ""});
+                    std::to_string(g.runs) + " (" + std::to_string(g.failed) + ")", "", "", ""});
   }
   return rows;
 }
 
-// Every other metric the runs recorded, one line per group (means).
-std::vector<std::string> other_metrics(const PaperExperimentResult& e) {
-  const auto& listed = table_metrics(e.spec.key);
-  std::vector<std::string> lines;
+std::string mean_text(const experiments::GroupSummary& g, const std::string& metric,
+                      double scale = 1) {
+  const auto it = g.metrics.find(metric);
+  if (it == g.metrics.end() || !measured(it->second)) return "–";
+  return number(it->second.mean * scale);
+}
+
+// Speed fidelity: how fast the evaluation moved against the demonstration, per variant.
+std::vector<std::vector<std::string>> speed_rows(const PaperExperimentResult& e) {
+  std::vector<std::vector<std::string>> rows;
   for (const auto& [group, g] : e.result.summary.groups) {
-    std::string line;
-    for (const auto& [metric, value] : g.metrics) {
-      if (std::find(listed.begin(), listed.end(), metric) != listed.end() || value.n == 0) continue;
-      line += (line.empty() ? "" : ", ") + metric + " " + number(value.mean);
-    }
-    if (!line.empty()) lines.push_back(group + ": " + line + ".");
+    rows.push_back({group, mean_text(g, "demo_peak_speed_mps"), mean_text(g, "eval_peak_speed_mps"),
+                    mean_text(g, "eval_demo_peak_speed_ratio"), mean_text(g, "demo_mean_speed_mps"),
+                    mean_text(g, "eval_mean_speed_mps"),
+                    mean_text(g, "eval_demo_mean_speed_ratio")});
   }
-  return lines;
+  return rows;
+}
+
+bool shown_elsewhere(const std::string& metric, const std::vector<std::string>& listed) {
+  static const std::vector<std::string> speed = {
+      "demo_peak_speed_mps", "eval_peak_speed_mps", "eval_demo_peak_speed_ratio",
+      "demo_mean_speed_mps", "eval_mean_speed_mps", "eval_demo_mean_speed_ratio"};
+  return std::find(listed.begin(), listed.end(), metric) != listed.end() ||
+         std::find(speed.begin(), speed.end(), metric) != speed.end();
+}
+
+// Every other metric the runs recorded, compactly: one row per metric, one column per variant
+// (means; "–" where a variant has none).
+std::pair<std::vector<std::string>, std::vector<std::vector<std::string>>> other_metrics(
+    const PaperExperimentResult& e) {
+  const auto& listed = table_metrics(e.spec.key);
+  std::vector<std::string> header = {"metric (mean per run)"};
+  std::map<std::string, std::vector<std::string>> by_metric;
+  std::size_t column = 0;
+  const std::size_t groups = e.result.summary.groups.size();
+  for (const auto& [group, g] : e.result.summary.groups) {
+    header.push_back(group);
+    for (const auto& [metric, value] : g.metrics) {
+      if (shown_elsewhere(metric, listed) || !measured(value)) continue;
+      auto& row = by_metric[metric];
+      if (row.empty()) row.assign(groups, "–");
+      row[column] = number(value.mean);
+    }
+    ++column;
+  }
+  std::vector<std::vector<std::string>> rows;
+  for (auto& [metric, values] : by_metric) {
+    std::vector<std::string> row = {"`" + metric + "`"};
+    row.insert(row.end(), values.begin(), values.end());
+    rows.push_back(std::move(row));
+  }
+  return {header, rows};
+}
+
+// The runs' per-loop tables (loops.csv), relative to the report directory.
+std::vector<std::string> loop_tables(const PaperExperimentResult& e,
+                                     const std::string& report_dir) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> out;
+  for (const auto& run : e.result.runs) {
+    const fs::path file = fs::path(e.result.out_dir) / run.id / "loops.csv";
+    if (fs::exists(file)) out.push_back(fs::relative(file, report_dir).string());
+  }
+  return out;
 }
 
 }  // namespace
 
 ReportDocument build_paper_document(const PaperSuiteResult& suite,
                                     const std::vector<FigureRecord>& figures, bool quick,
-                                    double total_seconds) {
+                                    double total_seconds, const std::string& report_dir) {
   ReportDocument doc;
   doc.heading("ILoSA-C++: the paper's experiments in simulation", 1);
   doc.paragraph("Generated by `ilosa paper" + std::string(quick ? " --quick" : "") + "` on " +
@@ -83,15 +144,26 @@ ReportDocument build_paper_document(const PaperSuiteResult& suite,
                                     "some variants dropped (its figures and tables say which)."
                                   : ""));
 
-  std::vector<std::pair<std::string, experiments::Summary>> summaries;
-  for (const auto& e : suite.experiments) summaries.emplace_back(e.spec.key, e.result.summary);
-  doc.heading("Findings of the paper, checked on this run");
-  std::vector<std::vector<std::string>> finding_rows;
-  for (const FindingCheck& f : check_findings(summaries)) {
-    finding_rows.push_back(
-        {f.experiment, f.claim, f.measured, f.holds ? (*f.holds ? "yes" : "no") : "not measured"});
+  std::vector<FindingInput> inputs;
+  std::map<std::string, std::string> table_anchor;
+  for (const auto& e : suite.experiments) {
+    inputs.push_back({e.spec.key, e.result.summary, e.result.runs});
+    table_anchor[e.spec.key] = anchor_of(e.spec.title);
   }
-  doc.table({"experiment", "claim", "this run", "holds"}, finding_rows);
+  doc.heading("Findings of the paper, checked on this run");
+  doc.paragraph(
+      "Each finding is measured only when its precondition holds on this run; otherwise it reads "
+      "*not measurable* and says which precondition failed. The experiment links to its table; "
+      "the figures are listed under [Figures](#figures).");
+  std::vector<std::vector<std::string>> finding_rows;
+  for (const FindingCheck& f : check_findings(inputs)) {
+    const auto anchor = table_anchor.find(f.experiment);
+    const std::string link = anchor == table_anchor.end()
+                                 ? f.experiment
+                                 : "[" + f.experiment + "](#" + anchor->second + ")";
+    finding_rows.push_back({link, f.claim, f.precondition, f.measured, f.status()});
+  }
+  doc.table({"experiment", "claim", "precondition", "this run", "holds"}, finding_rows);
 
   for (const auto& e : suite.experiments) {
     doc.heading(e.spec.title);
@@ -104,12 +176,26 @@ ReportDocument build_paper_document(const PaperSuiteResult& suite,
                   std::to_string(e.result.failed) + " failed, " + number(e.seconds, "%.1f") +
                   " s. Results in `" + e.result.out_dir + "`.");
     if (!e.spec.note.empty()) doc.paragraph(e.spec.note);
-    doc.table({"variant", "metric", "this run (mean ± sd)", "n", "paper"}, experiment_rows(e));
-    const auto others = other_metrics(e);
-    if (!others.empty()) {
-      std::string text = "Other metrics of these runs (means): ";
-      for (const auto& line : others) text += line + " ";
-      doc.paragraph(text.substr(0, text.size() - 1));
+    doc.table({"variant", "metric", "this run (mean ± sd)", "median [IQR]", "n", "paper"},
+              experiment_rows(e));
+    doc.paragraph(
+        "Speed fidelity (m/s; peak and mean of |Δp|/0.1 s, the mean over the moving "
+        "windows, the same estimator for the 10 Hz demonstration and the 100 Hz "
+        "roll-out) and reflex stops per variant: " +
+        reflex_stops(e.result.runs) + ".");
+    doc.table(
+        {"variant", "demo peak", "eval peak", "eval/demo", "demo mean", "eval mean", "eval/demo"},
+        speed_rows(e));
+    const auto [other_header, other_rows] = other_metrics(e);
+    if (!other_rows.empty()) doc.table(other_header, other_rows);
+    const auto loops = loop_tables(e, report_dir);
+    if (!loops.empty()) {
+      std::string text =
+          "Per-loop values (start, end, coverage, pressing fraction, mean normal "
+          "force over time, task loop, wiped) of each run: ";
+      for (std::size_t i = 0; i < loops.size(); ++i)
+        text += (i ? ", " : "") + std::string("[") + loops[i] + "](" + loops[i] + ")";
+      doc.paragraph(text + ".");
     }
     for (const auto& run : e.result.runs) {
       if (!run.ok) doc.paragraph("Run " + run.id + " failed: " + run.error);
@@ -121,7 +207,7 @@ ReportDocument build_paper_document(const PaperSuiteResult& suite,
     if (f.file.empty()) {
       doc.paragraph(f.caption + " — not drawn: " + f.skipped + ".");
     } else {
-      doc.figure(f.caption, f.file);
+      doc.figure(f.caption, f.file, f.id);
     }
   }
 
@@ -160,7 +246,7 @@ PaperReportResult write_paper_report(const PaperReportOptions& options) {
   result.figures = render_paper_figures(result.suite, dir);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const ReportDocument doc =
-      build_paper_document(result.suite, result.figures, options.suite.quick, result.seconds);
+      build_paper_document(result.suite, result.figures, options.suite.quick, result.seconds, dir);
   result.markdown_path = (fs::path(dir) / "report.md").string();
   result.html_path = (fs::path(dir) / "report.html").string();
   write_file_atomically(result.markdown_path, doc.markdown());

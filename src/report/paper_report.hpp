@@ -23,10 +23,11 @@ struct PaperReportResult {
   double seconds = 0;  ///< the whole command, experiments and figures
 };
 
-/// Builds the document of a finished suite (no file is written).
+/// Builds the document of a finished suite (no file is written); links to run files are
+/// relative to `report_dir`.
 ReportDocument build_paper_document(const PaperSuiteResult& suite,
                                     const std::vector<FigureRecord>& figures, bool quick,
-                                    double total_seconds);
+                                    double total_seconds, const std::string& report_dir);
 
 /// Runs the suite, renders the figures, writes report.md and report.html (atomically).
 PaperReportResult write_paper_report(const PaperReportOptions& options);

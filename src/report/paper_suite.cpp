@@ -54,6 +54,7 @@ PaperSuiteResult run_paper_suite(const PaperSuiteOptions& options) {
     experiments::RunnerOptions runner;
     runner.out_dir = (fs::path(options.out_dir) / "runs" / r.spec.key).string();
     runner.jobs = options.jobs;
+    runner.resume = options.resume;
     runner.progress = options.progress;
     const auto t0 = std::chrono::steady_clock::now();
     r.result = experiments::run_experiment(r.definition, runner);

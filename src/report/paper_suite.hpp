@@ -26,7 +26,10 @@ struct PaperSuiteOptions {
   std::string out_dir = "out/paper";            ///< results go to out_dir/runs/<key>
   bool quick = false;                           ///< the configs' quick patches
   int jobs = 2;                                 ///< local worker threads per experiment
-  std::ostream* progress = nullptr;             ///< progress lines; null for none
+  /// Reuse the runs already complete under out_dir (their metrics.json), e.g. to rebuild the
+  /// report after a change of the report alone.
+  bool resume = false;
+  std::ostream* progress = nullptr;  ///< progress lines; null for none
 };
 
 struct PaperExperimentResult {

@@ -31,6 +31,7 @@ void ReportDocument::heading(std::string text, int level) {
   Block b;
   b.kind = Block::Kind::kHeading;
   b.level = level;
+  b.anchor = anchor_of(text);
   b.text = std::move(text);
   blocks_.push_back(std::move(b));
 }
@@ -56,9 +57,10 @@ void ReportDocument::table(std::vector<std::string> header,
   blocks_.push_back(std::move(b));
 }
 
-void ReportDocument::figure(std::string caption, std::string image) {
+void ReportDocument::figure(std::string caption, std::string image, std::string anchor) {
   require(!image.empty(), "figure '", caption, "' has no image");
   Block b;
+  b.anchor = std::move(anchor);
   b.kind = Block::Kind::kFigure;
   b.text = std::move(caption);
   b.image = std::move(image);
@@ -77,7 +79,9 @@ std::string ReportDocument::markdown() const {
   for (const Block& b : blocks_) {
     switch (b.kind) {
       case Block::Kind::kHeading:
-        out << std::string(static_cast<std::size_t>(b.level), '#') << ' ' << b.text << "\n\n";
+        // The explicit anchor: renderers derive heading ids differently from non-ASCII text.
+        out << "<a id=\"" << b.anchor << "\"></a>\n\n"
+            << std::string(static_cast<std::size_t>(b.level), '#') << ' ' << b.text << "\n\n";
         break;
       case Block::Kind::kParagraph:
         out << b.text << "\n\n";
@@ -97,6 +101,7 @@ std::string ReportDocument::markdown() const {
         break;
       }
       case Block::Kind::kFigure:
+        if (!b.anchor.empty()) out << "<a id=\"" << b.anchor << "\"></a>\n\n";
         out << "![" << markdown_cell(b.text) << "](" << b.image << ")\n\n*" << b.text << "*\n\n";
         break;
       case Block::Kind::kCode:
@@ -120,18 +125,19 @@ std::string ReportDocument::html(const std::string& report_dir, const std::strin
   for (const Block& b : blocks_) {
     switch (b.kind) {
       case Block::Kind::kHeading:
-        out << "<h" << b.level << '>' << html_escape(b.text) << "</h" << b.level << ">\n";
+        out << "<h" << b.level << " id=\"" << b.anchor << "\">" << inline_html(b.text) << "</h"
+            << b.level << ">\n";
         break;
       case Block::Kind::kParagraph:
-        out << "<p>" << html_escape(b.text) << "</p>\n";
+        out << "<p>" << inline_html(b.text) << "</p>\n";
         break;
       case Block::Kind::kTable:
         out << "<table>\n<tr>";
-        for (const auto& h : b.header) out << "<th>" << html_escape(h) << "</th>";
+        for (const auto& h : b.header) out << "<th>" << inline_html(h) << "</th>";
         out << "</tr>\n";
         for (const auto& row : b.rows) {
           out << "<tr>";
-          for (const auto& cell : row) out << "<td>" << html_escape(cell) << "</td>";
+          for (const auto& cell : row) out << "<td>" << inline_html(cell) << "</td>";
           out << "</tr>\n";
         }
         out << "</table>\n";
@@ -139,9 +145,9 @@ std::string ReportDocument::html(const std::string& report_dir, const std::strin
       case Block::Kind::kFigure: {
         const std::string path = (std::filesystem::path(report_dir) / b.image).string();
         require(std::filesystem::exists(path), "figure '", b.text, "': no image at '", path, "'");
-        out << "<figure><img alt=\"" << html_escape(b.image) << "\" src=\"data:image/png;base64,"
-            << base64(read_file(path)) << "\"><figcaption>" << html_escape(b.text)
-            << "</figcaption></figure>\n";
+        out << "<figure" << (b.anchor.empty() ? "" : " id=\"" + b.anchor + "\"") << "><img alt=\""
+            << html_escape(b.image) << "\" src=\"data:image/png;base64," << base64(read_file(path))
+            << "\"><figcaption>" << inline_html(b.text) << "</figcaption></figure>\n";
         break;
       }
       case Block::Kind::kCode:
@@ -200,6 +206,70 @@ std::string html_escape(const std::string& text) {
       default:
         out += c;
     }
+  }
+  return out;
+}
+
+std::string anchor_of(const std::string& text) {
+  std::string out;
+  bool gap = false;
+  for (char c : text) {
+    const bool letter = (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9');
+    const bool upper = c >= 'A' && c <= 'Z';
+    if (letter || upper) {
+      if (gap && !out.empty()) out += '-';
+      out += upper ? static_cast<char>(c - 'A' + 'a') : c;
+      gap = false;
+    } else {
+      gap = true;
+    }
+  }
+  return out;
+}
+
+std::string inline_html(const std::string& text) {
+  std::string out;
+  std::size_t i = 0;
+  // The closing marker after `from`, or npos.
+  const auto closing = [&](const std::string& marker, std::size_t from) {
+    const auto end = text.find(marker, from);
+    return end == from ? std::string::npos : end;  // an empty span is no span
+  };
+  while (i < text.size()) {
+    const char c = text[i];
+    if (c == '`') {
+      const auto end = closing("`", i + 1);
+      if (end != std::string::npos) {
+        out += "<code>" + html_escape(text.substr(i + 1, end - i - 1)) + "</code>";
+        i = end + 1;
+        continue;
+      }
+    } else if (c == '*' && text.compare(i, 2, "**") == 0) {
+      const auto end = closing("**", i + 2);
+      if (end != std::string::npos) {
+        out += "<strong>" + inline_html(text.substr(i + 2, end - i - 2)) + "</strong>";
+        i = end + 2;
+        continue;
+      }
+    } else if (c == '*' && i + 1 < text.size() && text[i + 1] != ' ') {
+      const auto end = closing("*", i + 1);
+      if (end != std::string::npos && text[end - 1] != ' ') {
+        out += "<em>" + inline_html(text.substr(i + 1, end - i - 1)) + "</em>";
+        i = end + 1;
+        continue;
+      }
+    } else if (c == '[') {
+      const auto close = text.find("](", i + 1);
+      const auto end = close == std::string::npos ? close : text.find(')', close + 2);
+      if (end != std::string::npos && text.find('\n', i) > end) {
+        out += "<a href=\"" + html_escape(text.substr(close + 2, end - close - 2)) + "\">" +
+               inline_html(text.substr(i + 1, close - i - 1)) + "</a>";
+        i = end + 1;
+        continue;
+      }
+    }
+    out += html_escape(std::string(1, c));
+    ++i;
   }
   return out;
 }

@@ -4,10 +4,15 @@
 #include <cstdio>
 
 #include "common/errors.hpp"
+#include "viz/detail/canvas.hpp"
 #include "viz/detail/layout.hpp"
 #include "viz/figure.hpp"
 
 namespace ilosa::viz {
+namespace {
+std::vector<Tick> make_ticks(const Range& range, int max_ticks, double pixel_min,
+                             double pixel_per_unit);
+}  // namespace
 
 Axes::Axes(PixelRect panel, AxesOptions options) : panel_(panel), options_(std::move(options)) {}
 
@@ -62,8 +67,17 @@ Range Axes::y_range() const { return fitted(false); }
 PixelRect Axes::raw_plot_area() const {
   const int top = options_.title.empty() ? detail::kMarginTop : detail::kMarginTopTitle;
   const int right = detail::kMarginRight + (colorbar_scale_ ? detail::kColorbarMargin : 0);
-  PixelRect r{panel_.x + detail::kMarginLeft, panel_.y + top,
-              panel_.width - detail::kMarginLeft - right,
+  // Room for the widest y tick label and the rotated y label beside it: a fixed margin clipped
+  // the label of an axis with long tick labels ("-0.0250"). The labels depend on the range only.
+  int left = detail::kMarginLeft;
+  if (!options_.y_label.empty()) {
+    int widest = 0;
+    for (const Tick& t : make_ticks(y_range(), options_.max_ticks, 0.0, 1.0))
+      widest = std::max(widest, Canvas::text_size(t.label, detail::kTickFont).x());
+    const int label = Canvas::text_size(options_.y_label, detail::kLabelFont).y();
+    left = std::max(left, widest + detail::kTickLength + 8 + label + 6);
+  }
+  PixelRect r{panel_.x + left, panel_.y + top, panel_.width - left - right,
               panel_.height - top - detail::kMarginBottom};
   require(r.width >= 20 && r.height >= 20, "axes panel ", panel_.width, " x ", panel_.height,
           " px is too small for its margins");

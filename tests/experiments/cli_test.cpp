@@ -38,11 +38,17 @@ void expect_run_files(const std::string& dir, const std::vector<std::string>& ex
   const auto record = read_json(dir + "/metrics.json");
   EXPECT_EQ(record["format"], "ilosa-run");
   EXPECT_EQ(record["status"], "ok") << record.value("error", "");
-  std::vector<std::string> keys = {"success_rate", "goal_error_m",      "feedback_time_s",
-                                   "demo_time_s",  "correction_rounds", "data_efficiency"};
+  // The keys other programs read (names are contracts): every run has the policy's fingerprint
+  // and the speed fidelity of its evaluation.
+  std::vector<std::string> keys = {
+      "success_rate",        "goal_error_m",        "feedback_time_s",     "demo_time_s",
+      "correction_rounds",   "data_efficiency",     "demo_peak_speed_mps", "demo_mean_speed_mps",
+      "eval_peak_speed_mps", "eval_mean_speed_mps", "policy_sha256"};
   keys.insert(keys.end(), extra_keys.begin(), extra_keys.end());
   for (const auto& key : keys) EXPECT_TRUE(record["metrics"].contains(key)) << key << " in " << dir;
   EXPECT_GT(record["metrics"]["demo_time_s"].get<double>(), 0.5);
+  EXPECT_EQ(record["metrics"]["policy_sha256"].get<std::string>().size(), 64u);
+  EXPECT_GT(record["metrics"]["demo_peak_speed_mps"].get<double>(), 0.0);
   const auto series = ilosa::CsvTable::read(dir + "/timeseries.csv");
   EXPECT_GT(series.rows(), 100);
   for (const char* column : {"t", "q1", "q7", "x", "vx", "ax", "kx", "variance", "ux", "fx"})
@@ -84,14 +90,32 @@ TEST(ExperimentsCli, QuickRunOfPushBoxWithContactLoss) {
   const std::string out = temp_dir("cli_b");
   ASSERT_EQ(run("run " + kConfigs + "B-push-box.yaml --quick --out " + out + " --jobs 2"), 0);
   expect_run_files(out + "/variable-stiffness-contact-loss/seed-1",
-                   {"peak_speed_after_contact_loss_mps"});
+                   {"peak_speed_after_contact_loss_mps", "contact_loss_at_s",
+                    "speed_at_contact_loss_mps", "push_progress_at_contact_loss"});
+  // Taken away half way through the push, while the box moved.
+  const auto m = read_json(out + "/variable-stiffness-contact-loss/seed-1/metrics.json")["metrics"];
+  EXPECT_NEAR(m["push_progress_at_contact_loss"].get<double>(), 0.5, 0.05);
+  EXPECT_GT(m["box_speed_at_contact_loss_mps"].get<double>(), 0.02);
   expect_summary(out, {"variable-stiffness-contact-loss", "attractor-only-contact-loss"});
+}
+
+// A′: the two variants of a seed execute one taught policy, the prior switched at evaluation.
+TEST(ExperimentsCli, QuickRunOfDisturbanceExecutesOnePolicyWithThePriorOnAndOff) {
+  const std::string out = temp_dir("cli_a2");
+  ASSERT_EQ(
+      run("run " + kConfigs + "A2-unplug-disturbance.yaml --quick --out " + out + " --jobs 2"), 0);
+  const auto on = read_json(out + "/prior-on/seed-1/metrics.json");
+  const auto off = read_json(out + "/prior-off/seed-1/metrics.json");
+  EXPECT_EQ(on["metrics"]["policy_sha256"], off["metrics"]["policy_sha256"]);
+  EXPECT_EQ(on["metrics"]["database_size"], off["metrics"]["database_size"]);
+  EXPECT_EQ(off["config"]["evaluation"]["stabilizer"], "none");
 }
 
 TEST(ExperimentsCli, QuickRunOfWipeBoard) {
   const std::string out = temp_dir("cli_c");
   ASSERT_EQ(run("run " + kConfigs + "C-wipe-board.yaml --quick --out " + out), 0);
   expect_run_files(out + "/free/seed-1", {"consistency_m", "loops_completed"});
+  EXPECT_TRUE(fs::exists(out + "/free/seed-1/loops.csv"));
   expect_summary(out, {"free"});
 }
 

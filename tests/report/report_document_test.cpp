@@ -51,5 +51,25 @@ TEST(ReportDocument, HtmlEmbedsTheImageAndEscapesText) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(ReportDocument, HtmlRendersInlineCodeEmphasisAndLinksToAnchors) {
+  ReportDocument doc;
+  doc.heading("Table II: unplugging, A′ (prior on/off)");
+  doc.paragraph(
+      "Config `experiments/A2.yaml` is *taught once*, **not** twice; see [II](#table-ii).");
+  doc.table({"`key`"}, {{"3 * 4 and a lone ` stay"}});
+  const std::string html = doc.html(".", "t");
+  EXPECT_NE(html.find("<h2 id=\"table-ii-unplugging-a-prior-on-off\">"), std::string::npos);
+  EXPECT_NE(html.find("Config <code>experiments/A2.yaml</code> is <em>taught once</em>, "
+                      "<strong>not</strong> twice; see <a href=\"#table-ii\">II</a>."),
+            std::string::npos)
+      << html;
+  EXPECT_NE(html.find("<th><code>key</code></th>"), std::string::npos);
+  EXPECT_NE(html.find("<td>3 * 4 and a lone ` stay</td>"), std::string::npos);
+  EXPECT_EQ(html.find('`'), html.find("lone `") + 5);  // no other backtick left in the HTML
+  // The Markdown defines the same anchor explicitly.
+  EXPECT_NE(doc.markdown().find("<a id=\"table-ii-unplugging-a-prior-on-off\"></a>"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace ilosa::report

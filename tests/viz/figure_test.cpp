@@ -60,6 +60,29 @@ TEST(VizFigure, TicksSitAtTheirPixelPositions) {
             0);
 }
 
+// Long tick labels ("-0.0250") and a y label: the margin grows so that the rotated label lies
+// wholly inside the figure, beside the tick labels, not cut off at the figure's left edge.
+TEST(VizFigure, TheYLabelIsNotClippedBesideLongTickLabels) {
+  FigureOptions fo;
+  fo.width_px = 600;
+  fo.height_px = 400;
+  Figure figure(fo);
+  Axes& ax = figure.axes();
+  ax.options().x_range = Range{0, 1};
+  ax.options().y_range = Range{-0.025, 0.0125};
+  ax.options().y_label = "y [m] (board)";
+  const PixelRect a = ax.plot_area();
+  const Image image = figure.render();
+  const auto dark = [](Rgb c) { return color_distance(c, colors::kBlack) < 140; };
+  EXPECT_EQ(testing::count_pixels(image, 0, 0, 2, image.height, dark), 0)
+      << "something is cut off at the left edge";
+  int widest = 0;
+  for (const auto& t : ax.y_ticks()) widest = std::max(widest, static_cast<int>(t.label.size()));
+  ASSERT_GE(widest, 6);
+  // The label: dark pixels left of the tick labels' column (each character is ≥ 5 px wide).
+  EXPECT_GT(testing::count_pixels(image, 0, a.y, a.x - 5 * widest - 8, a.y + a.height, dark), 20);
+}
+
 TEST(VizFigure, ToPixelAndToDataAreInverse) {
   Figure figure;
   Axes& ax = figure.axes();
