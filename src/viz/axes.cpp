@@ -73,8 +73,8 @@ PixelRect Axes::raw_plot_area() const {
   if (!options_.y_label.empty()) {
     int widest = 0;
     for (const Tick& t : make_ticks(y_range(), options_.max_ticks, 0.0, 1.0))
-      widest = std::max(widest, Canvas::text_size(t.label, detail::kTickFont).x());
-    const int label = Canvas::text_size(options_.y_label, detail::kLabelFont).y();
+      widest = std::max(widest, detail::Canvas::text_size(t.label, detail::kTickFont).x());
+    const int label = detail::Canvas::text_size(options_.y_label, detail::kLabelFont).y();
     left = std::max(left, widest + detail::kTickLength + 8 + label + 6);
   }
   PixelRect r{panel_.x + left, panel_.y + top, panel_.width - left - right,
