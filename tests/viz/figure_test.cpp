@@ -69,7 +69,7 @@ TEST(VizFigure, TheYLabelIsNotClippedBesideLongTickLabels) {
   Figure figure(fo);
   Axes& ax = figure.axes();
   ax.options().x_range = Range{0, 1};
-  ax.options().y_range = Range{-0.025, 0.0125};
+  ax.options().y_range = Range{-0.0125, 0.0};  // ticks every 0.0025: "-0.0125"
   ax.options().y_label = "y [m] (board)";
   const PixelRect a = ax.plot_area();
   const Image image = figure.render();
@@ -78,7 +78,7 @@ TEST(VizFigure, TheYLabelIsNotClippedBesideLongTickLabels) {
       << "something is cut off at the left edge";
   int widest = 0;
   for (const auto& t : ax.y_ticks()) widest = std::max(widest, static_cast<int>(t.label.size()));
-  ASSERT_GE(widest, 6);
+  ASSERT_GE(widest, 7);
   // The label: dark pixels left of the tick labels' column (each character is ≥ 5 px wide).
   EXPECT_GT(testing::count_pixels(image, 0, a.y, a.x - 5 * widest - 8, a.y + a.height, dark), 20);
 }
