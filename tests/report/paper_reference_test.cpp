@@ -79,7 +79,8 @@ TEST(PaperReference, FindingsHoldFailOrAreNotMeasured) {
   EXPECT_EQ(finding(checks, "D").status(), "not measured");
   EXPECT_NE(b_finding(checks).measured.find("ratio 0.5"), std::string::npos);
   inputs[3].summary.groups["one-demo"].metrics["data_efficiency"].mean = 0.85;
-  EXPECT_FALSE(*finding(check_findings(inputs), "A").holds);
+  const auto worse = check_findings(inputs);
+  EXPECT_FALSE(*finding(worse, "A").holds);
 }
 
 // The defects the audit found: each makes its finding "not measurable", not yes or no.
@@ -87,7 +88,8 @@ TEST(PaperReference, AFindingWhosePreconditionFailsIsNotMeasurable) {
   {  // A′: the two variants of a seed executed different policies
     auto inputs = passing_inputs();
     inputs[0].runs[1].text_metrics["policy_sha256"] = "def";
-    const auto& f = finding(check_findings(inputs), "A2");
+    const auto checks = check_findings(inputs);
+    const auto& f = finding(checks, "A2");
     EXPECT_FALSE(f.holds.has_value());
     EXPECT_NE(f.status().find("not measurable: the variants of seed(s) 1 executed different"),
               std::string::npos)
@@ -112,8 +114,8 @@ TEST(PaperReference, AFindingWhosePreconditionFailsIsNotMeasurable) {
   {  // C: no successful run wiped two loops: consistency absent
     auto inputs = passing_inputs();
     inputs[2].summary.groups["free"].metrics.erase("consistency_m");
-    EXPECT_NE(finding(check_findings(inputs), "C").status().find("not measurable"),
-              std::string::npos);
+    const auto checks = check_findings(inputs);
+    EXPECT_NE(finding(checks, "C").status().find("not measurable"), std::string::npos);
   }
 }
 
