@@ -40,6 +40,8 @@ struct RunRecord {
   std::map<std::string, double> metrics;
   /// The roll-outs a reflex ended (experiments/reflex_record.hpp), a JSON list.
   nlohmann::json reflexes = nlohmann::json::array();
+  /// Metrics that are text, in the same "metrics" object (e.g. policy_sha256); not summarised.
+  std::map<std::string, std::string> text_metrics;
   double wall_s = 0;
 
   nlohmann::json to_json() const;

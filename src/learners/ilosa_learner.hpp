@@ -68,12 +68,16 @@ struct CorrectionResult {
 
 /// Data-efficiency and feedback-time bookkeeping (§6).
 struct LearnerCounters {
-  long feedback_steps = 0;  ///< correct() calls that carried feedback
-  long modifications = 0;   ///< … of which changed existing targets
-  long additions = 0;       ///< … of which added a point
-  long goal_labels = 0;     ///< … of which were goal labels
+  long feedback_steps = 0;      ///< correct() calls that carried feedback
+  long modifications = 0;       ///< … of which changed existing targets
+  long additions = 0;           ///< … of which added a point
+  long goal_labels = 0;         ///< … of which were goal labels
+  long goal_modifications = 0;  ///< … goal labels that changed existing targets
+  /// The paper's ratio over the person's corrections alone (goal presses set apart): (
+  /// modifications − goal_modifications) / (feedback_steps − goal_labels); 1 before any.
   /// modifications / feedback_steps (1 before any feedback).
   double data_efficiency() const;
+  double correction_data_efficiency() const;
   /// feedback_steps / control_rate_hz.
   double feedback_time_s(double control_rate_hz) const;
 };
@@ -120,6 +124,11 @@ class IlosaLearner {
   /// databases. Uses the prediction of the last command() if it was at the same x.
   CorrectionResult correct(const Eigen::Vector3d& x, const Eigen::Vector3d& input,
                            bool goal_pressed);
+
+  /// Executes with another stabiliser (an execution component: the databases and the policy stay
+  /// as taught). The same name keeps the calibrated one; another one is calibrated on the
+  /// current policy GP. Throws InvalidInput for an unknown name.
+  void set_stabilizer(const std::string& name);
 
   bool trained() const { return policy_gp_->size() > 0; }
   Eigen::Index size() const { return n_; }

@@ -4,6 +4,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/errors.hpp"
+#include "common/sha256.hpp"
 #include "kernels/kernel_registry.hpp"
 #include "learners/config_io.hpp"
 
@@ -125,7 +126,8 @@ json model_to_json(const IlosaLearner& learner) {
   doc["counters"] = {{"feedback_steps", s.counters.feedback_steps},
                      {"modifications", s.counters.modifications},
                      {"additions", s.counters.additions},
-                     {"goal_labels", s.counters.goal_labels}};
+                     {"goal_labels", s.counters.goal_labels},
+                     {"goal_modifications", s.counters.goal_modifications}};
   return doc;
 }
 
@@ -171,7 +173,17 @@ std::unique_ptr<IlosaLearner> model_from_json(const json& doc) {
   s.counters.modifications = count(member(c, "modifications", "counters"), "modifications");
   s.counters.additions = count(member(c, "additions", "counters"), "additions");
   s.counters.goal_labels = count(member(c, "goal_labels", "counters"), "goal_labels");
+  // Files written before goal labels were told apart have no such count.
+  if (c.contains("goal_modifications"))
+    s.counters.goal_modifications = count(c.at("goal_modifications"), "goal_modifications");
   return std::make_unique<IlosaLearner>(config, s);
+}
+
+std::string policy_sha256(const IlosaLearner& learner) {
+  nlohmann::json doc = model_to_json(learner);
+  doc["config"].erase("stabilizer");
+  doc.erase("stabilizer_gain");
+  return sha256_hex(doc.dump());
 }
 
 void save_model(const IlosaLearner& learner, const std::string& path) {

@@ -135,11 +135,12 @@ class UnplugTask final : public Task {
     *detent_ = DetentState{};
     start_time_s_ = robot.state().time_s;
     peak_speed_after_release_ = 0.0;
+    peak_pull_force_n_ = 0.0;
     progress_ = TaskProgress{};
     observe(robot.state(), robot);
   }
 
-  void observe(const control::RobotState& state, control::SimbodyPanda& /*robot*/) override {
+  void observe(const control::RobotState& state, control::SimbodyPanda& robot) override {
     const Eigen::Vector3d& p = state.p_WE_m;
     const double speed = state.V_WE.head<3>().norm();
     const DetentLatch& latch = detent_->latch;
@@ -148,6 +149,20 @@ class UnplugTask final : public Task {
     tcp.X_WB.translation() = p;
     tcp.X_WB.linear() = state.Q_WE.toRotationMatrix();
     const UnplugContact now = evaluate_unplug_contact(socket_, tcp, nullptr, 0.0);
+    // The pull over the whole release, until the plug is clear of the socket: the latch's
+    // holding force alone never exceeds the release force, so the robot's pull is its
+    // impedance spring along the axis (the controller's clip of the position error applied).
+    const double axial = (p - seat_W_).z();
+    if (axial < parameters_.get("socket_depth_m")) {
+      double pull = latch.released ? 0.0 : latch.peak_pull_force_n;
+      if (robot.mode() == control::ControlMode::kImpedance) {
+        const control::ImpedanceCommand& command = robot.command();
+        const double clip = robot.options().controller.max_position_error_m;
+        pull = std::max(pull,
+                        command.stiffness(2) * std::clamp(command.p_WD.z() - p.z(), -clip, clip));
+      }
+      peak_pull_force_n_ = std::max(peak_pull_force_n_, pull);
+    }
     TaskProgress& out = progress_;
     out.time_s = state.time_s - start_time_s_;
     out.goal_error_m = (p - goal_W_).norm();
@@ -160,7 +175,8 @@ class UnplugTask final : public Task {
     out.contact_force_W_n = detent_->force_on_plug_W;
     out.metrics["released"] = latch.released ? 1.0 : 0.0;
     out.metrics["release_time_s"] = latch.released ? latch.release_time_s - start_time_s_ : -1.0;
-    out.metrics["peak_pull_force_n"] = latch.peak_pull_force_n;
+    out.metrics["peak_pull_force_n"] = peak_pull_force_n_;
+    out.metrics["peak_detent_force_n"] = latch.peak_pull_force_n;
     out.metrics["peak_socket_force_n"] = detent_->peak_force_n;
     out.metrics["peak_speed_after_release_mps"] = peak_speed_after_release_;
     out.metrics["plug_travel_m"] = (p - seat_W_).dot(Eigen::Vector3d::UnitZ());
@@ -179,6 +195,7 @@ class UnplugTask final : public Task {
   control::Vector7d q_start_;
   double start_time_s_ = 0.0;
   double peak_speed_after_release_ = 0.0;
+  double peak_pull_force_n_ = 0.0;
   TaskProgress progress_;
 };
 
