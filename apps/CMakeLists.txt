@@ -4,7 +4,7 @@
 file(GLOB ilosa_command_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/ilosa/command_*.cpp")
 add_executable(ilosa ilosa/main.cpp ilosa/command_registry.cpp ${ilosa_command_sources})
 # Every library layer that exists (see the layer list in the top-level CMakeLists.txt).
-foreach(layer common kernels hyperopt gp learners control tasks session viz experiments lasa report)
+foreach(layer common kernels hyperopt gp learners control tasks session viz experiments lasa report teach)
   if(TARGET ilosa::${layer})
     target_link_libraries(ilosa PRIVATE ilosa::${layer})
   endif()

@@ -54,6 +54,19 @@ struct BodySpec {
   void validate() const;
 };
 
+/// A half-space fixed in W (a table, a board): the solid is on the side opposite `n_W`.
+struct HalfSpaceSpec {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d n_W = Eigen::Vector3d::UnitZ();  ///< outward unit normal
+};
+
+/// What a scene was built from, for those who draw it (the bodies' ids are their indices).
+struct SceneContents {
+  std::vector<BodySpec> bodies;
+  std::vector<HalfSpaceSpec> half_spaces;
+  std::vector<ContactShape> hand_shapes;  ///< poses in the TCP frame E
+};
+
 /// Pose and spatial velocity of a body: V_WB = [v of the body origin; ω], in W.
 struct BodyKinematics {
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();

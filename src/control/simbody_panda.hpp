@@ -106,6 +106,8 @@ class SimbodyPanda final : public Robot {
   /// A contact shape on the hand; X_BS is given in the TCP frame E.
   void add_hand_shape(const ContactShape& shape_E);
   void add_scene_force(SceneForce force);
+  /// Every body, half-space and hand shape added so far, as given.
+  const SceneContents& scene_contents() const;
   /// Kinematics of a scene body (or kHand) now.
   BodyKinematics body(BodyId id) const;
   /// Moves a free scene body (pose and velocity), e.g. to reset a task.

@@ -136,6 +136,8 @@ void SimbodyPanda::Impl::ensure_contact() {
   contact = std::make_unique<SimTK::CompliantContactSubsystem>(system, *tracker);
 }
 
+const SceneContents& SimbodyPanda::scene_contents() const { return impl_->contents; }
+
 BodyId SimbodyPanda::add_body(const BodySpec& spec) {
   Impl& m = *impl_;
   m.require_scene_open("scene bodies");
@@ -164,6 +166,7 @@ BodyId SimbodyPanda::add_body(const BodySpec& spec) {
   BodyKinematics initial;
   initial.X_WB = spec.X_WB;
   m.scene_initial.push_back(initial);
+  m.contents.bodies.push_back(spec);
   return static_cast<BodyId>(m.scene.bodies.size() - 1);
 }
 
@@ -185,6 +188,7 @@ void SimbodyPanda::add_half_space(const Eigen::Vector3d& p_W, const Eigen::Vecto
   surface.joinClique(m.fixed_clique);
   m.matter.updGround().updBody().addContactSurface(SimTK::Transform(R_WS, detail::to_simtk(p_W)),
                                                    surface);
+  m.contents.half_spaces.push_back({p_W, n_W.normalized()});
 }
 
 void SimbodyPanda::add_hand_shape(const ContactShape& shape_E) {
@@ -194,6 +198,7 @@ void SimbodyPanda::add_hand_shape(const ContactShape& shape_E) {
   m.ensure_contact();
   const SimTK::Transform X_7S = m.scene.X_7E * detail::to_simtk(shape_E.X_BS);
   m.joints[kNumJoints - 1].updBody().addContactSurface(X_7S, detail::make_surface(shape_E));
+  m.contents.hand_shapes.push_back(shape_E);
 }
 
 void SimbodyPanda::add_scene_force(SceneForce force) {

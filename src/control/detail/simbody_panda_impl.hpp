@@ -132,6 +132,7 @@ class SimbodyPanda::Impl {
   std::array<SimTK::MobilizedBody, kNumJoints> joints;
   detail::SceneBodies scene;
   std::vector<BodyKinematics> scene_initial;
+  SceneContents contents;
   detail::ActuationInputs actuation;
 
   SimTK::State state;
