@@ -144,6 +144,11 @@ void TeachingSession::apply_command(const SessionInput& in) {
       require(phase == Phase::kTrained || phase == Phase::kPaused, name,
               ": the policy runs from trained or paused ", phase_list(phase));
       if (phase == Phase::kTrained) {
+        // A round plays the skill from the task's start, as every roll-out of the paper does.
+        if (world_) {
+          world_->reset();
+          if (robot_) view_.robot = robot_->state();
+        }
         round_starts_.push_back(learner_->state());
         ++view_.rounds;
       }

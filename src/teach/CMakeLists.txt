@@ -12,6 +12,7 @@ ilosa_add_library(teach
     realtime_loop.cpp
     scene_json.cpp
     static_files.cpp
+    task_props.cpp
     teach_server.cpp
   PUBLIC_DEPS ilosa::session ilosa::report ilosa::control ilosa::common
     nlohmann_json::nlohmann_json Threads::Threads

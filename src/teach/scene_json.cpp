@@ -1,5 +1,7 @@
 #include "teach/scene_json.hpp"
 
+#include "teach/task_props.hpp"
+
 namespace ilosa::teach {
 namespace {
 
@@ -50,6 +52,7 @@ nlohmann::json scene_json(const control::SceneContents& scene, const tasks::Task
     out["goal"] = vec(intent.goal_W_m);
     out["goal_tolerance"] = intent.goal_tolerance_m;
     out["path"] = path;
+    out["props"] = task_props(*task);
   }
   return out;
 }

@@ -125,6 +125,15 @@ function buildScene(s) {
     scene.add(plane);
   });
   (s.hand_shapes || []).forEach((sh) => { const m = shapeMesh(sh, 0xcccccc, 1); m.userData.local = sh.pose; handShapes.push(m); scene.add(m); });
+  (s.props || []).forEach((pr) => {
+    const m = new THREE.MeshStandardMaterial({ color: new THREE.Color(pr.color), roughness: 0.6 });
+    const g = pr.kind === 'cylinder'
+      ? new THREE.CylinderGeometry(pr.size[0], pr.size[0], 2 * pr.size[1], 24).rotateX(Math.PI / 2)
+      : new THREE.BoxGeometry(2 * pr.size[0], 2 * pr.size[1], 2 * pr.size[2]);
+    const mesh = new THREE.Mesh(g, m);
+    if (pr.frame === 'tcp') { mesh.userData.local = pr.pose; handShapes.push(mesh); } else setPose(mesh, pr.pose);
+    scene.add(mesh);
+  });
   if (s.goal) {
     const goal = new THREE.Mesh(new THREE.SphereGeometry(s.goal_tolerance, 20, 14),
       new THREE.MeshBasicMaterial({ color: 0x3ddc84, transparent: true, opacity: 0.3 }));

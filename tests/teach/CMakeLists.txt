@@ -1,0 +1,12 @@
+# The browser front end: the HTTP API against a real server on a free loopback port (in release
+# and under the sanitizers: the browser test below exercises the same server only in release),
+# the page's input mapping (node), and the end-to-end test in headless chromium.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB_TEST REQUIRED cpp-httplib)
+add_executable(teach_test teach_server_test.cpp api_requests_test.cpp)
+target_link_libraries(teach_test PRIVATE ilosa::teach ilosa_test_support GTest::gtest_main
+  ilosa_compile_options ${HTTPLIB_TEST_LINK_LIBRARIES})
+target_compile_options(teach_test PRIVATE ${HTTPLIB_TEST_CFLAGS_OTHER})
+# Real time: the server's loop keeps the clock, so these run alone.
+gtest_discover_tests(teach_test TEST_PREFIX "teach." WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
