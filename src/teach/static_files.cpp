@@ -14,9 +14,12 @@ bool ends_with(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
+// cpp-httplib compresses text/* (with Brotli when the browser accepts it), which takes seconds
+// for three.js on a loaded machine: scripts go out uncompressed under a JavaScript MIME type it
+// does not compress (a valid one for module scripts; it is local traffic).
 std::string content_type(const std::string& name) {
   if (ends_with(name, ".html")) return "text/html; charset=utf-8";
-  if (ends_with(name, ".js")) return "text/javascript; charset=utf-8";
+  if (ends_with(name, ".js")) return "application/x-javascript; charset=utf-8";
   if (ends_with(name, ".css")) return "text/css; charset=utf-8";
   if (ends_with(name, ".png")) return "image/png";
   return "application/octet-stream";
@@ -41,7 +44,7 @@ void serve_file(const std::string& web_root, const std::string& name, httplib::R
   std::ifstream in(path, std::ios::binary);
   if (path.empty() || !std::filesystem::is_regular_file(path) || !in) {
     res.status = 404;
-    res.set_content("{\"error\": \"no such file: " + name + "\"}", "application/json");
+    res.set_content("{\"error\": \"no such file: " + name + "\"}", "application/json; charset=utf-8");
     return;
   }
   std::ostringstream data;

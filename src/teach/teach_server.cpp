@@ -31,7 +31,8 @@ constexpr std::size_t kPayloadLimitBytes = 1 << 20;
 
 void send_json(httplib::Response& res, int status, const nlohmann::json& body) {
   res.status = status;
-  res.set_content(body.dump(), "application/json");
+  // With the charset, cpp-httplib does not compress it: a few hundred bytes, sent at once.
+  res.set_content(body.dump(), "application/json; charset=utf-8");
 }
 
 void send_error(httplib::Response& res, int status, const std::string& message) {
@@ -230,6 +231,8 @@ class TeachServer::Impl {
   void routes() {
     http.new_task_queue = [] { return new httplib::ThreadPool(kWorkerThreads); };
     http.set_payload_max_length(kPayloadLimitBytes);
+    // Small JSON answers and stream events go out at once (no Nagle delay against delayed ACKs).
+    http.set_tcp_nodelay(true);
     http.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
       if (authorised(req)) return httplib::Server::HandlerResponse::Unhandled;
       send_error(res, 401, "this session needs its token (?token=… or Authorization: Bearer …)");

@@ -189,7 +189,7 @@ scene.add(arrows);
 
 function drawField(f) {
   if (!f) { fieldPlane.visible = arrows.visible = false; return; }
-  probe.fieldUpdates++;
+  probe.fieldUpdates++; needsRender = true;
   const [a, b] = f.axes, k = f.fixed_axis;
   const point = (u, v) => { const p = [0, 0, 0]; p[a] = u; p[b] = v; p[k] = f.value; return new THREE.Vector3(...p); };
   const [u0, u1] = f.u_range, [w0, w1] = f.v_range;
@@ -268,12 +268,27 @@ async function post(route, body) {
     return reply;
   } catch (e) { showError('the session does not answer: ' + e); return null; }
 }
+// Inputs go one request at a time, newest first: concurrent requests could arrive out of order
+// (a released key's zero before the last ramp step), so a later value waits for the one in
+// flight and replaces any older one still waiting.
+const inputQueue = { inFlight: false, pending: null };
+function sendInput(body) {
+  inputQueue.pending = Object.assign(inputQueue.pending || {}, body);
+  if (inputQueue.inFlight) return;
+  const next = inputQueue.pending;
+  inputQueue.pending = null;
+  inputQueue.inFlight = true;
+  post('/api/input', next).finally(() => {
+    inputQueue.inFlight = false;
+    if (inputQueue.pending) sendInput({});
+  });
+}
 const command = (name) => post('/api/command', name === 'save' ? { command: 'save', path: $('save-path').value } : { command: name });
 document.querySelectorAll('#buttons button').forEach((b) => b.addEventListener('click', () => command(b.dataset.command)));
 
 // ---------- state stream ----------
 function applyFrame(s) {
-  probe.state = s; probe.frames++;
+  probe.state = s; probe.frames++; needsRender = true;
   drawArm(s.links, s.gripper);
   (s.bodies || []).forEach((p, i) => sceneBodies[i] && setPose(sceneBodies[i], p));
   const tcp = v3(s.tcp), tq = s.links[7];
@@ -319,14 +334,15 @@ function mouseRay(e) {
 function sendHand() {
   if (!probe.state) return;
   const f = dragging ? draggedHandForce(handle.position.toArray(), probe.state.tcp, probe.state.tcp_velocity) : [0, 0, 0];
-  post('/api/input', { hand_force: f });
+  sendInput({ hand_force: f });
   spring.visible = dragging;
   springGeometry.setFromPoints([handle.position.clone(), v3(probe.state.tcp)]);
 }
 renderer.domElement.addEventListener('pointerdown', (e) => {
   if (e.button !== 0 || !handle.visible) return;
   mouseRay(e);
-  if (raycaster.intersectObject(handle).length === 0) return;
+  // The handle is grabbed within 1.5 of its radius (the drawn matrices may be a frame old).
+  if (raycaster.ray.distanceToPoint(handle.position) > 0.045) return;
   dragging = true; lastY = e.clientY;
   const normal = camera.getWorldDirection(new THREE.Vector3());
   dragPlane = new THREE.Plane().setFromNormalAndCoplanarPoint(normal, handle.position);
@@ -355,7 +371,7 @@ const ramp = new KeyRamp();
 let lastSent = [0, 0, 0];
 setInterval(() => {
   const u = ramp.value(performance.now() / 1000);
-  if (u.some((x, i) => x !== lastSent[i])) { lastSent = u; post('/api/input', { teleop: u }); }
+  if (u.some((x, i) => x !== lastSent[i])) { lastSent = u; sendInput({ teleop: u }); }
 }, 20);
 window.addEventListener('keydown', (e) => {
   if (e.target.tagName === 'INPUT') return;
@@ -366,7 +382,7 @@ window.addEventListener('keydown', (e) => {
       ramp.press(key, performance.now() / 1000);
       probe.pendingKey = { t: performance.now(), sign: TELEOP_KEYS[key] };
       const u = ramp.value(performance.now() / 1000);  // at once, not at the next interval
-      lastSent = u; post('/api/input', { teleop: u });
+      lastSent = u; sendInput({ teleop: u });
     }
     return;
   }
@@ -391,8 +407,23 @@ probe.project = (p) => {
   return [rect.left + (v.x + 1) / 2 * rect.width, rect.top + (1 - v.y) / 2 * rect.height];
 };
 
+// The colour [r, g, b] drawn at CSS pixel (x, y) of the page's view, for tests.
+probe.pixel = (x, y) => {
+  const rect = renderer.domElement.getBoundingClientRect(), c = document.createElement('canvas');
+  c.width = 1; c.height = 1;
+  const ctx = c.getContext('2d');
+  ctx.drawImage(renderer.domElement, x - rect.left, y - rect.top, 1, 1, 0, 0, 1, 1);
+  return Array.from(ctx.getImageData(0, 0, 1, 1).data.slice(0, 3));
+};
+
+// Drawn only when something changed (a frame, the field, the camera): software rendering in a
+// busy machine's browser must not starve the page's handling of the stream and the keys.
+let needsRender = true;
+orbit.addEventListener('change', () => { needsRender = true; });
 function animate() {
   requestAnimationFrame(animate);
+  if (!needsRender && !dragging) return;
+  needsRender = false;
   if (dragging && probe.state) springGeometry.setFromPoints([handle.position.clone(), v3(probe.state.tcp)]);
   renderer.render(scene, camera);
 }
