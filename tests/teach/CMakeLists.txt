@@ -10,3 +10,19 @@ target_compile_options(teach_test PRIVATE ${HTTPLIB_TEST_CFLAGS_OTHER})
 # Real time: the server's loop keeps the clock, so these run alone.
 gtest_discover_tests(teach_test TEST_PREFIX "teach." WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
+
+find_program(NODE_EXECUTABLE node)
+if(NODE_EXECUTABLE)
+  add_test(NAME teach.input_mapping COMMAND ${NODE_EXECUTABLE} web/test/input_mapping_test.mjs
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # The browser test drives the release build's server in headless chromium; under the
+  # sanitizers the same server code runs in teach_test above (a sanitized server in a browser
+  # test would only slow the page past its timeouts).
+  if(NOT ILOSA_SANITIZE)
+    add_test(NAME teach.browser_end_to_end
+      COMMAND ${NODE_EXECUTABLE} web/test/teach_e2e.mjs $<TARGET_FILE:ilosa>
+        ${CMAKE_CURRENT_BINARY_DIR}/browser_e2e ${CMAKE_CURRENT_BINARY_DIR}/teach.png
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(teach.browser_end_to_end PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
+  endif()
+endif()

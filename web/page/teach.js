@@ -154,7 +154,7 @@ trailGeometry.setAttribute('position', new THREE.BufferAttribute(new Float32Arra
 const trail = new THREE.Line(trailGeometry, new THREE.LineBasicMaterial({ color: 0x66e0ff }));
 trail.frustumCulled = false;
 scene.add(trail);
-let trailCount = 0;
+let trailCount = 0, lastPhase = null;
 const attractor = new THREE.Mesh(new THREE.SphereGeometry(0.014, 16, 12), new THREE.MeshBasicMaterial({ color: 0xff5050 }));
 scene.add(attractor);
 const attractorLineGeometry = new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(), new THREE.Vector3()]);
@@ -297,6 +297,9 @@ function applyFrame(s) {
     m.position.copy(v3(l).applyQuaternion(q).add(tcp));
     m.quaternion.copy(q).multiply(new THREE.Quaternion(l[4], l[5], l[6], l[3]));
   });
+  // A new trail for each demonstration and run, so that it shows this motion only.
+  if (s.phase !== lastPhase && (s.phase === 'demonstrate' || s.phase === 'run')) trailCount = 0;
+  lastPhase = s.phase;
   const pos = trailGeometry.attributes.position;
   if (trailCount === 0 || tcp.distanceTo(new THREE.Vector3().fromBufferAttribute(pos, (trailCount - 1) % TRAIL)) > 0.002) {
     if (trailCount >= TRAIL) { pos.array.copyWithin(0, 3); trailCount = TRAIL - 1; }
