@@ -41,9 +41,8 @@ void run_replay(const TeachArgs& args) {
           ": the recorded session never trained a model (nothing to write)");
   const std::string out = args.out.empty() ? args.replay + "/replayed-model.json" : args.out;
   learners::save_model(*session->learner(), out);
-  std::cout << "ilosa teach --replay: " << session->tick() << " ticks ("
-            << session->view().time_s << " s), " << session->learner()->size()
-            << " points, model written to " << out << "\n";
+  std::cout << "ilosa teach --replay: " << session->tick() << " ticks (" << session->view().time_s
+            << " s), " << session->learner()->size() << " points, model written to " << out << "\n";
   const std::string recorded = args.replay + "/model.json";
   if (std::filesystem::exists(recorded)) {
     std::cout << "  " << (read_file(recorded) == read_file(out) ? "identical to" : "DIFFERS from")
@@ -79,8 +78,8 @@ void run_teach(const TeachArgs& args) {
 
   teach::TeachServer server(session::make_simulated_session(setup), setup, options);
   server.start();
-  std::cout << "ilosa teach: task " << setup.task << ", open " << server.url()
-            << "  (Ctrl-C stops)" << std::endl;
+  std::cout << "ilosa teach: task " << setup.task << ", open " << server.url() << "  (Ctrl-C stops)"
+            << std::endl;
   int signal_number = 0;
   sigwait(&signals, &signal_number);
   std::cout << "ilosa teach: stopping" << std::endl;

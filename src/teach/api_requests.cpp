@@ -41,8 +41,8 @@ session::SessionInput parse_command_request(const std::string& body) {
   for (auto it = d.begin(); it != d.end(); ++it)
     require(it.key() == "command" || it.key() == "path", "body: unknown key '", it.key(),
             "' (known: command, path)");
-  require(d.contains("command") && d["command"].is_string(),
-          "command: expected a string, got ", d.contains("command") ? d["command"].dump() : "nothing");
+  require(d.contains("command") && d["command"].is_string(), "command: expected a string, got ",
+          d.contains("command") ? d["command"].dump() : "nothing");
   const std::string name = d["command"].get<std::string>();
   session::SessionInput in;
   if (name == "goal") {
@@ -103,10 +103,10 @@ nlohmann::json state_json(const session::SessionView& v, const LoopStats& loop) 
   out["has_learner"] = v.has_learner;
   out["variance"] = v.has_learner ? v.learner.variance : 0.0;
   out["prior_variance"] = v.has_learner ? v.learner.prior_variance : 0.0;
-  out["attractor_distance"] = array3(v.has_learner ? v.learner.attractor_distance_m
-                                                   : Eigen::Vector3d::Zero().eval());
-  out["stabilizing_force"] = array3(v.has_learner ? v.learner.stabilizing_force_n
-                                                  : Eigen::Vector3d::Zero().eval());
+  out["attractor_distance"] =
+      array3(v.has_learner ? v.learner.attractor_distance_m : Eigen::Vector3d::Zero().eval());
+  out["stabilizing_force"] =
+      array3(v.has_learner ? v.learner.stabilizing_force_n : Eigen::Vector3d::Zero().eval());
   out["n_data"] = v.n_data;
   out["demonstrations"] = v.demonstrations;
   out["demonstration_samples"] = v.demonstration_samples;

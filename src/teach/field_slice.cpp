@@ -21,9 +21,9 @@ nlohmann::json FieldSlice::at(const Eigen::Vector3d& tcp) {
   if (!learner_) return nullptr;
   report::PlaneSection plane;
   plane.fixed_axis = fixed_axis_;
-  plane.axes = fixed_axis_ == 0 ? std::array<int, 2>{1, 2}
-                                : fixed_axis_ == 1 ? std::array<int, 2>{0, 2}
-                                                   : std::array<int, 2>{0, 1};
+  plane.axes = fixed_axis_ == 0   ? std::array<int, 2>{1, 2}
+               : fixed_axis_ == 1 ? std::array<int, 2>{0, 2}
+                                  : std::array<int, 2>{0, 1};
   plane.value_m = tcp(fixed_axis_);
   report::PlaneWindow window;
   window.u = {tcp(plane.axes[0]) - kHalfWidthM, tcp(plane.axes[0]) + kHalfWidthM};

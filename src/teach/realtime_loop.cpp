@@ -47,8 +47,8 @@ LoopStats RealtimeLoop::stats() const {
 
 void RealtimeLoop::run() {
   const double period_s = session_.policy_period_s() / speed_;
-  const auto period = std::chrono::duration_cast<Clock::duration>(
-      std::chrono::duration<double>(period_s));
+  const auto period =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period_s));
   auto deadline = Clock::now();
   auto window_start = deadline;
   double window_sim_start = 0;

@@ -44,7 +44,8 @@ void serve_file(const std::string& web_root, const std::string& name, httplib::R
   std::ifstream in(path, std::ios::binary);
   if (path.empty() || !std::filesystem::is_regular_file(path) || !in) {
     res.status = 404;
-    res.set_content("{\"error\": \"no such file: " + name + "\"}", "application/json; charset=utf-8");
+    res.set_content("{\"error\": \"no such file: " + name + "\"}",
+                    "application/json; charset=utf-8");
     return;
   }
   std::ostringstream data;

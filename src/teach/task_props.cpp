@@ -28,8 +28,8 @@ nlohmann::json task_props(const tasks::Task& task) {
   if (name == "unplug") {
     const double depth = p.get("socket_depth_m");
     const Eigen::Vector3d seat(p.get("socket_x_m"), p.get("socket_y_m"), p.get("socket_z_m"));
-    out.push_back(prop("socket", "brick", {0.04, 0.04, 0.03}, seat - Eigen::Vector3d(0, 0, depth + 0.03),
-                       "world", "#5b8def"));
+    out.push_back(prop("socket", "brick", {0.04, 0.04, 0.03},
+                       seat - Eigen::Vector3d(0, 0, depth + 0.03), "world", "#5b8def"));
     out.push_back(held_tool("plug", 0.011, depth + 0.02, "#f2f2f2"));
   } else if (name == "insert-plug") {
     const Eigen::Vector3d hole(p.get("hole_x_m"), p.get("hole_y_m"), p.get("face_z_m"));
@@ -53,8 +53,8 @@ nlohmann::json task_props(const tasks::Task& task) {
                          {centre.x(), y, centre.z() + p.get("obstacle_clearance_m") + 0.01},
                          "world", "#9b6bd6"));
     }
-    out.push_back(held_tool("sponge", p.get("pad_radius_m"), p.get("pad_offset_m") + 0.02,
-                            "#ffd84a"));
+    out.push_back(
+        held_tool("sponge", p.get("pad_radius_m"), p.get("pad_offset_m") + 0.02, "#ffd84a"));
   }
   return out;
 }

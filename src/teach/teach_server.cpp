@@ -60,8 +60,7 @@ void ServerOptions::validate() const {
 
 class TeachServer::Impl {
  public:
-  Impl(std::unique_ptr<session::TeachingSession> s, session::SessionSetup setup_in,
-       ServerOptions o)
+  Impl(std::unique_ptr<session::TeachingSession> s, session::SessionSetup setup_in, ServerOptions o)
       : session(std::move(s)), setup(std::move(setup_in)), options(std::move(o)) {
     options.validate();
     const auto* sim = dynamic_cast<const control::SimbodyPanda*>(session->robot());
@@ -69,8 +68,8 @@ class TeachServer::Impl {
                              session->world() ? session->world()->task() : nullptr)
                 : nlohmann::json::object();
     take_snapshot();
-    loop = std::make_unique<RealtimeLoop>(*session, lock, options.speed,
-                                          [this] { take_snapshot(); });
+    loop =
+        std::make_unique<RealtimeLoop>(*session, lock, options.speed, [this] { take_snapshot(); });
     if (!options.record_dir.empty()) session::write_recording_setup(options.record_dir, setup);
     routes();
   }
@@ -109,9 +108,7 @@ class TeachServer::Impl {
     return out;
   }
 
-  double now_s() const {
-    return std::chrono::duration<double>(Clock::now() - started).count();
-  }
+  double now_s() const { return std::chrono::duration<double>(Clock::now() - started).count(); }
 
   bool authorised(const httplib::Request& req) const {
     if (options.token.empty()) return true;
@@ -144,9 +141,8 @@ class TeachServer::Impl {
                             "silent for 10 s");
     if (verdict == ControlArbiter::Verdict::kTooManyRequests)
       return send_error(res, 429, "too many requests: at most 200 per second");
-    const bool training =
-        inputs.size() == 1 && inputs[0].kind == session::InputKind::kCommand &&
-        inputs[0].command == session::SessionCommand::kTrain;
+    const bool training = inputs.size() == 1 && inputs[0].kind == session::InputKind::kCommand &&
+                          inputs[0].command == session::SessionCommand::kTrain;
     if (training) busy = "training";
     nlohmann::json reply;
     try {
@@ -208,23 +204,29 @@ class TeachServer::Impl {
 
   void stream(httplib::Response& res) {
     auto links = std::make_shared<LinkPoses>();
-    auto last_tick = std::make_shared<long>(-1);
+    auto last_sent = std::make_shared<std::pair<long, std::string>>(-1, "");
+    auto next_send = std::make_shared<Clock::time_point>(Clock::now());
     res.set_header("Cache-Control", "no-cache");
     res.set_chunked_content_provider(
-        "text/event-stream", [this, links, last_tick](std::size_t, httplib::DataSink& sink) {
+        "text/event-stream",
+        [this, links, last_sent, next_send](std::size_t, httplib::DataSink& sink) {
           if (stopping) return false;
+          // At most every kStreamPeriodS, and at once when a tick or an input changed the state
+          // (an input shows in the next event, not a period later).
+          std::this_thread::sleep_until(*next_send);
           {
             std::unique_lock<std::mutex> guard(snapshot_lock);
             snapshot_changed.wait_for(guard, std::chrono::milliseconds(200), [&] {
-              return stopping || snapshot.tick != *last_tick;
+              return stopping || snapshot.tick != last_sent->first ||
+                     snapshot.last_input != last_sent->second;
             });
-            *last_tick = snapshot.tick;
+            *last_sent = {snapshot.tick, snapshot.last_input};
           }
           if (stopping) return false;
+          *next_send = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                          std::chrono::duration<double>(kStreamPeriodS));
           const std::string event = "data: " + state_now(true, links.get()).dump() + "\n\n";
-          if (!sink.write(event.data(), event.size())) return false;
-          std::this_thread::sleep_for(std::chrono::duration<double>(kStreamPeriodS));
-          return !stopping;
+          return sink.write(event.data(), event.size()) && !stopping;
         });
   }
 

@@ -24,11 +24,11 @@ namespace ilosa::teach {
 
 struct ServerOptions {
   std::string host = "127.0.0.1";
-  int port = 8080;          ///< 0: any free port
-  std::string token;        ///< required on every request when not empty
-  std::string web_root;     ///< the folder with index.html, teach.js and node_modules/three
-  std::string record_dir;   ///< events.csv and the final model go here when not empty
-  double speed = 1.0;       ///< simulated seconds per wall-clock second
+  int port = 8080;         ///< 0: any free port
+  std::string token;       ///< required on every request when not empty
+  std::string web_root;    ///< the folder with index.html, teach.js and node_modules/three
+  std::string record_dir;  ///< events.csv and the final model go here when not empty
+  double speed = 1.0;      ///< simulated seconds per wall-clock second
   /// Rejects a non-loopback host without a token, a bad port, a missing web root.
   void validate() const;
 };

@@ -115,3 +115,30 @@ TEST(SimbodyScene, IsFrozenOnceTheSimulationStarts) {
 
 }  // namespace
 }  // namespace ilosa::control
+
+namespace ilosa::control {
+namespace {
+
+TEST(SimbodyScene, SceneContentsListWhatWasAddedForDrawing) {
+  SimbodyPanda robot;
+  EXPECT_TRUE(robot.scene_contents().bodies.empty());
+  robot.add_half_space(Eigen::Vector3d(0, 0, 0.1), Eigen::Vector3d(0, 0, 2), {});
+  BodySpec box = box_spec(Eigen::Vector3d(0.6, 0.4, 0.2), 0.03);
+  box.name = "box";
+  robot.add_body(box);
+  ContactShape tip;
+  tip.size_m.x() = 0.005;
+  robot.add_hand_shape(tip);
+  const SceneContents& c = robot.scene_contents();
+  ASSERT_EQ(c.bodies.size(), 1u);
+  EXPECT_EQ(c.bodies[0].name, "box");
+  EXPECT_EQ(c.bodies[0].shapes.size(), box.shapes.size());
+  ASSERT_EQ(c.half_spaces.size(), 1u);
+  EXPECT_EQ(c.half_spaces[0].n_W, Eigen::Vector3d::UnitZ());  // normalised
+  EXPECT_DOUBLE_EQ(c.half_spaces[0].p_W.z(), 0.1);
+  ASSERT_EQ(c.hand_shapes.size(), 1u);
+  EXPECT_DOUBLE_EQ(c.hand_shapes[0].size_m.x(), 0.005);
+}
+
+}  // namespace
+}  // namespace ilosa::control

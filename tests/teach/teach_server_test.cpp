@@ -122,8 +122,7 @@ TEST(TeachServer, TokenIsRequiredOnEveryRequest) {
   ServerOptions options;
   options.token = "s3cret";
   Server s(options);
-  EXPECT_EQ(s.get("/api/state", 401)["error"].get<std::string>().find("token") !=
-                std::string::npos,
+  EXPECT_EQ(s.get("/api/state", 401)["error"].get<std::string>().find("token") != std::string::npos,
             true);
   EXPECT_EQ(s.get("/api/state?token=s3cret")["phase"], "idle");
   auto r = s.client->Get("/api/scene", httplib::Headers{{"Authorization", "Bearer s3cret"}});

@@ -423,9 +423,11 @@ probe.pixel = (x, y) => {
 // busy machine's browser must not starve the page's handling of the stream and the keys.
 let needsRender = true;
 orbit.addEventListener('change', () => { needsRender = true; });
-function animate() {
+let lastRender = 0;
+function animate(now) {
   requestAnimationFrame(animate);
-  if (!needsRender && !dragging) return;
+  if ((!needsRender && !dragging) || now - lastRender < 30) return;  // at most ~30 frames/s
+  lastRender = now;
   needsRender = false;
   if (dragging && probe.state) springGeometry.setFromPoints([handle.position.clone(), v3(probe.state.tcp)]);
   renderer.render(scene, camera);
