@@ -153,6 +153,7 @@ class SimbodyPanda::Impl {
   std::array<SimTK::MobilizedBody, kNumJoints> joints;
   detail::SceneBodies scene;
   std::vector<BodyKinematics> scene_initial;
+  SceneContents contents;
   detail::ActuationInputs actuation;
 
   SimTK::State state;
