@@ -31,7 +31,8 @@ if(ILOSA_BUILD_TESTS)
 endif()
 
 # Libraries, lowest layer first (see docs/architecture.md).
-foreach(layer common kernels hyperopt gp learners control tasks viz experiments lasa report)
+foreach(layer common kernels hyperopt gp learners control tasks viz experiments lasa report
+    transport ros)
   if(EXISTS "${PROJECT_SOURCE_DIR}/src/${layer}/CMakeLists.txt")
     add_subdirectory(src/${layer})
   endif()

@@ -7,6 +7,7 @@ ilosa_add_library(tasks
     task_registry.cpp
     start_pose.cpp
     teacher_profile.cpp
+    demonstration_hand.cpp
     teacher.cpp
     unplug_task.cpp
     push_box_task.cpp

@@ -7,26 +7,13 @@
 
 #include "common/errors.hpp"
 #include "control/external_forces.hpp"
+#include "tasks/demonstration_hand.hpp"
 
 namespace ilosa::tasks {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 /// Below this TCP speed the person sees the robot as stopped (m/s).
 constexpr double kStallSpeedMps = 0.01;
-/// How long the demonstration goes on after the path's end, so the hand settles at the goal (s).
-/// Not on a periodic task: its path ends on the loop, and samples at rest there (attractor
-/// targets 0) are a rest point the learned loop stops at; the person stops the recording while
-/// still wiping.
-constexpr double kDemonstrationHoldS = 1.0;
-/// The hand's target waits while the TCP lags it by more than this (m).
-constexpr double kMaxHandLeadM = 0.05;
-/// Where force is needed, the hand pushes this much beyond the force the intent states.
-constexpr double kForceMargin = 1.25;
-/// How fast the person's extra push builds up while the robot does not give (N/s).
-constexpr double kPushRampNPerS = 40.0;
-/// The demonstration's wobble fades out over this distance from a force region (m).
-constexpr double kPrecisionRampM = 0.03;
 /// A force region's direction is "across the motion" below this |cos| with the path tangent.
 constexpr double kAcrossMotionCosine = 0.5;
 /// Pressing below this fraction of a region's force is too light; from the firm one on, enough.
@@ -43,71 +30,18 @@ constexpr double kPushBuildUpS = 1.0;
 /// 15 times the correction; a person who has seen that flicks it.
 constexpr double kTapS = 0.05;
 
-/// The person's wrist holding the tool's orientation while dragging the arm: a rotational
-/// spring-damper about the intended orientation (the hand force itself is control::TeacherHand).
-class HandGrip final : public control::TcpWrenchSource {
+/// The demonstrating hand on the simulated robot's TCP (shared with the loop that updates its
+/// plan).
+class HandOnTcp final : public control::TcpWrenchSource {
  public:
-  explicit HandGrip(const Eigen::Quaterniond& Q_WE) : Q_WE_(Q_WE.normalized()) {}
+  explicit HandOnTcp(std::shared_ptr<DemonstrationHand> hand) : hand_(std::move(hand)) {}
   control::Vector6d wrench(const control::RobotState& state) override {
-    Eigen::Quaterniond error = Q_WE_ * state.Q_WE.inverse();
-    if (error.w() < 0.0) error.coeffs() = -error.coeffs();  // the short way round
-    const Eigen::AngleAxisd axis_angle(error);
-    control::Vector6d F = control::Vector6d::Zero();
-    F.tail<3>() = kStiffnessNmPerRad * axis_angle.angle() * axis_angle.axis() -
-                  kDampingNmsPerRad * state.V_WE.tail<3>();
-    return F;
+    return hand_->wrench(state);
   }
 
  private:
-  static constexpr double kStiffnessNmPerRad = 5.0;
-  static constexpr double kDampingNmsPerRad = 0.5;
-  Eigen::Quaterniond Q_WE_;
+  std::shared_ptr<DemonstrationHand> hand_;
 };
-
-/// A smooth deviation of the person's hand from the intended path: two sinusoids per axis with
-/// random frequency (0.15–0.6 Hz) and phase, zero at the start and the end of the motion.
-class Wobble {
- public:
-  Wobble(SeededRandom& random, double amplitude_m, double duration_s)
-      : amplitude_m_(amplitude_m), duration_s_(duration_s) {
-    for (int k = 0; k < 2; ++k) {
-      for (int axis = 0; axis < 3; ++axis) {
-        frequency_hz_[k][axis] = random.uniform(0.15, 0.6);
-        phase_rad_[k][axis] = random.uniform(0.0, 2.0 * kPi);
-      }
-    }
-  }
-  Eigen::Vector3d at(double t_s) const {
-    if (duration_s_ <= 0.0 || amplitude_m_ == 0.0) return Eigen::Vector3d::Zero();
-    const double tau = std::clamp(t_s, 0.0, duration_s_);
-    const double envelope = std::sin(kPi * tau / duration_s_);
-    Eigen::Vector3d offset = Eigen::Vector3d::Zero();
-    for (int k = 0; k < 2; ++k) {
-      for (int axis = 0; axis < 3; ++axis) {
-        offset[axis] +=
-            0.5 * std::sin(2.0 * kPi * frequency_hz_[k][axis] * tau + phase_rad_[k][axis]);
-      }
-    }
-    return amplitude_m_ * envelope * offset;
-  }
-
- private:
-  double amplitude_m_;
-  double duration_s_;
-  double frequency_hz_[2][3] = {};
-  double phase_rad_[2][3] = {};
-};
-
-/// A person is careful where the task needs force (the plug in front of its socket, the sponge
-/// on the board): the wobble fades out within kPrecisionRampM of every force region.
-double precision_factor(const TaskIntent& intent, const Eigen::Vector3d& p_W) {
-  double factor = 1.0;
-  for (const ForceRegion& region : intent.force_regions) {
-    const double outside_m = (p_W - region.center_W_m).norm() - region.radius_m;
-    factor = std::min(factor, std::clamp(outside_m / kPrecisionRampM, 0.0, 1.0));
-  }
-  return factor;
-}
 
 /// Whether a region's force acts across the motion there (pressing on a board) rather than
 /// along it (pulling, pushing, inserting).
@@ -132,45 +66,14 @@ ScriptedTeacher::ScriptedTeacher(const Task& task, TeacherProfile profile, std::
 
 DemonstrationRecording ScriptedTeacher::demonstrate(control::SimbodyPanda& robot, int index,
                                                     const control::PolicyCallback& observer) {
-  require(index >= 0, "teacher: demonstration index must be >= 0, got ", index);
-  const TaskIntent intent = task_.intent(index);
-  intent.validate(task_.name());
   const control::RobotState& start = robot.state();
-  const double start_offset_m = (start.p_WE_m - intent.path.front().p_WE_m).norm();
-  require(start_offset_m < 0.02, "teacher: the robot is ", start_offset_m,
-          " m from the start of task '", task_.name(),
-          "'s path; call task.reset(robot) before demonstrate()");
-
   const double t0 = start.time_s;
-  const double scale = profile_.demo_time_scale;
-  const double motion_s = intent.duration_s() * scale;
-  SeededRandom random = SeededRandom::derived(seed_, 1, static_cast<std::uint64_t>(index));
-  const Wobble wobble(random, profile_.path_wobble_m, motion_s);
-  // The person's plan, updated at the policy rate: how far along the path the hand is (it
-  // waits while the robot lags, as a person dragging a stuck plug does) and the extra push
-  // where the intent says the task needs force (the hand pulls past the detent's release force).
-  struct HandPlan {
-    double tau_s = 0.0;
-    double push_force_n = 0.0;
-    Eigen::Vector3d push_offset_m = Eigen::Vector3d::Zero();
-  };
-  auto plan = std::make_shared<HandPlan>();
-  auto nominal = [intent, wobble, scale](double tau_s) {
-    const Eigen::Vector3d on_path = intent.position_at(tau_s / scale);
-    return Eigen::Vector3d(on_path + precision_factor(intent, on_path) * wobble.at(tau_s));
-  };
-  control::TeacherHand::Target target = [plan, nominal](double /*time_s*/) {
-    return Eigen::Vector3d(nominal(plan->tau_s) + plan->push_offset_m);
-  };
-  control::TeacherHand::Options hand;
-  hand.stiffness_n_per_m = profile_.hand_stiffness_n_per_m;
-  hand.damping_ns_per_m = profile_.hand_damping_ns_per_m;
-  hand.max_force_n = profile_.max_hand_force_n;
+  auto hand = std::make_shared<DemonstrationHand>(task_, profile_, seed_, index, start);
+  const TaskIntent& intent = hand->intent();
 
   robot.set_gripper_width(intent.gripper_width_m);
   robot.set_mode(control::ControlMode::kKinesthetic);
-  robot.add_tcp_wrench_source(std::make_shared<control::TeacherHand>(std::move(target), hand));
-  robot.add_tcp_wrench_source(std::make_shared<HandGrip>(intent.Q_WE));
+  robot.add_tcp_wrench_source(std::make_shared<HandOnTcp>(hand));
 
   const double policy_s = robot.policy_period_s();
   const int decimation = std::max(1, static_cast<int>(std::lround(kRecordingPeriodS / policy_s)));
@@ -179,30 +82,10 @@ DemonstrationRecording ScriptedTeacher::demonstrate(control::SimbodyPanda& robot
   auto step = [&](const control::RobotState& state, control::Robot& r) {
     if (observer) observer(state, r);
     if (calls++ % decimation == 0) samples.push_back(state);
-    if ((state.p_WE_m - nominal(plan->tau_s)).norm() < kMaxHandLeadM) {
-      plan->tau_s = std::min(plan->tau_s + policy_s, motion_s);
-    }
-    // Where the task needs force, the person pushes harder while the robot does not give
-    // (slow along the force's direction), up to kForceMargin × the force; a robot moving freely
-    // is not shoved (a plug is not rammed onto its socket).
-    const ForceRegion* region = intent.force_region_at(state.p_WE_m);
-    if (region == nullptr) {
-      plan->push_force_n = 0.0;
-    } else if (state.V_WE.head<3>().dot(region->direction_W) < kStallSpeedMps) {
-      plan->push_force_n =
-          std::min(plan->push_force_n + kPushRampNPerS * policy_s, kForceMargin * region->force_n);
-    }
-    plan->push_offset_m = region != nullptr
-                              ? Eigen::Vector3d(region->direction_W * plan->push_force_n /
-                                                profile_.hand_stiffness_n_per_m)
-                              : Eigen::Vector3d::Zero();
+    hand->update(state, policy_s);
   };
-  // A person gives up on a motion that does not follow (the recording then shows it).
-  const double give_up_s = std::max(3.0 * motion_s, motion_s + 10.0);
-  while (plan->tau_s < motion_s && robot.state().time_s - t0 < give_up_s) {
-    robot.run(policy_s, step);
-  }
-  if (intent.loops == 1) robot.run(kDemonstrationHoldS, step);
+  while (hand->moving(robot.state().time_s)) robot.run(policy_s, step);
+  if (intent.loops == 1) robot.run(DemonstrationHand::hold_s(), step);
   robot.clear_tcp_wrench_sources();
   robot.set_mode(control::ControlMode::kImpedance);
   control::ImpedanceCommand hold;

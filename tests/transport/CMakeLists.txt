@@ -1,0 +1,2 @@
+ilosa_add_test(transport_test SOURCES remote_command_test.cpp command_guard_test.cpp
+  DEPS ilosa::transport)
