@@ -31,8 +31,14 @@ if(ILOSA_BUILD_TESTS)
 endif()
 
 # Libraries, lowest layer first (see docs/architecture.md).
-foreach(layer common kernels hyperopt gp learners control tasks viz experiments lasa report
-    transport ros)
+foreach(layer common kernels hyperopt gp learners control tasks session viz experiments lasa report)
+  if(EXISTS "${PROJECT_SOURCE_DIR}/src/${layer}/CMakeLists.txt")
+    add_subdirectory(src/${layer})
+  endif()
+endforeach()
+
+# The transports of robots outside the process (above session: they are its front ends' links).
+foreach(layer transport ros)
   if(EXISTS "${PROJECT_SOURCE_DIR}/src/${layer}/CMakeLists.txt")
     add_subdirectory(src/${layer})
   endif()
