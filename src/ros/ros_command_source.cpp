@@ -16,6 +16,7 @@ void RosCommandSource::on_command(const std_msgs::String& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
     pending_.push_back(std::move(command));
   } catch (const InvalidInput& e) {
+    // Answered like a refused command: ros-ctl validates first, so only other senders see this.
     ROS_WARN("ilosa: rejected a command on %s: %s", topics::kCommand, e.what());
   }
 }
@@ -27,9 +28,9 @@ std::vector<transport::RemoteCommand> RosCommandSource::take_pending() {
   return out;
 }
 
-void RosCommandSource::publish_status(const std::string& json) {
+void RosCommandSource::report(const std::string& status_json) {
   std_msgs::String msg;
-  msg.data = json;
+  msg.data = status_json;
   status_pub_.publish(msg);
 }
 

@@ -19,7 +19,7 @@ class RosCommandSource final : public transport::CommandSource {
   explicit RosCommandSource(ros::NodeHandle& node);
   std::vector<transport::RemoteCommand> take_pending() override;
   /// Publishes the session's status (a JSON object as text) on /ilosa/status, latched.
-  void publish_status(const std::string& json);
+  void report(const std::string& status_json) override;
 
  private:
   void on_command(const std_msgs::String& msg);
@@ -27,7 +27,6 @@ class RosCommandSource final : public transport::CommandSource {
   ros::Publisher status_pub_;
   std::mutex mutex_;
   std::deque<transport::RemoteCommand> pending_;
-  std::string last_error_;
 };
 
 }  // namespace ilosa::ros_bridge

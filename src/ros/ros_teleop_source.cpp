@@ -35,6 +35,7 @@ void RosTeleopSource::on_joy(const sensor_msgs::Joy& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   try {
     buttons_ = transport::ButtonReading{read_buttons(msg, topics::kSpacenavJoy), steady_now_s()};
+    for (std::size_t i = 0; i < 2; ++i) pressed_since_read_[i] |= buttons_->pressed[i];
   } catch (const InvalidInput& e) {
     ++rejected_;
     ROS_WARN_THROTTLE(1.0, "ilosa: dropped a message: %s", e.what());
@@ -48,7 +49,11 @@ std::optional<transport::TeleopReading> RosTeleopSource::latest_offset() {
 
 std::optional<transport::ButtonReading> RosTeleopSource::latest_buttons() {
   std::lock_guard<std::mutex> lock(mutex_);
-  return buttons_;
+  if (!buttons_) return std::nullopt;
+  transport::ButtonReading reading = *buttons_;
+  for (std::size_t i = 0; i < 2; ++i) reading.pressed[i] |= pressed_since_read_[i];
+  pressed_since_read_ = {false, false};
+  return reading;
 }
 
 long RosTeleopSource::rejected_messages() const {

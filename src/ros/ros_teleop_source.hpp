@@ -26,6 +26,8 @@ class RosTeleopSource final : public transport::TeleopSource {
   mutable std::mutex mutex_;
   std::optional<transport::TeleopReading> offset_;
   std::optional<transport::ButtonReading> buttons_;
+  // Presses since the last read, so that a press and release between two reads is not lost.
+  std::array<bool, 2> pressed_since_read_ = {false, false};
   long rejected_ = 0;
 };
 

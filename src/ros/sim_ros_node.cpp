@@ -250,6 +250,8 @@ class SimRosNode::Impl {
     j["done"] = p.done;
     j["goal_error_m"] = std::isfinite(p.goal_error_m) ? p.goal_error_m : -1.0;
     j["time_s"] = p.time_s;
+    j["contact_force_n"] = {p.contact_force_W_n.x(), p.contact_force_W_n.y(),
+                            p.contact_force_W_n.z()};
     j["metrics"] = p.metrics;
     std_msgs::String msg;
     msg.data = j.dump();

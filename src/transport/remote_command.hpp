@@ -30,6 +30,9 @@ class CommandSource {
   /// The commands that arrived since the last call, oldest first (invalid ones were logged and
   /// dropped by the source).
   virtual std::vector<RemoteCommand> take_pending() = 0;
+  /// Tells the sender(s) the session's state and the outcome of the commands so far (one JSON
+  /// object as text; keys in docs/ros.md).
+  virtual void report(const std::string& status_json) = 0;
 
  protected:
   CommandSource() = default;

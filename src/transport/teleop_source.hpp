@@ -26,7 +26,8 @@ class TeleopSource {
 
   /// The newest valid offset, nullopt before the first one.
   virtual std::optional<TeleopReading> latest_offset() = 0;
-  /// The newest valid button state, nullopt before the first one.
+  /// The newest valid button state, nullopt before the first one; a button pressed at any time
+  /// since the last call reads pressed (a short press between two reads is not lost).
   virtual std::optional<ButtonReading> latest_buttons() = 0;
 
  protected:

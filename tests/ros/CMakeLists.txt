@@ -7,8 +7,10 @@ endif()
 
 ilosa_add_test(ros_messages_test SOURCES ros_messages_test.cpp DEPS ilosa::ros)
 
-add_library(ilosa_ros_test_harness STATIC ros_test_harness.cpp ros_topic_probe.cpp)
-target_link_libraries(ilosa_ros_test_harness PUBLIC ilosa::ros PRIVATE ilosa_compile_options)
+add_library(ilosa_ros_test_harness STATIC ros_test_harness.cpp ros_topic_probe.cpp
+  teacher_over_topics.cpp teaching_protocol.cpp)
+target_link_libraries(ilosa_ros_test_harness PUBLIC ilosa::ros ilosa::session
+  nlohmann_json::nlohmann_json PRIVATE ilosa_compile_options)
 target_include_directories(ilosa_ros_test_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(ilosa_ros_test_harness PRIVATE ILOSA_PROGRAM="$<TARGET_FILE:ilosa>")
 
@@ -24,3 +26,4 @@ function(ilosa_add_ros_process_test name)
 endfunction()
 
 ilosa_add_ros_process_test(sim_ros_test)
+ilosa_add_ros_process_test(ros_teaching_test)

@@ -1,0 +1,124 @@
+// The whole loop over ROS: its own roscore, `ilosa sim-ros` (the unplug task), `ilosa ros-node`
+// and the scripted teacher as a node of this test (hand on /ilosa/hand_wrench for the
+// demonstration, /spacenav/offset and the goal button for corrections), commands through
+// `ilosa ros-ctl`. The taught model must unplug and reach the goal, and agree with the same
+// teacher and protocol run in-process on the session core (same success, goal error within
+// 5 mm). Everything started here is stopped by destructors, also when an assertion fails.
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include "ros/ros_runtime.hpp"
+#include "learners/model_file.hpp"
+#include "ros_test_harness.hpp"
+#include "ros_topic_probe.hpp"
+#include "session/recording.hpp"
+#include "tasks/task_registry.hpp"
+#include "tasks/teacher_profile.hpp"
+#include "teacher_over_topics.hpp"
+#include "teaching_protocol.hpp"
+
+namespace ilosa::test {
+namespace {
+
+/// `ilosa ros-ctl WORDS…`; its exit status.
+int ros_ctl(const RosMaster& master, const std::vector<std::string>& words) {
+  std::vector<std::string> argv = {ilosa_program(), "ros-ctl"};
+  argv.insert(argv.end(), words.begin(), words.end());
+  argv.push_back("--timeout");
+  argv.push_back("60");
+  ChildProcess ctl(argv, master.folder() + "/ros-ctl.log");
+  int status = 0;
+  if (!ctl.wait_exit(90.0, status)) return -1;
+  if (!WIFEXITED(status)) return -1;
+  if (WEXITSTATUS(status) != 0) std::cerr << "ros-ctl " << words.front() << ": " << ctl.log();
+  return WEXITSTATUS(status);
+}
+
+std::string phase_of(const std::optional<std::string>& status) {
+  if (!status) return "";
+  return nlohmann::json::parse(*status).value("phase", std::string());
+}
+
+TEST(RosTeaching, TaughtOverTopicsUnplugsAndAgreesWithTheInProcessTeacher) {
+  const TeachingProtocol protocol;
+  const InProcessResult reference = teach_in_process(protocol);
+  std::cout << "in-process: success " << reference.success << ", goal error "
+            << reference.goal_error_m << " m, released " << reference.released << "\n";
+
+  RosMaster master;
+  const std::string record = master.folder() + "/record";
+  ChildProcess sim({ilosa_program(), "sim-ros", "--task", protocol.task, "--json"},
+                   master.folder() + "/sim-ros.log");
+  ChildProcess node({ilosa_program(), "ros-node", "--task", protocol.task, "--record", record,
+                     "--json"},
+                    master.folder() + "/ros-node.log");
+  ros_bridge::RosRuntime runtime("ilosa_test_teacher");
+  const std::unique_ptr<tasks::Task> task = tasks::make_task(protocol.task);
+  TeacherOverTopics teacher(runtime.node(), *task, tasks::teacher_profile(protocol.profile),
+                            protocol.seed);
+  runtime.start_spinning();
+  ASSERT_TRUE(teacher.wait_ready(30.0)) << sim.log();
+
+  // Demonstrate: the node makes the controller passive, the teacher's hand drags the arm.
+  ASSERT_EQ(ros_ctl(master, {"demonstrate"}), 0) << node.log();
+  teacher.demonstrate(0);
+  ASSERT_EQ(ros_ctl(master, {"stop"}), 0) << node.log();
+  EXPECT_EQ(teacher.progress().metrics["released"], 1.0) << "the demonstration unplugged";
+  ASSERT_EQ(ros_ctl(master, {"train"}), 0) << node.log();
+  EXPECT_EQ(phase_of(teacher.status()), "trained");
+
+  // Back to the start for each round: compliant while the simulation puts the plug back, then
+  // the session holds the start pose it finds.
+  auto back_to_start = [&] {
+    ASSERT_EQ(ros_ctl(master, {"demonstrate"}), 0) << node.log();
+    ChildProcess reset({"rosservice", "call", "/ilosa/sim/reset"},
+                       master.folder() + "/reset.log");
+    int status = 0;
+    ASSERT_TRUE(reset.wait_exit(30.0, status) && WIFEXITED(status) && WEXITSTATUS(status) == 0)
+        << reset.log();
+    sleep_s(0.3);
+    ASSERT_EQ(ros_ctl(master, {"reset"}), 0) << node.log();
+  };
+  for (int round = 0; round < protocol.correction_rounds; ++round) {
+    back_to_start();
+    ASSERT_EQ(ros_ctl(master, {"run"}), 0) << node.log();
+    teacher.correct(protocol.run_s, /*correct=*/true);
+    ASSERT_EQ(ros_ctl(master, {"stop"}), 0) << node.log();
+  }
+  back_to_start();
+  ASSERT_EQ(ros_ctl(master, {"run"}), 0) << node.log();
+  teacher.correct(protocol.run_s, /*correct=*/false);
+  const tasks::TaskProgress result = teacher.progress();
+  ASSERT_EQ(ros_ctl(master, {"stop"}), 0) << node.log();
+  const std::string model = master.folder() + "/model.json";
+  ASSERT_EQ(ros_ctl(master, {"save", model}), 0) << node.log();
+  // A command the phase does not allow is refused with exit code 2.
+  EXPECT_EQ(ros_ctl(master, {"pause"}), 2);
+
+  std::cout << "over ROS: success " << result.success << ", goal error " << result.goal_error_m
+            << " m, released " << result.metrics.at("released") << "\n";
+  EXPECT_TRUE(result.success) << "the taught model unplugs and reaches the goal";
+  EXPECT_EQ(result.success, reference.success);
+  EXPECT_NEAR(result.goal_error_m, reference.goal_error_m, 0.005);
+
+  const int node_status = node.stop(SIGTERM, 20.0);
+  EXPECT_TRUE(WIFEXITED(node_status) && WEXITSTATUS(node_status) == 0) << node.log();
+  const int sim_status = sim.stop(SIGTERM, 10.0);
+  EXPECT_TRUE(WIFEXITED(sim_status) && WEXITSTATUS(sim_status) == 0) << sim.log();
+  std::cout << "ros-node: " << node.log() << "\nsim-ros: " << sim.log() << "\n";
+  // The recording replays to the same model, as `ilosa teach --replay` would.
+  const std::unique_ptr<session::TeachingSession> replayed = session::replay_recording(record);
+  ASSERT_NE(replayed->learner(), nullptr);
+  EXPECT_EQ(learners::model_to_json(*replayed->learner()),
+            nlohmann::json::parse(read_text(record + "/model.json")));
+}
+
+}  // namespace
+}  // namespace ilosa::test
