@@ -6,7 +6,7 @@ function(ilosa_add_benchmark name)
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} benchmark::benchmark ilosa_compile_options)
 endfunction()
 
-foreach(folder gp hyperopt learners control tasks viz experiments lasa report)
+foreach(folder gp hyperopt learners control tasks viz experiments lasa report ros)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt")
     add_subdirectory(${folder})
   endif()

@@ -36,8 +36,7 @@ session::SessionInput to_session_input(const RemoteCommand& command) {
 }
 
 double steady_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 }  // namespace
@@ -48,8 +47,8 @@ void RemoteSessionOptions::validate() const {
   guard.validate();
   require(std::isfinite(teleop_timeout_s) && teleop_timeout_s > 0.0,
           "teleop_timeout_s must be > 0, got ", teleop_timeout_s);
-  require(std::isfinite(status_rate_hz) && status_rate_hz > 0.0,
-          "status_rate_hz must be > 0, got ", status_rate_hz);
+  require(std::isfinite(status_rate_hz) && status_rate_hz > 0.0, "status_rate_hz must be > 0, got ",
+          status_rate_hz);
 }
 
 RemoteSession::RemoteSession(session::TeachingSession& session, RobotLink& link,

@@ -41,10 +41,10 @@ struct RemoteSessionOptions {
 struct RemoteSessionStats {
   long ticks = 0;
   long commands = 0;
-  long refused_commands = 0;     ///< refused by the session (e.g. train without a demonstration)
-  long guarded_commands = 0;     ///< robot commands the guard replaced by the last safe one
-  long stale_pauses = 0;         ///< runs paused because the state went stale
-  double max_tick_s = 0.0;       ///< the longest session tick (s)
+  long refused_commands = 0;  ///< refused by the session (e.g. train without a demonstration)
+  long guarded_commands = 0;  ///< robot commands the guard replaced by the last safe one
+  long stale_pauses = 0;      ///< runs paused because the state went stale
+  double max_tick_s = 0.0;    ///< the longest session tick (s)
 };
 
 /// Where the front end says what it is doing (stderr in the program, captured in tests).

@@ -11,6 +11,7 @@ add_library(ilosa_ros_test_harness STATIC ros_test_harness.cpp ros_topic_probe.c
   teacher_over_topics.cpp teaching_protocol.cpp)
 target_link_libraries(ilosa_ros_test_harness PUBLIC ilosa::ros ilosa::session
   nlohmann_json::nlohmann_json PRIVATE ilosa_compile_options)
+target_compile_definitions(ilosa_ros_test_harness PUBLIC ILOSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(ilosa_ros_test_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(ilosa_ros_test_harness PRIVATE ILOSA_PROGRAM="$<TARGET_FILE:ilosa>")
 

@@ -10,12 +10,15 @@
 #include <cmath>
 #include <iostream>
 
+#include <ros/service.h>
+#include <std_srvs/Trigger.h>
 #include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
 
-#include "ros/ros_runtime.hpp"
 #include "learners/model_file.hpp"
+#include "ros/ros_runtime.hpp"
+#include "ros/topics.hpp"
 #include "ros_test_harness.hpp"
 #include "ros_topic_probe.hpp"
 #include "session/recording.hpp"
@@ -41,6 +44,29 @@ int ros_ctl(const RosMaster& master, const std::vector<std::string>& words) {
   return WEXITSTATUS(status);
 }
 
+/// Same structure, strings equal, numbers within `tolerance` (relative to max(1, |a|)).
+bool numbers_agree(const nlohmann::json& a, const nlohmann::json& b, double tolerance) {
+  if (a.is_number() && b.is_number()) {
+    const double x = a.get<double>();
+    const double y = b.get<double>();
+    return std::abs(x - y) <= tolerance * std::max(1.0, std::abs(x));
+  }
+  if (a.type() != b.type() || a.size() != b.size()) return false;
+  if (a.is_array()) {
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if (!numbers_agree(a[i], b[i], tolerance)) return false;
+    }
+    return true;
+  }
+  if (a.is_object()) {
+    for (auto it = a.begin(); it != a.end(); ++it) {
+      if (!b.contains(it.key()) || !numbers_agree(it.value(), b[it.key()], tolerance)) return false;
+    }
+    return true;
+  }
+  return a == b;
+}
+
 std::string phase_of(const std::optional<std::string>& status) {
   if (!status) return "";
   return nlohmann::json::parse(*status).value("phase", std::string());
@@ -56,9 +82,13 @@ TEST(RosTeaching, TaughtOverTopicsUnplugsAndAgreesWithTheInProcessTeacher) {
   const std::string record = master.folder() + "/record";
   ChildProcess sim({ilosa_program(), "sim-ros", "--task", protocol.task, "--json"},
                    master.folder() + "/sim-ros.log");
-  ChildProcess node({ilosa_program(), "ros-node", "--task", protocol.task, "--record", record,
-                     "--json"},
-                    master.folder() + "/ros-node.log");
+  // A stale timeout of 0.5 s, not the 0.1 s default: on the shared 2-core CI machine the
+  // simulation itself can stall for over 0.1 s, and a paused run would not be the teacher's run.
+  // (The stale rule is tested in tests/transport/remote_session_test.cpp.)
+  ChildProcess node(
+      {ilosa_program(), "ros-node", "--task", protocol.task, "--config", protocol.learner_config,
+       "--record", record, "--stale-timeout", "0.5", "--json"},
+      master.folder() + "/ros-node.log");
   ros_bridge::RosRuntime runtime("ilosa_test_teacher");
   const std::unique_ptr<tasks::Task> task = tasks::make_task(protocol.task);
   TeacherOverTopics teacher(runtime.node(), *task, tasks::teacher_profile(protocol.profile),
@@ -78,11 +108,9 @@ TEST(RosTeaching, TaughtOverTopicsUnplugsAndAgreesWithTheInProcessTeacher) {
   // the session holds the start pose it finds.
   auto back_to_start = [&] {
     ASSERT_EQ(ros_ctl(master, {"demonstrate"}), 0) << node.log();
-    ChildProcess reset({"rosservice", "call", "/ilosa/sim/reset"},
-                       master.folder() + "/reset.log");
-    int status = 0;
-    ASSERT_TRUE(reset.wait_exit(30.0, status) && WIFEXITED(status) && WEXITSTATUS(status) == 0)
-        << reset.log();
+    std_srvs::Trigger reset;
+    ASSERT_TRUE(ros::service::call(ros_bridge::topics::kSimReset, reset) && reset.response.success)
+        << sim.log();
     sleep_s(0.3);
     ASSERT_EQ(ros_ctl(master, {"reset"}), 0) << node.log();
   };
@@ -113,11 +141,17 @@ TEST(RosTeaching, TaughtOverTopicsUnplugsAndAgreesWithTheInProcessTeacher) {
   const int sim_status = sim.stop(SIGTERM, 10.0);
   EXPECT_TRUE(WIFEXITED(sim_status) && WEXITSTATUS(sim_status) == 0) << sim.log();
   std::cout << "ros-node: " << node.log() << "\nsim-ros: " << sim.log() << "\n";
-  // The recording replays to the same model, as `ilosa teach --replay` would.
+  // The recording replays to the same model, as `ilosa teach --replay` would: the same
+  // counters and databases. Not bit for bit across processes: the GP training's last digits
+  // differ between the node's process and this one (~1e-14 relative, BLAS summation order), so
+  // numbers are compared to 1e-9.
   const std::unique_ptr<session::TeachingSession> replayed = session::replay_recording(record);
   ASSERT_NE(replayed->learner(), nullptr);
-  EXPECT_EQ(learners::model_to_json(*replayed->learner()),
-            nlohmann::json::parse(read_text(record + "/model.json")));
+  const nlohmann::json replayed_model = learners::model_to_json(*replayed->learner());
+  const nlohmann::json live_model = nlohmann::json::parse(read_text(record + "/model.json"));
+  EXPECT_EQ(replayed_model["counters"], live_model["counters"]);
+  EXPECT_TRUE(numbers_agree(replayed_model["database"], live_model["database"], 1e-9));
+  EXPECT_TRUE(numbers_agree(replayed_model["theta"], live_model["theta"], 1e-9));
 }
 
 }  // namespace

@@ -5,8 +5,8 @@
 
 #include <geometry_msgs/Vector3.h>
 #include <geometry_msgs/WrenchStamped.h>
-#include <nlohmann/json.hpp>
 #include <sensor_msgs/Joy.h>
+#include <nlohmann/json.hpp>
 
 #include "ros/topics.hpp"
 
@@ -16,9 +16,7 @@ namespace {
 namespace topics = ros_bridge::topics;
 using Clock = std::chrono::steady_clock;
 
-double steady_s() {
-  return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
-}
+double steady_s() { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); }
 
 /// The velocity estimate's low-pass: a person (and the teacher's damping) sees motion over a few
 /// milliseconds, not the jitter of 1 ms differences.
@@ -31,8 +29,7 @@ TeacherOverTopics::TeacherOverTopics(ros::NodeHandle& node, const tasks::Task& t
                                      const tasks::TeacherProfile& profile, std::uint64_t seed)
     : task_(task), profile_(profile), seed_(seed), teacher_(task, profile, seed) {
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
-  pose_sub_ =
-      node.subscribe(topics::kCartesianPose, 1, &TeacherOverTopics::on_pose, this, hints);
+  pose_sub_ = node.subscribe(topics::kCartesianPose, 1, &TeacherOverTopics::on_pose, this, hints);
   progress_sub_ = node.subscribe(topics::kSimProgress, 1, &TeacherOverTopics::on_progress, this);
   status_sub_ = node.subscribe(topics::kStatus, 1, &TeacherOverTopics::on_status, this);
   hand_pub_ = node.advertise<geometry_msgs::WrenchStamped>(topics::kHandWrench, 1);
@@ -76,8 +73,8 @@ void TeacherOverTopics::on_progress(const std_msgs::String& msg) {
   p.done = j["done"];
   p.goal_error_m = j["goal_error_m"];
   p.time_s = j["time_s"];
-  p.contact_force_W_n = Eigen::Vector3d(j["contact_force_n"][0], j["contact_force_n"][1],
-                                        j["contact_force_n"][2]);
+  p.contact_force_W_n =
+      Eigen::Vector3d(j["contact_force_n"][0], j["contact_force_n"][1], j["contact_force_n"][2]);
   p.metrics = j["metrics"].get<std::map<std::string, double>>();
   std::lock_guard<std::mutex> lock(mutex_);
   progress_ = p;
@@ -140,8 +137,8 @@ void TeacherOverTopics::demonstrate(int index) {
 void TeacherOverTopics::correct(double duration_s, bool correct) {
   teacher_.begin_episode();
   auto next = Clock::now();
-  const auto end = next + std::chrono::duration_cast<Clock::duration>(
-                              std::chrono::duration<double>(duration_s));
+  const auto end =
+      next + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(duration_s));
   bool button_down = false;
   while (Clock::now() < end) {
     const control::RobotState s = state();

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "learners/config_io.hpp"
 #include "session/recording.hpp"
 #include "tasks/demonstration_hand.hpp"
 #include "tasks/teacher.hpp"
@@ -23,6 +24,7 @@ std::string read_text(const std::string& path) {
 InProcessResult teach_in_process(const TeachingProtocol& protocol) {
   session::SessionSetup setup;
   setup.task = protocol.task;
+  setup.learner = learners::read_config_file(protocol.learner_config);
   const std::unique_ptr<session::TeachingSession> s =
       session::make_simulated_session(setup, /*write_saves=*/false);
   const tasks::Task& task = *s->world()->task();

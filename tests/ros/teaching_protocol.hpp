@@ -14,6 +14,8 @@ struct TeachingProtocol {
   std::uint64_t seed = 1;
   int correction_rounds = 1;
   double run_s = 10.0;
+  /// The learner config both sides use (`ilosa ros-node --config`).
+  std::string learner_config = std::string(ILOSA_SOURCE_DIR) + "/tests/ros/unplug-learner.yaml";
 };
 
 struct InProcessResult {

@@ -9,10 +9,10 @@
 #include <optional>
 #include <thread>
 
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 #include <ros/ros.h>
 #include <std_msgs/String.h>
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "common/errors.hpp"
 #include "ilosa/command_registry.hpp"
@@ -105,9 +105,9 @@ void run_ros_ctl(const RosCtlArgs& args) {
 
 void add_ros_ctl(CLI::App& app) {
   auto args = std::make_shared<RosCtlArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "ros-ctl", "Send a session command to a running ilosa ros-node: "
-                 "demonstrate|stop|train|run|pause|goal|save PATH|reset");
+  CLI::App* cmd = app.add_subcommand("ros-ctl",
+                                     "Send a session command to a running ilosa ros-node: "
+                                     "demonstrate|stop|train|run|pause|goal|save PATH|reset");
   cmd->add_option("command", args->words, "The command and, for save, the path")
       ->required()
       ->expected(1, 2);

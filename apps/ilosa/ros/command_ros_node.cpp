@@ -72,10 +72,9 @@ void run_ros_node(const RosNodeArgs& args) {
   ros_bridge::RosCommandSource commands(runtime.node());
   transport::RemoteSessionOptions options = args.options;
   options.record_dir = args.record;
-  transport::RemoteSession front(*session, link, &teleop, &commands, options,
-                                 [](const std::string& line) {
-                                   std::cerr << "ilosa ros-node: " << line << std::endl;
-                                 });
+  transport::RemoteSession front(
+      *session, link, &teleop, &commands, options,
+      [](const std::string& line) { std::cerr << "ilosa ros-node: " << line << std::endl; });
   runtime.start_spinning();
   const transport::RemoteSessionStats stats = front.run(stop);
 
@@ -91,10 +90,10 @@ void run_ros_node(const RosNodeArgs& args) {
   if (args.json) {
     std::cout << out.dump() << std::endl;
   } else {
-    std::cout << "ilosa ros-node: " << stats.ticks << " ticks, " << stats.commands
-              << " commands (" << stats.refused_commands << " refused), "
-              << out["rejected_messages"] << " invalid messages dropped, "
-              << stats.guarded_commands << " robot commands withheld, " << stats.stale_pauses
+    std::cout << "ilosa ros-node: " << stats.ticks << " ticks, " << stats.commands << " commands ("
+              << stats.refused_commands << " refused), " << out["rejected_messages"]
+              << " invalid messages dropped, " << stats.guarded_commands
+              << " robot commands withheld, " << stats.stale_pauses
               << " runs paused on a stale state; ended in phase " << out["phase"] << std::endl;
   }
 }
