@@ -120,7 +120,15 @@ class SimRosNode::Impl {
     for (long k = 0; (max_ticks < 0 || k < max_ticks) && !stop && ros::ok(); ++k) {
       if (reset_requested_.exchange(false)) reset_task();
       apply_pending_commands(stats);
-      robot_->run_ticks(1);
+      try {
+        robot_->run_ticks(1);
+      } catch (const NumericalError& e) {
+        // What the real arm's reflex does to a motion it cannot follow: stop. Here the scene goes
+        // back to the start, and the count tells the user.
+        ++stats.diverged;
+        ROS_ERROR("ilosa sim-ros: %s; the task is reset", e.what());
+        reset_task();
+      }
       const control::RobotState& s = robot_->state();
       if (k % observe_every == 0) task_->observe(s, *robot_);
       publish_state(s, k % joints_every == 0);

@@ -39,6 +39,7 @@ struct SimRosStats {
   double max_lateness_s = 0.0;
   long rejected_messages = 0;  ///< invalid messages on the command and hand topics
   long rejected_commands = 0;  ///< valid messages the controller refused (control::validate)
+  long diverged = 0;           ///< times the dynamics diverged (the task was reset)
   double wall_s = 0.0;
   double simulated_s = 0.0;
 };

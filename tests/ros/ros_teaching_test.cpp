@@ -76,7 +76,7 @@ TEST(RosTeaching, TaughtOverTopicsUnplugsAndAgreesWithTheInProcessTeacher) {
   const TeachingProtocol protocol;
   const InProcessResult reference = teach_in_process(protocol);
   std::cout << "in-process: success " << reference.success << ", goal error "
-            << reference.goal_error_m << " m, released " << reference.released << "\n";
+            << reference.goal_error_m << " m, released " << reference.released << std::endl;
 
   RosMaster master;
   const std::string record = master.folder() + "/record";

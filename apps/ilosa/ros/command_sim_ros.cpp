@@ -2,7 +2,7 @@
 // [--json]`: the simulated Panda and the task's scene behind the topics of the real controller
 // (docs/ros.md). Runs until Ctrl-C / SIGTERM (or --seconds of simulated time) and then prints
 // its timing: ticks, missed_deadlines, max_lateness_s, rejected_messages, rejected_commands,
-// real_time_factor.
+// diverged, real_time_factor.
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -38,6 +38,7 @@ void run_sim_ros(const SimRosArgs& args) {
   out["max_lateness_s"] = stats.max_lateness_s;
   out["rejected_messages"] = stats.rejected_messages;
   out["rejected_commands"] = stats.rejected_commands;
+  out["diverged"] = stats.diverged;
   out["simulated_s"] = stats.simulated_s;
   out["wall_s"] = stats.wall_s;
   out["real_time_factor"] = stats.wall_s > 0.0 ? stats.simulated_s / stats.wall_s : 0.0;
