@@ -38,6 +38,13 @@ foreach(layer common kernels hyperopt gp learners control tasks session viz expe
   endif()
 endforeach()
 
+# The transports of robots outside the process (above session: they are its front ends' links).
+foreach(layer transport ros)
+  if(EXISTS "${PROJECT_SOURCE_DIR}/src/${layer}/CMakeLists.txt")
+    add_subdirectory(src/${layer})
+  endif()
+endforeach()
+
 add_subdirectory(apps)
 set(ILOSA_PYTHON_BUILT OFF)
 if(ILOSA_BUILD_PYTHON)

@@ -10,3 +10,8 @@ foreach(folder common kernels hyperopt gp learners control tasks session viz exp
     add_subdirectory(${folder})
   endif()
 endforeach()
+foreach(folder transport ros)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt")
+    add_subdirectory(${folder})
+  endif()
+endforeach()
