@@ -12,6 +12,10 @@ ilosa_add_library(experiments
     result_files.cpp
     run_plan.cpp
     runner.cpp
+    runs_table.cpp
+    skip_rules.cpp
+    slurm_batch.cpp
+    slurm_submit.cpp
     teacher_selection.cpp
     timeseries.cpp
     yaml_json.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <map>
 
 #include "common/errors.hpp"
 #include "experiments/json_reader.hpp"
@@ -105,6 +106,17 @@ void set_at_path(nlohmann::json& object, const std::string& path, const nlohmann
     node = &(*node)[key];
     begin = dot + 1;
   }
+}
+
+nlohmann::json SweepAxis::point_value(std::size_t i) const {
+  return named() ? nlohmann::json(level_names.at(i)) : values.at(i);
+}
+
+void SweepAxis::apply(nlohmann::json& run_part, std::size_t i) const {
+  if (named())
+    run_part.merge_patch(values.at(i));
+  else
+    set_at_path(run_part, path, values.at(i));
 }
 
 nlohmann::json RunConfig::to_json() const {
@@ -315,24 +327,43 @@ ExperimentDefinition parse_experiment(const nlohmann::json& original, const std:
     if (!sweep.is_object()) fail_field("sweep", "must be a mapping of dotted path to list", sweep);
     for (auto it = sweep.begin(); it != sweep.end(); ++it) {
       const std::string path = "sweep." + it.key();
-      if (!it->is_array() || it->empty()) fail_field(path, "must be a non-empty list", *it);
-      SweepAxis axis{it.key(), {}};
-      for (std::size_t i = 0; i < it->size(); ++i) {
-        axis.values.push_back((*it)[i]);
+      const bool named = it->is_object();
+      if (!(it->is_array() || named) || it->empty())
+        fail_field(path, "must be a non-empty list, or a mapping of level name to patch", *it);
+      SweepAxis axis{it.key(), {}, {}};
+      for (auto level = it->begin(); level != it->end(); ++level) {
+        if (named) {
+          if (!level->is_object())
+            fail_field(path + "." + level.key(), "must be a mapping (a patch of the run)", *level);
+          axis.level_names.push_back(level.key());
+        }
+        axis.values.push_back(*level);
+      }
+      for (std::size_t i = 0; i < axis.values.size(); ++i) {
+        const std::string value_path =
+            named ? path + "." + axis.level_names[i] : path + "[" + std::to_string(i) + "]";
         // Each value must give a valid run with every variant.
         for (const auto& v : e.variants) {
           nlohmann::json run = merged(e.run_part, v.patch);
           try {
-            set_at_path(run, it.key(), (*it)[i]);
+            axis.apply(run, i);
           } catch (const InvalidInput& ex) {
             throw InvalidInput(path + ": " + ex.what());
           }
-          parse_run_config(run, path + "[" + std::to_string(i) + "]");
+          parse_run_config(run, value_path);
         }
       }
       e.sweep.push_back(std::move(axis));
     }
   }
+  std::map<std::string, std::vector<nlohmann::json>> axes;
+  for (const auto& v : e.variants) axes["variant"].push_back(v.name);
+  for (const auto& axis : e.sweep)
+    for (std::size_t i = 0; i < axis.values.size(); ++i) axes[axis.path].push_back(axis.point_value(i));
+  e.skip = parse_skip_rules(top.raw("skip"), axes);
+  // Read by the atlas report (report layer); here it only has to be a mapping.
+  const auto& atlas = top.raw("atlas");
+  if (!atlas.is_null() && !atlas.is_object()) fail_field("atlas", "must be a mapping", atlas);
   (void)base;
   top.finish();
   return e;

@@ -12,6 +12,12 @@
 //   variants: {prior-on: {}, prior-off: {learner: {stabilizer: none}}}   # merge patches
 //   sweep: {learner.attractor_kernel: [ilosa, "matern52"]}              # dotted path: values
 //   quick: {seeds: [1], interaction: {duration_s: 4}}    # merge patch of the whole file (--quick)
+//   skip: [{reason: …, when: {…}, unless: {…}}]          # combinations not run (skip_rules.hpp)
+//   atlas: {…}                                           # how `ilosa atlas` reports (report layer)
+//
+// A sweep axis is a dotted path with a list of values, or a factor name with named levels, each
+// a merge patch of the run part (`kernel: {rbf-ard: {learner: {attractor_kernel: …}}}`): the
+// group label and the sweep point then carry the level's name.
 //
 // A run's configuration is the file's run part (task … evaluation) patched by its variant and
 // set at its sweep point; it is parsed into RunConfig, and every error names the field path and
@@ -24,6 +30,7 @@
 #include <nlohmann/json.hpp>
 
 #include "control/external_forces.hpp"
+#include "experiments/skip_rules.hpp"
 #include "learners/learner_config.hpp"
 
 namespace ilosa::experiments {
@@ -95,8 +102,17 @@ struct Variant {
 };
 
 struct SweepAxis {
-  std::string path;  ///< dotted path into the run part, e.g. learner.stabilizer
+  std::string path;  ///< dotted path into the run part, e.g. learner.stabilizer; or a factor name
+  /// The values set at `path`; for named levels, the merge patch of each level.
   std::vector<nlohmann::json> values;
+  /// Named levels (in the order written): values[i] is the patch of level_names[i].
+  std::vector<std::string> level_names;
+
+  bool named() const { return !level_names.empty(); }
+  /// What the sweep point records for value i: the value, or the level's name.
+  nlohmann::json point_value(std::size_t i) const;
+  /// Sets value i in a run part (at the path, or as a merge patch).
+  void apply(nlohmann::json& run_part, std::size_t i) const;
 };
 
 struct ExperimentDefinition {
@@ -106,6 +122,7 @@ struct ExperimentDefinition {
   nlohmann::json run_part = nlohmann::json::object();  ///< task … evaluation, as written
   std::vector<Variant> variants;                       ///< sorted by name; {"default", {}} if none
   std::vector<SweepAxis> sweep;                        ///< sorted by path
+  std::vector<SkipRule> skip;                          ///< combinations not run
   std::vector<std::uint64_t> seeds{1};
   bool quick = false;  ///< the quick patch was applied
   /// The document after the quick patch (what the results record).

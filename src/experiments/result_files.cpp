@@ -8,6 +8,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/errors.hpp"
+#include "experiments/runs_table.hpp"
 
 namespace ilosa::experiments {
 namespace fs = std::filesystem;
@@ -201,8 +202,11 @@ Summary write_summary(const std::string& dir) {
     name = manifest.value("name", "");
     expected = static_cast<int>(manifest.at("runs").size());
   }
-  const Summary s = summarize(read_run_records(dir), name, expected);
+  const auto records = read_run_records(dir);
+  const Summary s = summarize(records, name, expected);
   write_file_atomically((fs::path(dir) / "summary.json").string(), s.to_json().dump(2) + "\n");
+  // The tidy table beside it, so that run, sweep and merge all leave one.
+  write_file_atomically((fs::path(dir) / "runs.csv").string(), runs_csv(records));
   return s;
 }
 

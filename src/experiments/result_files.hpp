@@ -6,6 +6,7 @@
 //                                     config, status ("ok" or "failed" with the error), metrics
 //   DIR/<group>/seed-<N>/timeseries.csv, model.json
 //   DIR/summary.json                  per group: mean and standard deviation of every metric
+//   DIR/runs.csv                      one row per run: sweep keys, seed, status, every metric
 //
 // Every file is written atomically, so a reader (or `ilosa merge`) never sees half of one.
 #include <map>
@@ -75,7 +76,7 @@ Summary summarize(const std::vector<RunRecord>& records, const std::string& expe
                   int runs_expected);
 /// Reads every run record under `dir`, sorted by id.
 std::vector<RunRecord> read_run_records(const std::string& dir);
-/// Summarises `dir` and writes DIR/summary.json; returns the summary.
+/// Summarises `dir` and writes DIR/summary.json and DIR/runs.csv; returns the summary.
 Summary write_summary(const std::string& dir);
 Summary read_summary(const std::string& path);
 

@@ -30,7 +30,8 @@ std::string label_of(const nlohmann::json& value) {
   return out;
 }
 
-std::vector<PlannedRun> plan_runs(const ExperimentDefinition& experiment) {
+std::vector<PlannedRun> plan_runs(const ExperimentDefinition& experiment,
+                                  std::vector<SkippedGroup>* skipped) {
   std::vector<PlannedRun> runs;
   // Sweep points: a mixed-radix counter over the axes, the last axis fastest.
   std::size_t points = 1;
@@ -49,12 +50,16 @@ std::vector<PlannedRun> plan_runs(const ExperimentDefinition& experiment) {
       }
       for (std::size_t a = 0; a < experiment.sweep.size(); ++a) {
         const auto& axis = experiment.sweep[a];
-        const auto& value = axis.values[digits[a]];
-        set_at_path(run_part, axis.path, value);
+        const auto value = axis.point_value(digits[a]);
+        axis.apply(run_part, digits[a]);
         point[axis.path] = value;
         const auto dot = axis.path.rfind('.');
         group +=
             "+" + axis.path.substr(dot == std::string::npos ? 0 : dot + 1) + "=" + label_of(value);
+      }
+      if (const SkipRule* rule = skipping_rule(experiment.skip, variant.name, point)) {
+        if (skipped != nullptr) skipped->push_back({group, variant.name, point, rule->reason});
+        continue;
       }
       const RunConfig config = parse_run_config(run_part, "variants." + variant.name);
       for (std::size_t s = 0; s < experiment.seeds.size(); ++s) {

@@ -25,7 +25,17 @@ struct PlannedRun {
   std::string id() const;
 };
 
-std::vector<PlannedRun> plan_runs(const ExperimentDefinition& experiment);
+/// A variant and sweep point that a skip rule of the config removed from the plan.
+struct SkippedGroup {
+  std::string group;
+  std::string variant;
+  nlohmann::json sweep_point = nlohmann::json::object();
+  std::string reason;  ///< the rule's
+};
+
+/// The runs, without the points a skip rule removes (those go to `skipped` if given).
+std::vector<PlannedRun> plan_runs(const ExperimentDefinition& experiment,
+                                  std::vector<SkippedGroup>* skipped = nullptr);
 
 /// `I/N` with 0 <= I < N: the I-th of N slices (run k belongs to slice k mod N).
 struct Shard {

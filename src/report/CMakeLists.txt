@@ -3,6 +3,9 @@
 # fields that `ilosa field` draws.
 ilosa_add_library(report
   SOURCES
+    atlas_analysis.cpp
+    atlas_figures.cpp
+    atlas_report.cpp
     dependency_versions.cpp
     learner_plane.cpp
     paper_figures.cpp

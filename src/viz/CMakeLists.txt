@@ -6,6 +6,7 @@ ilosa_add_library(viz
   SOURCES
     axes.cpp
     axes_decorations.cpp
+    category_heat_map.cpp
     color.cpp
     ellipses.cpp
     figure.cpp

@@ -1,5 +1,5 @@
 ilosa_add_test(experiments_test
-  SOURCES config_test.cpp metrics_test.cpp plan_test.cpp
+  SOURCES atlas_plan_test.cpp config_test.cpp metrics_test.cpp plan_test.cpp
   DEPS ilosa::experiments)
 # Runs the `ilosa` program on the quick modes of the default configs (one run per task).
 ilosa_add_test(experiments_cli_test SOURCES cli_test.cpp

@@ -1,0 +1,129 @@
+#include "experiments/slurm_batch.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <regex>
+#include <sstream>
+
+#include "common/errors.hpp"
+#include "experiments/run_plan.hpp"
+
+namespace ilosa::experiments {
+namespace fs = std::filesystem;
+namespace {
+
+std::string absolute_dir(const std::string& dir) { return fs::absolute(dir).lexically_normal().string(); }
+
+std::string job_name(const ExperimentDefinition& experiment) {
+  return "ilosa-" + label_of(experiment.name);
+}
+
+// The #SBATCH lines both scripts share.
+std::string common_directives(const SlurmOptions& options) {
+  std::string lines;
+  if (!options.partition.empty()) lines += "#SBATCH --partition=" + options.partition + "\n";
+  if (!options.time.empty()) lines += "#SBATCH --time=" + options.time + "\n";
+  return lines;
+}
+
+}  // namespace
+
+std::string shell_word(const std::string& word) {
+  std::string out = "'";
+  for (char ch : word) out += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return out + "'";
+}
+
+std::string array_index_list(const std::vector<int>& indices) {
+  std::vector<int> sorted = indices;
+  std::sort(sorted.begin(), sorted.end());
+  sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+  std::string out;
+  for (std::size_t i = 0; i < sorted.size();) {
+    std::size_t j = i;
+    while (j + 1 < sorted.size() && sorted[j + 1] == sorted[j] + 1) ++j;
+    out += (out.empty() ? "" : ",") + std::to_string(sorted[i]);
+    if (j > i) out += "-" + std::to_string(sorted[j]);
+    i = j + 1;
+  }
+  return out;
+}
+
+void validate_slurm_options(const SlurmOptions& options) {
+  // Slurm's own formats: minutes, MM:SS, HH:MM:SS, D-HH, D-HH:MM, D-HH:MM:SS.
+  static const std::regex time_format(R"(^(\d+|\d+:\d{2}|\d+:\d{2}:\d{2}|\d+-\d+(:\d{2}){0,2})$)");
+  require(options.time.empty() || std::regex_match(options.time, time_format),
+          "--time: must be HH:MM:SS (or D-HH:MM:SS, MM:SS, MM), got '", options.time, "'");
+  static const std::regex partition_format(R"(^[A-Za-z0-9_.-]+(,[A-Za-z0-9_.-]+)*$)");
+  require(options.partition.empty() || std::regex_match(options.partition, partition_format),
+          "--partition: must be a partition name (letters, digits, _ . -) or a comma-separated "
+          "list, got '",
+          options.partition, "'");
+  require(options.array_size >= 0, "--array-size: must be >= 1, got ", options.array_size);
+  require(options.cpus_per_task >= 1 && options.cpus_per_task <= 256,
+          "--jobs: must be in [1, 256] (CPUs per array task), got ", options.cpus_per_task);
+}
+
+std::vector<int> missing_shards(const ExperimentDefinition& experiment, const std::string& out_dir,
+                                int array_size) {
+  require(array_size >= 1, "slurm: the array size must be >= 1, got ", array_size);
+  std::vector<int> missing;
+  const auto runs = plan_runs(experiment);
+  for (const auto& run : runs) {
+    const int shard = static_cast<int>(run.index % static_cast<std::size_t>(array_size));
+    if (!missing.empty() && missing.back() == shard) continue;
+    const fs::path shard_file =
+        fs::path(out_dir) / "shards" / std::to_string(shard) / run.id() / "metrics.json";
+    const fs::path merged_file = fs::path(out_dir) / run.id() / "metrics.json";
+    if (!fs::exists(shard_file) && !fs::exists(merged_file)) missing.push_back(shard);
+  }
+  std::sort(missing.begin(), missing.end());
+  missing.erase(std::unique(missing.begin(), missing.end()), missing.end());
+  return missing;
+}
+
+std::string array_script(const ExperimentDefinition& experiment, const SlurmOptions& options,
+                         int array_size, const std::vector<int>& shards) {
+  const std::string dir = absolute_dir(options.out_dir);
+  std::ostringstream s;
+  s << "#!/bin/bash\n"
+    << "# " << experiment.name << ": task I of this job array runs shard I/" << array_size
+    << " of the sweep into shards/I\n"
+    << "# (written by `ilosa sweep --slurm`; the merge job waits for it with afterok).\n"
+    << "#SBATCH --job-name=" << job_name(experiment) << "\n"
+    << "#SBATCH --array=" << array_index_list(shards) << "\n"
+    << "#SBATCH --cpus-per-task=" << options.cpus_per_task << "\n"
+    << "#SBATCH --output=" << dir << "/slurm/logs/shard-%A_%a.out\n"
+    << common_directives(options) << "set -u\n"
+    << shell_word(options.ilosa_program) << " sweep " << shell_word(dir + "/slurm/config.yaml")
+    << (options.quick ? " --quick" : "") << " --shard \"$SLURM_ARRAY_TASK_ID/" << array_size
+    << "\" --out " << shell_word(dir + "/shards") << "/\"$SLURM_ARRAY_TASK_ID\" --jobs "
+    << options.cpus_per_task << " --resume\n"
+    << "status=$?\n"
+    << "# 1: some runs failed and their metrics.json say why; they are results (the summary\n"
+    << "# counts them as failed), not a failed task. Anything else fails the task, and its runs\n"
+    << "# stay missing until `ilosa sweep --slurm --resume`.\n"
+    << "if [ \"$status\" -eq 1 ]; then exit 0; fi\n"
+    << "exit \"$status\"\n";
+  return s.str();
+}
+
+std::string merge_script(const ExperimentDefinition& experiment, const SlurmOptions& options) {
+  const std::string dir = absolute_dir(options.out_dir);
+  std::ostringstream s;
+  s << "#!/bin/bash\n"
+    << "# " << experiment.name << ": merges the shards into " << dir << " (summary.json, runs.csv)\n"
+    << "# once every task of the array has succeeded (sbatch --dependency=afterok:<array>).\n"
+    << "#SBATCH --job-name=" << job_name(experiment) << "-merge\n"
+    << "#SBATCH --cpus-per-task=1\n"
+    << "#SBATCH --output=" << dir << "/slurm/logs/merge-%j.out\n"
+    << common_directives(options) << "set -eu\n"
+    << shell_word(options.ilosa_program) << " merge " << shell_word(dir + "/shards") << "/* --out "
+    << shell_word(dir) << "\n";
+  if (experiment.document.contains("atlas"))
+    s << shell_word(options.ilosa_program) << " atlas --config " << shell_word(dir + "/slurm/config.yaml")
+      << (options.quick ? " --quick" : "") << " --out " << shell_word(dir) << " --report-only\n";
+  return s.str();
+}
+
+}  // namespace ilosa::experiments
