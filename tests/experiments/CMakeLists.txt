@@ -6,3 +6,23 @@ ilosa_add_test(experiments_cli_test SOURCES cli_test.cpp
   DEPS ilosa::common nlohmann_json::nlohmann_json)
 target_compile_definitions(experiments_cli_test PRIVATE ILOSA_EXE="$<TARGET_FILE:ilosa>")
 add_dependencies(experiments_cli_test ilosa)
+
+# The quick atlas (`ilosa atlas --quick`: 24 runs over the four tasks) end to end, and the same
+# slice submitted to a single-node Slurm cluster started by the test, whose merged summary must
+# equal the local one: the local run is a fixture, so the atlas runs once locally per CI job.
+# Not in the sanitizer build: the slice takes minutes there, and its code is instrumented by the
+# unit tests (atlas_plan_test: plans, skip rules, runs.csv, Slurm scripts and resume; the report
+# test: the atlas's analysis and heat maps).
+if(NOT ILOSA_SANITIZE)
+  set(atlas_quick_dir ${CMAKE_CURRENT_BINARY_DIR}/atlas_quick)
+  add_test(NAME experiments.atlas_quick
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/atlas_quick_check.sh $<TARGET_FILE:ilosa>
+      ${PROJECT_SOURCE_DIR} ${atlas_quick_dir})
+  set_tests_properties(experiments.atlas_quick PROPERTIES TIMEOUT 300
+    FIXTURES_SETUP atlas_quick_result)
+  add_test(NAME experiments.atlas_slurm
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/atlas_slurm_check.sh $<TARGET_FILE:ilosa>
+      ${PROJECT_SOURCE_DIR} ${atlas_quick_dir})
+  set_tests_properties(experiments.atlas_slurm PROPERTIES TIMEOUT 600
+    FIXTURES_REQUIRED atlas_quick_result SKIP_RETURN_CODE 77)
+endif()

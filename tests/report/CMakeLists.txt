@@ -1,5 +1,6 @@
 ilosa_add_test(report_test
   SOURCES report_document_test.cpp paper_reference_test.cpp learner_plane_test.cpp
+    atlas_analysis_test.cpp
   DEPS ilosa::report)
 
 # `ilosa paper --quick` end to end (issue 7: its tables and figure links are checked). Not in
