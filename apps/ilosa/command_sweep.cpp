@@ -66,18 +66,21 @@ void add_sweep(CLI::App& app) {
   cmd->add_flag("--resume", args->resume,
                 "skip runs that already have metrics.json (--slurm: submit the missing shards)");
   cmd->add_flag("--slurm", args->slurm, "submit a Slurm job array over shards and a merge job");
-  cmd->add_option("--partition", args->partition, "--slurm: the partition (default: the cluster's)");
+  cmd->add_option("--partition", args->partition,
+                  "--slurm: the partition (default: the cluster's)");
   cmd->add_option("--array-size", args->array_size, "--slurm: shards N (default min(runs, 32))")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--time", args->time, "--slurm: time limit of one array task, HH:MM:SS");
   cmd->add_flag("--dry-run", args->dry_run, "--slurm: write and print the scripts, do not submit");
   cmd->callback([args] {
-    const bool slurm_only = !args->partition.empty() || args->array_size > 0 ||
-                            !args->time.empty() || args->dry_run;
+    const bool slurm_only =
+        !args->partition.empty() || args->array_size > 0 || !args->time.empty() || args->dry_run;
     if (slurm_only && !args->slurm)
       throw InvalidInput("--partition, --array-size, --time and --dry-run need --slurm");
     if (args->slurm) {
-      if (args->shard != "0/1") throw InvalidInput("--shard: the array chooses the shards with --slurm, got '" + args->shard + "'");
+      if (args->shard != "0/1")
+        throw InvalidInput("--shard: the array chooses the shards with --slurm, got '" +
+                           args->shard + "'");
       submit_to_slurm(*args);
       return;
     }

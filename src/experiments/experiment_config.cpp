@@ -359,7 +359,8 @@ ExperimentDefinition parse_experiment(const nlohmann::json& original, const std:
   std::map<std::string, std::vector<nlohmann::json>> axes;
   for (const auto& v : e.variants) axes["variant"].push_back(v.name);
   for (const auto& axis : e.sweep)
-    for (std::size_t i = 0; i < axis.values.size(); ++i) axes[axis.path].push_back(axis.point_value(i));
+    for (std::size_t i = 0; i < axis.values.size(); ++i)
+      axes[axis.path].push_back(axis.point_value(i));
   e.skip = parse_skip_rules(top.raw("skip"), axes);
   // Read by the atlas report (report layer); here it only has to be a mapping.
   const auto& atlas = top.raw("atlas");

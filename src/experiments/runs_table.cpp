@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <set>
 
-
 namespace ilosa::experiments {
 namespace {
 
@@ -46,7 +45,8 @@ std::string runs_csv(const std::vector<RunRecord>& records) {
   out += "\n";
   for (const auto& r : records) {
     out += csv_cell(r.id) + "," + csv_cell(r.group) + "," + csv_cell(r.variant);
-    for (const auto& axis : axes) out += "," + json_cell(r.sweep_point.value(axis, nlohmann::json()));
+    for (const auto& axis : axes)
+      out += "," + json_cell(r.sweep_point.value(axis, nlohmann::json()));
     out += "," + std::to_string(r.seed) + "," + (r.ok ? "ok" : "failed") + "," +
            number_cell(r.wall_s) + "," + csv_cell(r.error);
     for (const auto& metric : metrics) {

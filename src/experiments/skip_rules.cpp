@@ -10,7 +10,8 @@ namespace {
 bool point_matches(const std::map<std::string, std::vector<nlohmann::json>>& condition,
                    const std::string& variant, const nlohmann::json& point) {
   for (const auto& [key, values] : condition) {
-    const nlohmann::json actual = key == "variant" ? nlohmann::json(variant) : point.value(key, nlohmann::json());
+    const nlohmann::json actual =
+        key == "variant" ? nlohmann::json(variant) : point.value(key, nlohmann::json());
     if (std::find(values.begin(), values.end(), actual) == values.end()) return false;
   }
   return true;

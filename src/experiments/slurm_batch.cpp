@@ -12,7 +12,9 @@ namespace ilosa::experiments {
 namespace fs = std::filesystem;
 namespace {
 
-std::string absolute_dir(const std::string& dir) { return fs::absolute(dir).lexically_normal().string(); }
+std::string absolute_dir(const std::string& dir) {
+  return fs::absolute(dir).lexically_normal().string();
+}
 
 std::string job_name(const ExperimentDefinition& experiment) {
   return "ilosa-" + label_of(experiment.name);
@@ -112,7 +114,8 @@ std::string merge_script(const ExperimentDefinition& experiment, const SlurmOpti
   const std::string dir = absolute_dir(options.out_dir);
   std::ostringstream s;
   s << "#!/bin/bash\n"
-    << "# " << experiment.name << ": merges the shards into " << dir << " (summary.json, runs.csv)\n"
+    << "# " << experiment.name << ": merges the shards into " << dir
+    << " (summary.json, runs.csv)\n"
     << "# once every task of the array has succeeded (sbatch --dependency=afterok:<array>).\n"
     << "#SBATCH --job-name=" << job_name(experiment) << "-merge\n"
     << "#SBATCH --cpus-per-task=1\n"
@@ -121,8 +124,9 @@ std::string merge_script(const ExperimentDefinition& experiment, const SlurmOpti
     << shell_word(options.ilosa_program) << " merge " << shell_word(dir + "/shards") << "/* --out "
     << shell_word(dir) << "\n";
   if (experiment.document.contains("atlas"))
-    s << shell_word(options.ilosa_program) << " atlas --config " << shell_word(dir + "/slurm/config.yaml")
-      << (options.quick ? " --quick" : "") << " --out " << shell_word(dir) << " --report-only\n";
+    s << shell_word(options.ilosa_program) << " atlas --config "
+      << shell_word(dir + "/slurm/config.yaml") << (options.quick ? " --quick" : "") << " --out "
+      << shell_word(dir) << " --report-only\n";
   return s.str();
 }
 

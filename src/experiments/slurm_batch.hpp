@@ -43,7 +43,7 @@ struct SlurmSubmission {
   int array_size = 0;       ///< N
   std::vector<int> shards;  ///< submitted now (all for a first submission)
   std::string array_script, merge_script;
-  std::vector<std::string> commands;  ///< the sbatch command lines (run, or printed)
+  std::vector<std::string> commands;       ///< the sbatch command lines (run, or printed)
   std::string array_job_id, merge_job_id;  ///< empty for a dry run or nothing to submit
 };
 

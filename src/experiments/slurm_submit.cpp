@@ -34,7 +34,8 @@ std::string run_with_popen(const std::string& command) {
 std::string job_id_of(const std::string& output, const std::string& command) {
   const std::string line = output.substr(0, output.find_first_of(";\n"));
   const bool ok = !line.empty() && line.find_first_not_of("0123456789") == std::string::npos;
-  if (!ok) throw std::runtime_error("slurm: no job id in the output of '" + command + "': " + output);
+  if (!ok)
+    throw std::runtime_error("slurm: no job id in the output of '" + command + "': " + output);
   return line;
 }
 
@@ -57,14 +58,15 @@ SlurmSubmission submit_sweep_to_slurm(const ExperimentDefinition& experiment,
   require(!runs.empty(), "slurm: ", experiment.source, " plans no runs (every point skipped?)");
 
   nlohmann::json record;
-  if (fs::exists(record_path)) record = nlohmann::json::parse(read_file(record_path), nullptr, false);
+  if (fs::exists(record_path))
+    record = nlohmann::json::parse(read_file(record_path), nullptr, false);
   const bool submitted_before =
       record.is_object() && !record.value("submissions", nlohmann::json::array()).empty();
 
   SlurmSubmission submission;
   if (options.resume) {
-    require(record.is_object() && record.contains("array_size"), "--resume: '", record_path.string(),
-            "' does not exist; nothing was submitted to this --out yet");
+    require(record.is_object() && record.contains("array_size"), "--resume: '",
+            record_path.string(), "' does not exist; nothing was submitted to this --out yet");
     require(record.at("document") == experiment.document, "--resume: ", options.config,
             " (quick: ", options.quick ? "yes" : "no", ") is not the config submitted to '",
             dir.string(), "' (", (slurm_dir / "config.yaml").string(), ")");
@@ -74,9 +76,8 @@ SlurmSubmission submit_sweep_to_slurm(const ExperimentDefinition& experiment,
             submission.array_size, " (shards must keep their runs)");
     submission.shards = missing_shards(experiment, dir.string(), submission.array_size);
   } else {
-    require(!submitted_before, "slurm: '", dir.string(),
-            "' already has a submission (", record_path.string(),
-            "); use --resume to submit its missing shards, or another --out");
+    require(!submitted_before, "slurm: '", dir.string(), "' already has a submission (",
+            record_path.string(), "); use --resume to submit its missing shards, or another --out");
     const int wanted = options.array_size > 0 ? options.array_size : kDefaultArraySize;
     submission.array_size = std::min<int>(wanted, static_cast<int>(runs.size()));
     for (int i = 0; i < submission.array_size; ++i) submission.shards.push_back(i);
@@ -96,11 +97,13 @@ SlurmSubmission submit_sweep_to_slurm(const ExperimentDefinition& experiment,
   }
 
   fs::create_directories(slurm_dir / "logs");
-  if (!options.resume) write_file_atomically((slurm_dir / "config.yaml").string(), read_file(options.config));
+  if (!options.resume)
+    write_file_atomically((slurm_dir / "config.yaml").string(), read_file(options.config));
   submission.array_script = (slurm_dir / "array.sbatch").string();
   submission.merge_script = (slurm_dir / "merge.sbatch").string();
-  write_file_atomically(submission.array_script,
-                        array_script(experiment, options, submission.array_size, submission.shards));
+  write_file_atomically(
+      submission.array_script,
+      array_script(experiment, options, submission.array_size, submission.shards));
   write_file_atomically(submission.merge_script, merge_script(experiment, options));
 
   const std::string array_command = "sbatch --parsable " + shell_word(submission.array_script);
@@ -117,9 +120,9 @@ SlurmSubmission submit_sweep_to_slurm(const ExperimentDefinition& experiment,
   } else {
     const auto run = options.run_command ? options.run_command : run_with_popen;
     submission.array_job_id = job_id_of(run(array_command), array_command);
-    const std::string merge_command = "sbatch --parsable --dependency=afterok:" +
-                                      submission.array_job_id + " " +
-                                      shell_word(submission.merge_script);
+    const std::string merge_command =
+        "sbatch --parsable --dependency=afterok:" + submission.array_job_id + " " +
+        shell_word(submission.merge_script);
     submission.commands.push_back(merge_command);
     submission.merge_job_id = job_id_of(run(merge_command), merge_command);
     out << "submitted array job " << submission.array_job_id << " (tasks " << shards_text

@@ -124,7 +124,8 @@ std::vector<std::string> atlas_heat_map_metrics(const experiments::ExperimentDef
   for (auto it = atlas.begin(); it != atlas.end(); ++it)
     require(it.key() == "heat_maps", e.source, ": atlas.", it.key(),
             ": unknown key; known keys here: heat_maps");
-  const auto list = atlas.value("heat_maps", nlohmann::json::array({"success_rate", "goal_error_m"}));
+  const auto list =
+      atlas.value("heat_maps", nlohmann::json::array({"success_rate", "goal_error_m"}));
   require(list.is_array() && !list.empty(), e.source,
           ": atlas.heat_maps: must be a non-empty list of metric names, got ", list.dump());
   for (std::size_t i = 0; i < list.size(); ++i) {

@@ -21,10 +21,10 @@ inline constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
 
 /// A sweep axis of the config as a factor of the atlas.
 struct AtlasFactor {
-  std::string key;                    ///< the axis path as runs record it (sweep_point key)
-  std::string name;                   ///< for people: the path's last component
-  std::vector<std::string> levels;    ///< labels, in the config's order
-  std::vector<nlohmann::json> values; ///< what the runs' sweep_point holds for each level
+  std::string key;                     ///< the axis path as runs record it (sweep_point key)
+  std::string name;                    ///< for people: the path's last component
+  std::vector<std::string> levels;     ///< labels, in the config's order
+  std::vector<nlohmann::json> values;  ///< what the runs' sweep_point holds for each level
 };
 
 /// One heat map: the mean of a metric over the ok runs of each (row level, column level).
@@ -82,7 +82,8 @@ struct AtlasAnalysis {
 
 /// The `atlas.heat_maps` list of the config (default: success_rate, goal_error_m); InvalidInput
 /// naming `atlas.…` for anything else than a list of metric names.
-std::vector<std::string> atlas_heat_map_metrics(const experiments::ExperimentDefinition& experiment);
+std::vector<std::string> atlas_heat_map_metrics(
+    const experiments::ExperimentDefinition& experiment);
 
 /// Ranks success rate (higher first), then goal error (lower first); missing values last.
 bool better_combination(const AtlasCombination& a, const AtlasCombination& b);

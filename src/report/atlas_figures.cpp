@@ -44,8 +44,13 @@ std::vector<AtlasFigure> render_atlas_figures(const AtlasAnalysis& analysis,
       for (const auto& pair : view.pairs) {
         const auto& rows = analysis.factors[pair.row_factor];
         const auto& cols = analysis.factors[pair.col_factor];
-        panels.push_back({rows.name + " x " + cols.name, cols.name, rows.name, cols.levels,
-                          rows.levels, pair.mean, {}});
+        panels.push_back({rows.name + " x " + cols.name,
+                          cols.name,
+                          rows.name,
+                          cols.levels,
+                          rows.levels,
+                          pair.mean,
+                          {}});
       }
       viz::CategoryHeatMapOptions options;
       options.title = task.task + ": " + view.metric + " (mean over runs; grey: not run)";

@@ -33,7 +33,8 @@ std::vector<std::string> combination_row(const AtlasAnalysis& a, const AtlasComb
   std::vector<std::string> row = c.levels;
   row.push_back(number(c.success_rate, "%.2f"));
   row.push_back(number(c.goal_error_m * 100, "%.3g"));
-  row.push_back(std::to_string(c.runs) + (c.failed ? " (" + std::to_string(c.failed) + " failed)" : ""));
+  row.push_back(std::to_string(c.runs) +
+                (c.failed ? " (" + std::to_string(c.failed) + " failed)" : ""));
   row.push_back(number(c.wall_mean_s, "%.2f"));
   (void)a;
   return row;
@@ -42,7 +43,8 @@ std::vector<std::string> combination_row(const AtlasAnalysis& a, const AtlasComb
 std::vector<std::string> combination_header(const AtlasAnalysis& a) {
   std::vector<std::string> header;
   for (const auto& f : a.factors) header.push_back(f.name);
-  for (const char* h : {"success", "goal error [cm]", "runs", "run time [s/run]"}) header.push_back(h);
+  for (const char* h : {"success", "goal error [cm]", "runs", "run time [s/run]"})
+    header.push_back(h);
   return header;
 }
 
@@ -51,8 +53,8 @@ void task_section(ReportDocument& doc, const AtlasAnalysis& a, const AtlasTask& 
   doc.heading("Task: " + task.task);
   doc.paragraph(std::to_string(task.runs) + " runs (" + std::to_string(task.failed) +
                 " failed) in " + std::to_string(task.combinations.size()) +
-                " combinations; the runs' wall time adds up to " + number(task.wall_total_s, "%.1f") +
-                " s.");
+                " combinations; the runs' wall time adds up to " +
+                number(task.wall_total_s, "%.1f") + " s.");
   for (const auto& f : figures) {
     if (f.task != task.task) continue;
     if (f.file.empty())
@@ -62,8 +64,9 @@ void task_section(ReportDocument& doc, const AtlasAnalysis& a, const AtlasTask& 
   }
   for (const auto& view : task.metrics) {
     doc.heading("Main effects on " + view.metric + " (" + task.task + ")", 3);
-    doc.paragraph("Per level: the mean over seeds of the per-seed mean over every run with that "
-                  "level, ± the sample sd of those per-seed means (the spread over seeds).");
+    doc.paragraph(
+        "Per level: the mean over seeds of the per-seed mean over every run with that "
+        "level, ± the sample sd of those per-seed means (the spread over seeds).");
     std::vector<std::vector<std::string>> rows;
     for (const auto& effect : view.main_effects) {
       for (const auto& level : effect.levels) {
@@ -96,7 +99,8 @@ void task_section(ReportDocument& doc, const AtlasAnalysis& a, const AtlasTask& 
   header.insert(header.begin(), "rank");
   doc.table(header, ranked);
   if (!c.empty())
-    doc.paragraph("Best: " + levels_text(a, c.front()) + ". Worst: " + levels_text(a, c.back()) + ".");
+    doc.paragraph("Best: " + levels_text(a, c.front()) + ". Worst: " + levels_text(a, c.back()) +
+                  ".");
 }
 
 }  // namespace
@@ -106,15 +110,16 @@ ReportDocument build_atlas_document(const AtlasAnalysis& a, const std::vector<At
                                     double run_seconds, int jobs) {
   ReportDocument doc;
   doc.heading("Ablation atlas: " + a.experiment, 1);
-  std::string intro = "From `" + experiment.source + "`" + (experiment.quick ? " (its quick slice)" : "") +
-                      ": " + std::to_string(a.runs_found) + " of " + std::to_string(a.runs_expected) +
-                      " planned runs found, " + std::to_string(a.failed) +
-                      " failed. The runs' wall time adds up to " + number(a.wall_total_s, "%.1f") +
-                      " s";
+  std::string intro =
+      "From `" + experiment.source + "`" + (experiment.quick ? " (its quick slice)" : "") + ": " +
+      std::to_string(a.runs_found) + " of " + std::to_string(a.runs_expected) +
+      " planned runs found, " + std::to_string(a.failed) +
+      " failed. The runs' wall time adds up to " + number(a.wall_total_s, "%.1f") + " s";
   if (run_seconds > 0)
     intro += "; this command ran them in " + number(run_seconds, "%.1f") + " s on " +
              std::to_string(jobs) + " thread(s)";
-  doc.paragraph(intro + ". Every number here is computed from the runs in this directory "
+  doc.paragraph(intro +
+                ". Every number here is computed from the runs in this directory "
                 "(runs.csv has one row per run).");
   if (a.runs_found < a.runs_expected)
     doc.paragraph("**Incomplete**: " + std::to_string(a.runs_expected - a.runs_found) +
@@ -156,7 +161,8 @@ ReportDocument build_atlas_document(const AtlasAnalysis& a, const std::vector<At
     doc.table(combination_header(a), rows);
   }
   doc.heading("Configuration");
-  doc.paragraph("`" + experiment.source + "` as run" + (experiment.quick ? " (after its quick patch)" : "") + ":");
+  doc.paragraph("`" + experiment.source + "` as run" +
+                (experiment.quick ? " (after its quick patch)" : "") + ":");
   doc.code(experiment.document.dump(2));
   return doc;
 }
@@ -194,7 +200,8 @@ AtlasResult run_atlas(const AtlasOptions& options) {
   result.markdown_path = (fs::path(result.out_dir) / "atlas.md").string();
   result.html_path = (fs::path(result.out_dir) / "atlas.html").string();
   write_file_atomically(result.markdown_path, doc.markdown());
-  write_file_atomically(result.html_path, doc.html(result.out_dir, "Ablation atlas: " + experiment.name));
+  write_file_atomically(result.html_path,
+                        doc.html(result.out_dir, "Ablation atlas: " + experiment.name));
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -51,10 +51,9 @@ void draw_panel(Canvas& canvas, const CategoryHeatMap& p, const CategoryHeatMapO
   canvas.text(p.title, {area.x + 0.5 * area.width, area.y + 0.5 * kPanelTitleHeight},
               Align::kCenter, Align::kCenter, 0.45, colors::kBlack);
   const int left = std::min(area.width / 2, widest(p.rows) + 30);
-  const bool vertical_columns = widest(p.columns) * static_cast<int>(p.columns.size()) >
-                                (area.width - left) * 9 / 10;
-  const int bottom =
-      std::min(area.height / 2, (vertical_columns ? widest(p.columns) : 14) + 30);
+  const bool vertical_columns =
+      widest(p.columns) * static_cast<int>(p.columns.size()) > (area.width - left) * 9 / 10;
+  const int bottom = std::min(area.height / 2, (vertical_columns ? widest(p.columns) : 14) + 30);
   const PixelRect grid{area.x + left, area.y + kPanelTitleHeight, area.width - left - 8,
                        area.height - kPanelTitleHeight - bottom};
   const int n_rows = static_cast<int>(p.rows.size());
@@ -99,8 +98,8 @@ void draw_panel(Canvas& canvas, const CategoryHeatMap& p, const CategoryHeatMapO
   }
   canvas.text(p.x_label, {grid.x + 0.5 * grid.width, area.y + area.height - 6.0}, Align::kCenter,
               Align::kEnd, kLabelFont, colors::kGrey);
-  canvas.text(p.y_label, {area.x + 8.0, grid.y + 0.5 * grid.height}, Align::kCenter,
-              Align::kCenter, kLabelFont, colors::kGrey, true);
+  canvas.text(p.y_label, {area.x + 8.0, grid.y + 0.5 * grid.height}, Align::kCenter, Align::kCenter,
+              kLabelFont, colors::kGrey, true);
 }
 
 void draw_colorbar(Canvas& canvas, const CategoryHeatMapOptions& o, const PixelRect& area) {
@@ -154,8 +153,9 @@ Image render_category_heat_maps(const std::vector<CategoryHeatMap>& panels,
                {c * options.panel_width_px, top + r * options.panel_height_px,
                 options.panel_width_px, options.panel_height_px});
   }
-  draw_colorbar(canvas, options,
-                {cols * options.panel_width_px, top, kColorbarArea, rows * options.panel_height_px});
+  draw_colorbar(
+      canvas, options,
+      {cols * options.panel_width_px, top, kColorbarArea, rows * options.panel_height_px});
   const cv::Mat& m = canvas.image();
   Image image;
   image.width = m.cols;

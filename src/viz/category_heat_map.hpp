@@ -29,8 +29,8 @@ struct CategoryHeatMap {
 };
 
 struct CategoryHeatMapOptions {
-  std::string title;         ///< of the whole figure
-  ColorScale scale;          ///< shared by every panel (min < max)
+  std::string title;  ///< of the whole figure
+  ColorScale scale;   ///< shared by every panel (min < max)
   std::string colorbar_label;
   const char* value_format = "%.2g";  ///< printf format of a cell's value
   int panel_width_px = 380;

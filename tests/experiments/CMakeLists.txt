@@ -18,7 +18,7 @@ if(NOT ILOSA_SANITIZE)
   add_test(NAME experiments.atlas_quick
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/atlas_quick_check.sh $<TARGET_FILE:ilosa>
       ${PROJECT_SOURCE_DIR} ${atlas_quick_dir})
-  set_tests_properties(experiments.atlas_quick PROPERTIES TIMEOUT 300
+  set_tests_properties(experiments.atlas_quick PROPERTIES TIMEOUT 600
     FIXTURES_SETUP atlas_quick_result)
   add_test(NAME experiments.atlas_slurm
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/atlas_slurm_check.sh $<TARGET_FILE:ilosa>

@@ -87,20 +87,25 @@ void expect_error(const std::string& text, const std::string& needle) {
 }
 
 TEST(AtlasPlan, BadSkipRulesAndLevelsNameTheFieldAndValue) {
-  const std::string base = std::string(kFactorYaml).substr(0, std::string(kFactorYaml).find("skip:"));
+  const std::string base =
+      std::string(kFactorYaml).substr(0, std::string(kFactorYaml).find("skip:"));
   expect_error(base + "skip: [{reason: r, when: {learner.regresor: compact}}]\n",
                "skip[0].when.learner.regresor: is not a sweep axis");
-  expect_error(base + "skip: [{reason: r, when: {learner.regressor: compactt}}]\n",
-               "skip[0].when.learner.regressor: is not one of this axis's values, got \"compactt\"");
-  expect_error(base + "skip: [{when: {learner.regressor: compact}}]\n", "skip[0].reason: is required");
+  expect_error(
+      base + "skip: [{reason: r, when: {learner.regressor: compactt}}]\n",
+      "skip[0].when.learner.regressor: is not one of this axis's values, got \"compactt\"");
+  expect_error(base + "skip: [{when: {learner.regressor: compact}}]\n",
+               "skip[0].reason: is required");
   expect_error(base + "skip: [{reason: r}]\n", "skip[0].when: is required");
   expect_error(base + "skip: {reason: r}\n", "skip: must be a list");
   expect_error(base + "skip: [{reason: r, when: {variant: insert}}]\n",
                "skip[0].when.variant: is not one of this axis's values");
   expect_error("name: f\ntask: {name: unplug}\nsweep: {kernel: {rbf: 3}}\n",
                "sweep.kernel.rbf: must be a mapping");
-  expect_error("name: f\ntask: {name: unplug}\nsweep: {kernel: {bad: {learner: {add_point_threshold: 1.5}}}}\n",
-               "sweep.kernel.bad.learner.add_point_threshold: must be in (0, 1), got 1.5");
+  expect_error(
+      "name: f\ntask: {name: unplug}\nsweep: {kernel: {bad: {learner: {add_point_threshold: "
+      "1.5}}}}\n",
+      "sweep.kernel.bad.learner.add_point_threshold: must be in (0, 1), got 1.5");
   expect_error(base + "atlas: [1]\n", "atlas: must be a mapping");
 }
 
@@ -162,7 +167,9 @@ TEST(AtlasRunsCsv, OneRowPerRunWithEverySweepKeyAndMetric) {
   std::getline(lines, first);
   std::getline(lines, second);
   EXPECT_FALSE(std::getline(lines, extra));
-  EXPECT_EQ(header, "id,group,variant,kernel,learner.rule,seed,status,wall_s,error,goal_error_m,success_rate");
+  EXPECT_EQ(
+      header,
+      "id,group,variant,kernel,learner.rule,seed,status,wall_s,error,goal_error_m,success_rate");
   EXPECT_EQ(first, "v+k=a/seed-1,v+k=a,v,\"a,b\",x,1,ok,1.5,,0.25,1");
   EXPECT_EQ(second, "v+k=b/seed-2,v+k=b,v,b,y,2,failed,1.5,\"it said \"\"no\"\"\",,");
 }
@@ -264,7 +271,8 @@ TEST(AtlasSlurm, SubmitsAnArrayAndAnAfterokMergeAndResumesOnlyMissingShards) {
   for (const auto& run : runs) {
     const int shard = static_cast<int>(run.index % 4);
     if (shard == 1 && run.index == 5) continue;
-    const std::string base = shard == 3 ? dir + "/res" : dir + "/res/shards/" + std::to_string(shard);
+    const std::string base =
+        shard == 3 ? dir + "/res" : dir + "/res/shards/" + std::to_string(shard);
     fs::create_directories(base + "/" + run.id());
     write_file_atomically(base + "/" + run.id() + "/metrics.json", "{}");
   }
@@ -310,7 +318,8 @@ TEST(AtlasSlurm, TheMergeJobWritesTheAtlasReportForAnAtlasConfig) {
   const auto s = submit_sweep_to_slurm(e, o, out);
   EXPECT_EQ(s.array_size, 24);  // min(runs, 32)
   const std::string merge = read_file(dir + "/slurm/merge.sbatch");
-  EXPECT_NE(merge.find(" atlas --config '" + fs::absolute(dir).string() + "/slurm/config.yaml' --quick --out"),
+  EXPECT_NE(merge.find(" atlas --config '" + fs::absolute(dir).string() +
+                       "/slurm/config.yaml' --quick --out"),
             std::string::npos)
       << merge;
   EXPECT_NE(merge.find("--report-only"), std::string::npos);

@@ -77,9 +77,9 @@ TEST(AtlasAnalysis, CellsMainEffectsAndRanking) {
   const auto& pair = success.pairs[0];
   EXPECT_EQ(pair.row_factor, 0u);
   EXPECT_EQ(pair.col_factor, 2u);
-  EXPECT_DOUBLE_EQ(pair.mean(0, 0), 1.0);  // k1, pseudo-inverse
-  EXPECT_DOUBLE_EQ(pair.mean(0, 1), 0.5);  // k1, kernel-scaled
-  EXPECT_DOUBLE_EQ(pair.mean(1, 0), 0.5);  // k2, pseudo-inverse
+  EXPECT_DOUBLE_EQ(pair.mean(0, 0), 1.0);    // k1, pseudo-inverse
+  EXPECT_DOUBLE_EQ(pair.mean(0, 1), 0.5);    // k1, kernel-scaled
+  EXPECT_DOUBLE_EQ(pair.mean(1, 0), 0.5);    // k2, pseudo-inverse
   EXPECT_TRUE(std::isnan(pair.mean(1, 1)));  // skipped
   EXPECT_EQ(pair.runs(1, 1), 0);
   // Main effect of the kernel on success: k1's per-seed means are 0.5 (seed 1) and 1 (seed 2).
@@ -139,9 +139,9 @@ TEST(AtlasAnalysis, FiguresAndDocument) {
   EXPECT_EQ(drawn, 4);
   const std::string md = build_atlas_document(a, figures, e, 12.5, 2).markdown();
   for (const char* text :
-       {"# Ablation atlas: mini", "6 of 12 planned runs found", "**Incomplete**",
-        "## Task: unplug", "### Main effects on success_rate (unplug)",
-        "| kernel | k1 | 0.75 ± 0.35 | 2 | 4 |", "| best 1 | k1 | variance-gradient | pseudo-inverse | 1.00 | 2 | 2 | 3.00 |",
+       {"# Ablation atlas: mini", "6 of 12 planned runs found", "**Incomplete**", "## Task: unplug",
+        "### Main effects on success_rate (unplug)", "| kernel | k1 | 0.75 ± 0.35 | 2 | 4 |",
+        "| best 1 | k1 | variance-gradient | pseudo-inverse | 1.00 | 2 | 2 | 3.00 |",
         "Skipped by the config's rules (not run): 2 combinations, because k2 with kernel-scaled",
         "## Every combination and its run time"})
     EXPECT_NE(md.find(text), std::string::npos) << text;
