@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <ostream>
 
@@ -37,6 +38,29 @@ std::string job_id_of(const std::string& output, const std::string& command) {
   if (!ok)
     throw std::runtime_error("slurm: no job id in the output of '" + command + "': " + output);
   return line;
+}
+
+// A resumed submission must not race the previous one: the previous array must have left the
+// queue (else its shards would run twice); a merge still queued then waits on an array that
+// failed (afterok) and can never start, so it is cancelled.
+void settle_previous_submission(const nlohmann::json& last,
+                                const std::function<std::string(const std::string&)>& run,
+                                std::ostream& out) {
+  const std::string array_job = last.value("array_job", "");
+  const std::string merge_job = last.value("merge_job", "");
+  // %F: the array job id of an array task, the job id of any other job.
+  const std::string queued = "\n" + run("squeue -h -o %F") + "\n";
+  const auto in_queue = [&](const std::string& id) {
+    return !id.empty() && queued.find("\n" + id + "\n") != std::string::npos;
+  };
+  require(!in_queue(array_job), "--resume: array job ", array_job,
+          " of the previous submission is still queued or running; wait for it (squeue) or "
+          "scancel it first");
+  if (in_queue(merge_job)) {
+    run("scancel " + merge_job);
+    out << "cancelled merge job " << merge_job
+        << " of the previous submission (its array failed, so afterok never holds)\n";
+  }
 }
 
 std::string utc_now() {
@@ -74,6 +98,9 @@ SlurmSubmission submit_sweep_to_slurm(const ExperimentDefinition& experiment,
     require(options.array_size == 0 || options.array_size == submission.array_size,
             "--array-size: ", options.array_size, " differs from the first submission's ",
             submission.array_size, " (shards must keep their runs)");
+    if (submitted_before && !options.dry_run)
+      settle_previous_submission(record.at("submissions").back(),
+                                 options.run_command ? options.run_command : run_with_popen, out);
     submission.shards = missing_shards(experiment, dir.string(), submission.array_size);
   } else {
     require(!submitted_before, "slurm: '", dir.string(), "' already has a submission (",
@@ -129,11 +156,6 @@ SlurmSubmission submit_sweep_to_slurm(const ExperimentDefinition& experiment,
         << ") and merge job " << submission.merge_job_id << " (afterok:" << submission.array_job_id
         << ")\n"
         << "scripts and logs: " << slurm_dir.string() << "; results: " << dir.string() << "\n";
-    if (options.resume && submitted_before) {
-      const auto& last = record.at("submissions").back();
-      out << "the merge job " << last.value("merge_job", "") << " of the previous submission waits "
-          << "on its failed array; cancel it: scancel " << last.value("merge_job", "") << "\n";
-    }
     record["submissions"].push_back({{"time", utc_now()},
                                      {"array_job", submission.array_job_id},
                                      {"merge_job", submission.merge_job_id},

@@ -1,6 +1,7 @@
 // Named sweep levels, skip rules, the tidy runs.csv and the Slurm batch files (scripts, array
 // lists, missing shards, dry runs and resumed submissions with a recording sbatch), and the
 // plan of the shipped experiments/atlas.yaml.
+#include <algorithm>
 #include <filesystem>
 #include <set>
 #include <sstream>
@@ -205,11 +206,15 @@ TEST(AtlasSlurm, ArrayListsAndOptionChecks) {
 }
 
 // A submission into `dir` with sbatch replaced by a recorder that hands out job ids 100, 101, …
+// `queue` is what squeue lists (job ids, one a line).
 struct Recorder {
   std::vector<std::string> commands;
   int next_id = 100;
+  std::string queue;
   std::string operator()(const std::string& command) {
     commands.push_back(command);
+    if (command.rfind("squeue", 0) == 0) return queue;
+    if (command.rfind("scancel", 0) == 0) return "";
     return std::to_string(next_id++) + "\n";
   }
 };
@@ -280,7 +285,15 @@ TEST(AtlasSlurm, SubmitsAnArrayAndAnAfterokMergeAndResumesOnlyMissingShards) {
   SlurmOptions resume = real;
   resume.resume = true;
   resume.array_size = 0;  // taken from the first submission
+  // While the first array is still in the queue, resuming would run its shards twice.
+  recorder.queue = "7\n100\n101\n";
+  EXPECT_THROW(submit_sweep_to_slurm(e, resume, out), InvalidInput);
+  // The array is gone but its merge still waits (the array failed): it is cancelled.
+  recorder.queue = "7\n101\n";
   s = submit_sweep_to_slurm(e, resume, out);
+  EXPECT_NE(std::find(recorder.commands.begin(), recorder.commands.end(), "scancel 101"),
+            recorder.commands.end());
+  recorder.queue = "";
   EXPECT_EQ(s.shards, (std::vector<int>{1}));
   EXPECT_NE(read_file(dir + "/res/slurm/array.sbatch").find("#SBATCH --array=1\n"),
             std::string::npos);
@@ -300,10 +313,14 @@ TEST(AtlasSlurm, SubmitsAnArrayAndAnAfterokMergeAndResumesOnlyMissingShards) {
   // Nothing missing: nothing submitted.
   fs::create_directories(dir + "/res/shards/1/" + runs[5].id());
   write_file_atomically(dir + "/res/shards/1/" + runs[5].id() + "/metrics.json", "{}");
-  const std::size_t calls = recorder.commands.size();
+  const auto sbatch_calls = [&] {
+    return std::count_if(recorder.commands.begin(), recorder.commands.end(),
+                         [](const std::string& c) { return c.rfind("sbatch", 0) == 0; });
+  };
+  const auto calls = sbatch_calls();
   s = submit_sweep_to_slurm(e, resume, out);
   EXPECT_TRUE(s.shards.empty());
-  EXPECT_EQ(recorder.commands.size(), calls);
+  EXPECT_EQ(sbatch_calls(), calls);
 }
 
 TEST(AtlasSlurm, TheMergeJobWritesTheAtlasReportForAnAtlasConfig) {
