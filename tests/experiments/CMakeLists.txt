@@ -26,3 +26,8 @@ if(NOT ILOSA_SANITIZE)
   set_tests_properties(experiments.atlas_slurm PROPERTIES TIMEOUT 600
     FIXTURES_REQUIRED atlas_quick_result SKIP_RETURN_CODE 77)
 endif()
+# `ilosa sweep --slurm --dry-run` and the bad-option errors of --slurm and `ilosa atlas` (no
+# cluster, no runs: seconds, also under the sanitizers).
+add_test(NAME experiments.slurm_cli
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_cli_check.sh $<TARGET_FILE:ilosa>
+    ${PROJECT_SOURCE_DIR})
