@@ -73,7 +73,6 @@ std::vector<int> missing_shards(const ExperimentDefinition& experiment, const st
   const auto runs = plan_runs(experiment);
   for (const auto& run : runs) {
     const int shard = static_cast<int>(run.index % static_cast<std::size_t>(array_size));
-    if (!missing.empty() && missing.back() == shard) continue;
     const fs::path shard_file =
         fs::path(out_dir) / "shards" / std::to_string(shard) / run.id() / "metrics.json";
     const fs::path merged_file = fs::path(out_dir) / run.id() / "metrics.json";
