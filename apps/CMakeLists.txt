@@ -2,7 +2,8 @@
 # registers itself with ILOSA_REGISTER_COMMAND: adding the file is enough (the glob is re-checked
 # at every build), so the subcommands of different layers never edit this list.
 file(GLOB ilosa_command_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/ilosa/command_*.cpp")
-add_executable(ilosa ilosa/main.cpp ilosa/command_registry.cpp ${ilosa_command_sources})
+add_executable(ilosa ilosa/main.cpp ilosa/command_registry.cpp ilosa/output_paths.cpp
+  ${ilosa_command_sources})
 # Every library layer that exists (see the layer list in the top-level CMakeLists.txt).
 foreach(layer common kernels hyperopt gp learners control tasks viz experiments lasa report)
   if(TARGET ilosa::${layer})

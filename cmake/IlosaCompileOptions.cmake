@@ -19,3 +19,7 @@ if(ILOSA_SANITIZE)
     -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(ilosa_compile_options INTERFACE -fsanitize=address,undefined)
 endif()
+if(ILOSA_BUILD_FUZZERS)
+  # Coverage feedback for libFuzzer in every library the fuzz targets reach.
+  target_compile_options(ilosa_compile_options INTERFACE -fsanitize=fuzzer-no-link)
+endif()

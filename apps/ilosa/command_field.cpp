@@ -15,6 +15,7 @@
 #include "common/errors.hpp"
 #include "ilosa/command_registry.hpp"
 #include "learners/ilosa_learner.hpp"
+#include "ilosa/output_paths.hpp"
 #include "learners/model_file.hpp"
 #include "report/learner_plane.hpp"
 #include "viz/figure.hpp"
@@ -38,6 +39,8 @@ void run_field(const FieldArgs& args) {
   require(args.arrows >= 2 && args.arrows <= 200, "--arrows: needs 2 … 200, got ", args.arrows);
   require(args.samples >= 2 && args.samples <= 1000, "--samples: needs 2 … 1000, got ",
           args.samples);
+  require_distinct_files({{"--model", args.model}}, {{"--out", args.out}});
+  require_writable_file({"--out", args.out});
   const auto learner = learners::load_model(args.model);
   const Eigen::MatrixXd X = learner->state().positions_m;
   require(X.rows() > 0, "--model '", args.model, "' has no training data");
@@ -57,6 +60,12 @@ void run_field(const FieldArgs& args) {
             "), got '", args.range, "'");
     window.u = viz::parse_range(args.range.substr(0, comma), "--range " + a0);
     window.v = viz::parse_range(args.range.substr(comma + 1), "--range " + a1);
+    for (const auto* range : {&window.u, &window.v}) {
+      require(std::abs(range->min) <= report::kMaxWorkspaceCoordinate_m &&
+                  std::abs(range->max) <= report::kMaxWorkspaceCoordinate_m,
+              "--range: '", args.range, "' reaches outside the workspace (|value| <= ",
+              report::kMaxWorkspaceCoordinate_m, " m)");
+    }
   }
   report::PlaneSampling sampling;
   sampling.arrows = args.arrows;

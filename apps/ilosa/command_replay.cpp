@@ -4,11 +4,13 @@
 // t,ax,ay,az,kx,ky,kz,var,fx,fy,fz,n_data,modified. --save writes the corrected model.
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "common/csv_table.hpp"
 #include "ilosa/command_registry.hpp"
+#include "ilosa/output_paths.hpp"
 #include "learners/model_file.hpp"
 #include "learners/replay.hpp"
 
@@ -23,6 +25,12 @@ struct ReplayArgs {
 };
 
 void run_replay(const ReplayArgs& args) {
+  std::vector<FileArgument> outputs{{"--out", args.out}};
+  if (!args.save.empty()) outputs.push_back({"--save", args.save});
+  require_distinct_files({{"--model", args.model}, {"--events", args.events}}, outputs);
+  // Both outputs are checked before either is written, so a --save that cannot be written
+  // does not leave the replay's CSV behind.
+  for (const auto& output : outputs) require_writable_file(output);
   auto learner = learners::load_model(args.model);
   const CsvTable events = CsvTable::read(args.events);
   const CsvTable out = learners::replay_events(*learner, events);

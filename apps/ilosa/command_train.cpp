@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "ilosa/command_registry.hpp"
+#include "ilosa/output_paths.hpp"
 #include "learners/config_io.hpp"
 #include "learners/demonstration.hpp"
 #include "learners/ilosa_learner.hpp"
@@ -26,6 +27,11 @@ struct TrainArgs {
 };
 
 void run_train(const TrainArgs& args) {
+  std::vector<FileArgument> inputs;
+  for (const auto& demo : args.demos) inputs.push_back({"--demo", demo});
+  if (!args.config.empty()) inputs.push_back({"--config", args.config});
+  require_distinct_files(inputs, {{"--out", args.out}});
+  require_writable_file({"--out", args.out});
   learners::LearnerConfig config = learners::learner_preset(args.preset);
   if (!args.config.empty()) config = learners::read_config_file(args.config, config);
   config.validate();

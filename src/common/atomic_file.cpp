@@ -3,16 +3,53 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <signal.h>
 #include <sstream>
+#include <system_error>
 
 #include <unistd.h>
 
 #include "common/errors.hpp"
 
 namespace ilosa {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// True if `text` is a process id whose process no longer exists (a write it began was killed).
+bool is_dead_process_id(const std::string& text) {
+  if (text.empty() || text.size() > 9 || text.find_first_not_of("0123456789") != std::string::npos) {
+    return false;
+  }
+  const auto pid = static_cast<pid_t>(std::stol(text));
+  return pid > 0 && ::kill(pid, 0) != 0 && errno == ESRCH;
+}
+
+/// Removes `PATH.tmp.<pid>` files that a killed writer of `path` left behind. A temporary file
+/// of a live process (another writer right now) is left alone; errors are ignored, since a
+/// stale file costs only disk space and must not fail the write that is under way.
+void remove_stale_temporaries(const std::string& path) {
+  std::error_code error;
+  const fs::path target(path);
+  const fs::path directory = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  const std::string prefix = target.filename().string() + ".tmp.";
+  for (fs::directory_iterator it(directory, error), end; !error && it != end;
+       it.increment(error)) {
+    const std::string name = it->path().filename().string();
+    if (name.compare(0, prefix.size(), prefix) == 0 &&
+        is_dead_process_id(name.substr(prefix.size()))) {
+      fs::remove(it->path(), error);
+      error.clear();
+    }
+  }
+}
+
+}  // namespace
 
 void write_file_atomically(const std::string& path, const std::string& contents) {
+  remove_stale_temporaries(path);
   const std::string temporary = path + ".tmp." + std::to_string(::getpid());
   std::FILE* file = std::fopen(temporary.c_str(), "wb");
   require(file != nullptr, "cannot write '", path, "': ", std::strerror(errno));

@@ -41,12 +41,21 @@ CsvTable CsvTable::read(const std::string& path) {
   std::string line;
   require(static_cast<bool>(std::getline(in, line)) && !trim(line).empty(), "CSV file '", path,
           "' is empty: a header row is required");
+  // Spreadsheet programs save UTF-8 with a byte-order mark; it is not part of the first name.
+  const std::string byte_order_mark = "\xEF\xBB\xBF";
+  if (line.compare(0, byte_order_mark.size(), byte_order_mark) == 0) {
+    line.erase(0, byte_order_mark.size());
+  }
   CsvTable table;
   table.source_ = path;
   table.header_ = split_cells(line);
   for (std::size_t c = 0; c < table.header_.size(); ++c) {
     require(!table.header_[c].empty(), "CSV file '", path, "': header column ", c + 1,
             " has no name");
+    for (std::size_t earlier = 0; earlier < c; ++earlier) {
+      require(table.header_[earlier] != table.header_[c], "CSV file '", path, "': header column ",
+              c + 1, " repeats the name '", table.header_[c], "' of column ", earlier + 1);
+    }
   }
   const std::size_t width = table.header_.size();
   std::vector<double> cells;
@@ -57,6 +66,8 @@ CsvTable CsvTable::read(const std::string& path) {
     const auto row = split_cells(line);
     require(row.size() == width, "CSV file '", path, "' line ", line_number, ": ", row.size(),
             " cells, the header has ", width);
+    require(cells.size() + width <= kMaxCsvCells, "CSV file '", path, "' line ", line_number,
+            ": more than the limit of ", kMaxCsvCells, " numbers in one table");
     for (std::size_t c = 0; c < width; ++c) {
       char* end = nullptr;
       const double value = std::strtod(row[c].c_str(), &end);

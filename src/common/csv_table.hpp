@@ -1,6 +1,7 @@
 #pragma once
 // A numeric CSV table with a header row: the format of demonstrations, event streams, LASA
 // shapes and every time series this project writes.
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -8,10 +9,16 @@
 
 namespace ilosa {
 
+/// The most numbers one table may hold (400 MB of doubles): an hour of the 1 kHz time series
+/// has 3.6e6 rows of a few dozen columns; a larger file is refused before it exhausts memory.
+inline constexpr std::size_t kMaxCsvCells = 50'000'000;
+
 class CsvTable {
  public:
   /// Reads `path`. Throws InvalidInput naming the file, line and column on a missing file, an
-  /// empty file, a row of the wrong width or a cell that is not a finite number.
+  /// empty file, a repeated column name, a row of the wrong width, a cell that is not a finite
+  /// number, or more than kMaxCsvCells numbers. A UTF-8 byte-order mark before the header is
+  /// skipped.
   static CsvTable read(const std::string& path);
 
   CsvTable() = default;

@@ -13,6 +13,16 @@
 namespace ilosa::experiments {
 namespace {
 
+/// Names that become folders of the results (the experiment, its variants) may use letters,
+/// digits, '-', '_' and '.', not start with '.', so that none escapes the output folder.
+bool is_folder_name(const std::string& name) {
+  return !name.empty() && name.size() <= 100 && name.front() != '.' &&
+         std::all_of(name.begin(), name.end(), [](char ch) {
+           return std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' ||
+                  ch == '.';
+         });
+}
+
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // The learner's messages read "learner config: <field> <rule>"; say it as "<path>.<field>: <rule>".
@@ -163,9 +173,7 @@ RunConfig parse_run_config(const nlohmann::json& run_part, const std::string& pa
     JsonReader r(root.raw("teacher"), root.field_path("teacher"));
     c.teacher.profiles = r.strings("profile", c.teacher.profiles);
     c.teacher.demonstrations =
-        static_cast<int>(r.integer_at_least("demonstrations", c.teacher.demonstrations, 1));
-    if (c.teacher.demonstrations > 20)
-      fail_field(r.field_path("demonstrations"), "must be <= 20", c.teacher.demonstrations);
+        static_cast<int>(r.integer_at_least("demonstrations", c.teacher.demonstrations, 1, 20));
     const auto& parameters = r.raw("parameters");
     if (!parameters.is_null() && !parameters.is_object())
       fail_field(r.field_path("parameters"), "must be a mapping", parameters);
@@ -189,14 +197,15 @@ RunConfig parse_run_config(const nlohmann::json& run_part, const std::string& pa
   {
     JsonReader r(root.raw("interaction"), root.field_path("interaction"));
     c.interaction.max_correction_rounds = static_cast<int>(
-        r.integer_at_least("max_correction_rounds", c.interaction.max_correction_rounds, 0));
+        r.integer_at_least("max_correction_rounds", c.interaction.max_correction_rounds, 0,
+                           kMaxCorrectionRounds));
     c.interaction.duration_s = r.number_in("duration_s", c.interaction.duration_s, 0.01, 3600);
     r.finish();
   }
   {
     JsonReader r(root.raw("evaluation"), root.field_path("evaluation"));
     c.evaluation.rollouts =
-        static_cast<int>(r.integer_at_least("rollouts", c.evaluation.rollouts, 1));
+        static_cast<int>(r.integer_at_least("rollouts", c.evaluation.rollouts, 1, kMaxRollouts));
     c.evaluation.duration_s = r.number_in("duration_s", c.evaluation.duration_s, 0.01, 3600);
     const auto& evaluation_parameters = r.raw("task_parameters");
     if (!evaluation_parameters.is_null()) {
@@ -257,6 +266,9 @@ ExperimentDefinition parse_experiment(const nlohmann::json& original, const std:
   JsonReader top(document, "");
   e.name = top.string("name", "");
   if (e.name.empty()) fail_field("name", "is required", nullptr);
+  // The name is the experiment's folder under --out: no separators, no "..".
+  if (!is_folder_name(e.name))
+    fail_field("name", "may use letters, digits, - _ . (not first: .), as a folder name", e.name);
   e.description = top.has("description") ? top.string("description", "") : "";
   top.raw("quick");
   for (const char* key : {"task", "teacher", "learner", "robot", "interaction", "evaluation"}) {
@@ -275,10 +287,13 @@ ExperimentDefinition parse_experiment(const nlohmann::json& original, const std:
       e.seeds.push_back(seeds[i].get<std::uint64_t>());
     }
     if (e.seeds.empty()) fail_field("seeds", "must not be empty", seeds);
+    if (e.seeds.size() > static_cast<std::size_t>(kMaxSeeds))
+      fail_field("seeds", "must list at most " + std::to_string(kMaxSeeds) + " seeds",
+                 seeds.size());
   } else if (!seeds.is_null()) {
     JsonReader r(seeds, "seeds");
     const std::uint64_t first = r.seed("first", 1);
-    const auto count = r.integer_at_least("count", 1, 1);
+    const auto count = r.integer_at_least("count", 1, 1, kMaxSeeds);
     r.finish();
     e.seeds.clear();
     for (long long i = 0; i < count; ++i) e.seeds.push_back(first + static_cast<std::uint64_t>(i));
@@ -294,13 +309,7 @@ ExperimentDefinition parse_experiment(const nlohmann::json& original, const std:
       fail_field("variants", "must be a non-empty mapping of name to patch", variants);
     for (auto it = variants.begin(); it != variants.end(); ++it) {
       const std::string path = "variants." + it.key();
-      const bool name_ok = std::all_of(it.key().begin(), it.key().end(),
-                                       [](char ch) {
-                                         return std::isalnum(static_cast<unsigned char>(ch)) ||
-                                                ch == '-' || ch == '_' || ch == '.';
-                                       }) &&
-                           it.key().front() != '.';
-      if (!name_ok) fail_field(path, "a variant name may use letters, digits, - _ .", it.key());
+      if (!is_folder_name(it.key())) fail_field(path, "a variant name may use letters, digits, - _ .", it.key());
       const nlohmann::json patch = it->is_null() ? nlohmann::json::object() : *it;
       if (!patch.is_object()) fail_field(path, "must be a mapping (a patch of the run)", *it);
       parse_run_config(merged(e.run_part, patch), path);
@@ -335,6 +344,13 @@ ExperimentDefinition parse_experiment(const nlohmann::json& original, const std:
   }
   (void)base;
   top.finish();
+  std::size_t planned = e.variants.size() * e.seeds.size();
+  for (const auto& axis : e.sweep) {
+    planned *= axis.values.size();
+    if (planned > kMaxPlannedRuns) break;  // stop before the product itself can overflow
+  }
+  require(planned <= kMaxPlannedRuns, source, ": variants x sweep points x seeds plan more than ",
+          kMaxPlannedRuns, " runs");
   return e;
 }
 

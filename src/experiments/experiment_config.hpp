@@ -28,6 +28,16 @@
 
 namespace ilosa::experiments {
 
+/// Upper limits of the counts an experiment config may ask for, checked when it is read. Each
+/// is far beyond what a study runs (the paper's largest, D, is 15 seeds × 1 roll-out × ≤ 10
+/// rounds) and keeps a slip (an extra three zeros) from starting days of work or an allocation
+/// that cannot succeed.
+inline constexpr int kMaxCorrectionRounds = 1000;  ///< interaction.max_correction_rounds
+inline constexpr int kMaxRollouts = 1000;          ///< evaluation.rollouts
+inline constexpr int kMaxSeeds = 100000;           ///< seeds.count, and entries of a seed list
+/// Runs in one plan (variants × sweep points × seeds).
+inline constexpr std::size_t kMaxPlannedRuns = 1000000;
+
 struct TeacherConfig {
   /// Teacher profile names; with several, run k of a variant (seed index k) is taught by
   /// profiles[k mod size] — the simulated users of experiment D.

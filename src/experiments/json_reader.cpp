@@ -61,11 +61,19 @@ double JsonReader::positive(const std::string& key, double fallback) {
   return x;
 }
 
-long long JsonReader::integer_at_least(const std::string& key, long long fallback, long long low) {
+long long JsonReader::integer_at_least(const std::string& key, long long fallback, long long low,
+                                       long long high) {
   const auto& v = raw(key);
   if (v.is_null()) return fallback;
-  if (!v.is_number_integer() || v.get<long long>() < low)
+  // An unsigned value above LLONG_MAX would turn negative in get<long long>().
+  const bool representable =
+      v.is_number_integer() && !(v.is_number_unsigned() &&
+                                 v.get<std::uint64_t>() >
+                                     static_cast<std::uint64_t>(std::numeric_limits<long long>::max()));
+  if (!representable || v.get<long long>() < low)
     fail_field(field_path(key), "must be an integer >= " + std::to_string(low), v);
+  if (v.get<long long>() > high)
+    fail_field(field_path(key), "must be an integer <= " + std::to_string(high), v);
   return v.get<long long>();
 }
 

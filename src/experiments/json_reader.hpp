@@ -3,6 +3,7 @@
 // e.g. `variants.prior-off.evaluation.rollouts: must be an integer >= 1, got 0`, and finish()
 // rejects keys nobody read, listing the known ones.
 #include <cstdint>
+#include <limits>
 #include <set>
 #include <string>
 #include <vector>
@@ -34,7 +35,10 @@ class JsonReader {
   double number_in(const std::string& key, double fallback, double low, double high);
   /// A number > 0 and finite.
   double positive(const std::string& key, double fallback);
-  long long integer_at_least(const std::string& key, long long fallback, long long low);
+  /// An integer in [low, high]. The default `high` keeps every value within `int`, the type the
+  /// configs store counts in, so that no value wraps around when it is stored.
+  long long integer_at_least(const std::string& key, long long fallback, long long low,
+                             long long high = std::numeric_limits<int>::max());
   std::uint64_t seed(const std::string& key, std::uint64_t fallback);
   bool boolean(const std::string& key, bool fallback);
   std::string string(const std::string& key, const std::string& fallback);

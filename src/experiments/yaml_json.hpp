@@ -3,13 +3,20 @@
 // variants, dotted paths for sweeps, the resolved config inside every result). YAML scalars carry
 // no type: a plain scalar becomes a bool (true/false), an integer, a number, or null (~, null, an
 // empty value) when it reads as one, and a string otherwise; a quoted scalar is always a string.
+#include <cstddef>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 namespace ilosa::experiments {
 
-/// Parses YAML (JSON is YAML too). Errors name `source`, the line and the column.
+/// Limits on a config document, far above any config of this project (the largest is a few kB
+/// and nests 5 levels): a larger or deeper one is refused before it is converted.
+inline constexpr std::size_t kMaxYamlBytes = 1 << 20;
+inline constexpr int kMaxYamlNesting = 32;
+
+/// Parses YAML (JSON is YAML too). Errors name `source`, the line and the column; text that is
+/// not UTF-8, larger than kMaxYamlBytes or nested deeper than kMaxYamlNesting is refused.
 nlohmann::json parse_yaml(const std::string& text, const std::string& source);
 
 /// Reads and parses the file at `path`.

@@ -1,8 +1,11 @@
 #include "gp/training.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
+
+#include <unistd.h>
 
 #include "common/errors.hpp"
 #include "gp/exact_gp.hpp"
@@ -88,6 +91,22 @@ bool trains_on_own_objective(const std::string& name) {
   return is_inducing_regressor(name) || name == "compact";
 }
 
+/// Refuses an exact-GP training whose N × N matrices cannot fit in this machine's memory, before
+/// any is allocated: without it a large N ends minutes later in std::bad_alloc, or in swapping.
+/// Each objective (one per thread) holds about three N × N doubles: K, its Cholesky factor, and
+/// the gradient's K⁻¹ − ααᵀ.
+void require_exact_fits_in_memory(Eigen::Index n, int threads) {
+  const double per_matrix = 8.0 * static_cast<double>(n) * static_cast<double>(n);
+  const double needed = 3.0 * per_matrix * std::max(threads, 1);
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page_size = ::sysconf(_SC_PAGESIZE);
+  if (pages <= 0 || page_size <= 0) return;  // unknown: let the allocator decide
+  const double available = static_cast<double>(pages) * static_cast<double>(page_size);
+  require(needed <= available, "training: the exact GP on N = ", n, " samples needs about ",
+          needed / 1e9, " GB (3 N x N matrices per thread, ", threads, " thread(s)), more than the ",
+          available / 1e9,
+          " GB of this machine; use a sparse or compact regressor, fewer samples or fewer threads");
+}
+
 }  // namespace
 
 void TrainingOptions::validate() const {
@@ -108,6 +127,9 @@ TrainingResult train_hyperparameters(const kernels::Kernel& initial,
                                      const TrainingOptions& options) {
   options.validate();
   validate_training_data(X, Y);
+  if (!trains_on_own_objective(options.regressor)) {
+    require_exact_fits_in_memory(X.rows(), options.threads);
+  }
   retain_large_buffers();
   const auto start_time = std::chrono::steady_clock::now();
   auto kernel = initial.clone();

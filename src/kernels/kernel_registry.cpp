@@ -56,7 +56,10 @@ std::string known_names() {
 /// Recursive-descent parser over the tokens of one spec.
 class Parser {
  public:
-  explicit Parser(const std::string& spec) : lexer_(spec), spec_(spec) {}
+  explicit Parser(const std::string& spec) : lexer_(spec), spec_(spec) {
+    require(spec.size() <= kMaxKernelSpecLength, "kernel spec of ", spec.size(),
+            " characters is longer than the limit of ", kMaxKernelSpecLength);
+  }
 
   std::unique_ptr<Kernel> parse_all() {
     auto kernel = parse_sum();
@@ -92,11 +95,19 @@ class Parser {
   std::unique_ptr<Kernel> parse_factor() {
     const Token token = lexer_.next();
     if (token.kind == TokenKind::kOpenParen) {
+      if (++depth_ > kMaxKernelSpecNesting) {
+        fail(token, detail::concat("parentheses nested deeper than the limit of ",
+                                   kMaxKernelSpecNesting));
+      }
       auto inner = parse_sum();
       expect(TokenKind::kCloseParen, "expected ')'");
+      --depth_;
       return inner;
     }
     if (token.kind != TokenKind::kName) fail(token, "expected a kernel name or '('");
+    if (++terms_ > kMaxKernelSpecTerms) {
+      fail(token, detail::concat("more kernels than the limit of ", kMaxKernelSpecTerms));
+    }
     KernelFactory factory;
     std::string preset;
     {
@@ -159,6 +170,10 @@ class Parser {
       const Token number = lexer_.next();
       if (number.kind != TokenKind::kNumber) fail(number, "expected a number");
       values.push_back(number.number);
+      if (values.size() > kMaxKernelSpecValues) {
+        fail(number, detail::concat("more values in one list than the limit of ",
+                                    kMaxKernelSpecValues));
+      }
       const Token separator = lexer_.next();
       if (separator.kind == TokenKind::kCloseBracket) return values;
       if (separator.kind != TokenKind::kComma) fail(separator, "expected ',' or ']'");
@@ -172,6 +187,8 @@ class Parser {
 
   Lexer lexer_;
   std::string spec_;
+  int depth_ = 0;  ///< parentheses open at the current token
+  int terms_ = 0;  ///< kernel names read so far
 };
 
 }  // namespace

@@ -9,6 +9,7 @@
 //     factor  := NAME ['(' [arg (',' arg)*] ')'] | '(' sum ')'
 //     arg     := NAME | NAME '=' value          value := NUMBER | '[' NUMBER (',' NUMBER)* ']'
 // Kernel::to_string() returns a spec of this grammar that parses back to the same kernel.
+#include <cstddef>
 #include <functional>
 #include <memory>
 #include <string>
@@ -21,7 +22,18 @@ namespace ilosa::kernels {
 
 using KernelFactory = std::function<std::unique_ptr<Kernel>(KernelArguments&)>;
 
-/// Parses `spec`; throws InvalidInput with the position and, for an unknown name, the known names.
+/// Limits on what one spec may ask for, checked while it is read: a spec arrives from the command
+/// line, model files and configs, and without them a crafted spec (thousands of nested
+/// parentheses, a sum of thousands of terms) would exhaust the stack or the time of every
+/// kernel evaluation. They are far above any kernel a GP policy uses (the presets have 3 terms
+/// and no parentheses).
+inline constexpr std::size_t kMaxKernelSpecLength = 4096;  ///< characters
+inline constexpr int kMaxKernelSpecNesting = 16;           ///< parentheses inside one another
+inline constexpr int kMaxKernelSpecTerms = 64;             ///< kernel names in one spec
+inline constexpr std::size_t kMaxKernelSpecValues = 256;   ///< numbers in one '[...]' list
+
+/// Parses `spec`; throws InvalidInput with the position and, for an unknown name, the known
+/// names; a spec beyond one of the limits above is refused with the limit in the message.
 std::unique_ptr<Kernel> make_kernel(const std::string& spec);
 
 /// The names of the registered kernels and presets, sorted.

@@ -67,9 +67,12 @@ void LasaConfig::validate() const {
   require(first_sample >= 0, "lasa config: first_sample must be >= 0, got ", first_sample);
   require(every >= 1, "lasa config: every must be >= 1, got ", every);
   require(!kernel.empty(), "lasa config: kernel must not be empty");
-  require(inducing >= 1, "lasa config: inducing must be >= 1, got ", inducing);
-  require(restarts >= 0, "lasa config: restarts must be >= 0, got ", restarts);
-  require(threads >= 0, "lasa config: threads must be >= 0, got ", threads);
+  require(inducing >= 1 && inducing <= kMaxInducing, "lasa config: inducing must be in [1, ",
+          kMaxInducing, "], got ", inducing);
+  require(restarts >= 0 && restarts <= kMaxRestarts, "lasa config: restarts must be in [0, ",
+          kMaxRestarts, "], got ", restarts);
+  require(threads >= 0 && threads <= kMaxThreads, "lasa config: threads must be in [0, ",
+          kMaxThreads, "], got ", threads);
   require(std::isfinite(jitter) && jitter >= 0, "lasa config: jitter must be >= 0, got ", jitter);
   require(std::isfinite(optimizer_function_tolerance) && optimizer_function_tolerance >= 0,
           "lasa config: optimizer_function_tolerance must be >= 0, got ",
@@ -77,8 +80,9 @@ void LasaConfig::validate() const {
   require(std::isfinite(optimizer_gradient_tolerance) && optimizer_gradient_tolerance >= 0,
           "lasa config: optimizer_gradient_tolerance must be >= 0, got ",
           optimizer_gradient_tolerance);
-  require(optimizer_max_evaluations >= 1,
-          "lasa config: optimizer_max_evaluations must be >= 1, got ", optimizer_max_evaluations);
+  require(optimizer_max_evaluations >= 1 && optimizer_max_evaluations <= kMaxEvaluations,
+          "lasa config: optimizer_max_evaluations must be in [1, ", kMaxEvaluations, "], got ",
+          optimizer_max_evaluations);
   require(stabilizer == "none" || stabilizer == "variance-gradient", "lasa config: stabilizer '",
           stabilizer, "' is unknown; known: none, variance-gradient");
   positive(stabilizer_max_speed_m_per_s, "stabilizer_max_speed_m_per_s");
@@ -86,8 +90,9 @@ void LasaConfig::validate() const {
           "lasa config: modulation_threshold must be in [0, 1), got ", modulation_threshold);
   positive(duration_factor, "duration_factor");
   positive(goal_tolerance_m, "goal_tolerance_m");
-  require(convergence_grid >= 0 && convergence_grid != 1,
-          "lasa config: convergence_grid must be 0 (off) or >= 2, got ", convergence_grid);
+  require(convergence_grid >= 0 && convergence_grid != 1 && convergence_grid <= kMaxConvergenceGrid,
+          "lasa config: convergence_grid must be 0 (off) or in [2, ", kMaxConvergenceGrid,
+          "], got ", convergence_grid);
   require(std::isfinite(convergence_margin) && convergence_margin >= 0,
           "lasa config: convergence_margin must be >= 0, got ", convergence_margin);
 }

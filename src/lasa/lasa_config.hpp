@@ -9,6 +9,15 @@
 
 namespace ilosa::lasa {
 
+/// Upper limits of the LASA config's counts, checked by validate(): far beyond the recipe's
+/// values (grid 10, 20 restarts, 256 inducing inputs), and low enough that a slip cannot ask
+/// for hours of roll-outs (the grid's starts grow with its square) or memory that is not there.
+inline constexpr int kMaxConvergenceGrid = 200;
+inline constexpr long kMaxInducing = 20000;
+inline constexpr int kMaxRestarts = 1000;
+inline constexpr int kMaxThreads = 256;
+inline constexpr int kMaxEvaluations = 100000;
+
 struct LasaConfig {
   // --- data ---
   /// Metres per length unit of the CSV (LASA: mm). Results are written back in that unit.

@@ -53,6 +53,9 @@ PlaneSection parse_plane(const std::string& text, const std::string& field) {
   const double value = std::strtod(number.c_str(), &end);
   require(end == number.c_str() + number.size() && std::isfinite(value), field, ": '", number,
           "' is not a finite number in '", text, "'");
+  require(std::abs(value) <= kMaxWorkspaceCoordinate_m, field, ": ", value,
+          " m is outside the workspace (|value| <= ", kMaxWorkspaceCoordinate_m, " m) in '", text,
+          "'");
   return plane_fixing(text[0] - 'x', value);
 }
 

@@ -29,7 +29,12 @@ struct PlaneSection {
   Eigen::MatrixXd project(const Eigen::MatrixXd& points) const;
 };
 
-/// "x=VALUE", "y=VALUE" or "z=VALUE" (metres); InvalidInput naming `field` and the text.
+/// How far from the robot's base a plane or a window of the workspace may lie (m): the Panda
+/// reaches 0.855 m, so a coordinate beyond this is a slip (a missing decimal point, 1e308).
+inline constexpr double kMaxWorkspaceCoordinate_m = 10.0;
+
+/// "x=VALUE", "y=VALUE" or "z=VALUE" (metres, |VALUE| <= kMaxWorkspaceCoordinate_m);
+/// InvalidInput naming `field` and the text.
 PlaneSection parse_plane(const std::string& text, const std::string& field);
 /// The plane through the mean of `points` (N × 3, N ≥ 1) normal to their axis of least spread.
 PlaneSection plane_of_least_spread(const Eigen::MatrixXd& points);

@@ -1,2 +1,6 @@
 # Command-line contracts, run against the built `ilosa` program.
 add_test(NAME cli_gp_train COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gp_train_cli_test.sh $<TARGET_FILE:ilosa>)
+# kill -9 at seeded moments during train, run and sweep; resume; two writers in one folder.
+add_test(NAME cli_crash_safety
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/crash_safety_test.py $<TARGET_FILE:ilosa> 7)
+set_tests_properties(cli_crash_safety PROPERTIES TIMEOUT 900)

@@ -65,6 +65,19 @@ TEST(CsvTable, WriteThenReadRoundTrips) {
   EXPECT_TRUE(CsvTable::read(path).values().isApprox(values, 1e-12));
 }
 
+TEST(CsvTable, SkipsAUtf8ByteOrderMarkBeforeTheHeader) {
+  // Saved by a spreadsheet program: the mark used to become part of the first column's name.
+  const auto path = write_temp("bom.csv", "\xEF\xBB\xBFt,x\n0,1\n");
+  const auto table = CsvTable::read(path);
+  EXPECT_EQ(table.column_index("t"), 0);
+  EXPECT_EQ(table.values()(0, 1), 1.0);
+}
+
+TEST(CsvTable, RefusesARepeatedColumnName) {
+  EXPECT_THAT(error_of(write_temp("repeat.csv", "t,x,x\n0,1,2\n")),
+              HasSubstr("header column 3 repeats the name 'x' of column 2"));
+}
+
 TEST(SplitList, RejectsEmptyItems) {
   EXPECT_EQ(split_list("x, y,z", "--inputs").size(), 3u);
   EXPECT_THROW(split_list("x,,z", "--inputs"), InvalidInput);

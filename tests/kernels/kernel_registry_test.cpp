@@ -138,5 +138,26 @@ TEST(KernelRegistry, ListsItsNames) {
   EXPECT_THAT(kernel_preset_names(), ::testing::Contains("ilosa"));
 }
 
+TEST(KernelRegistry, RefusesSpecsBeyondItsLimitsWithoutExhaustingTheStack) {
+  // Ten thousand nested parentheses overflowed the recursive parser's stack before the limit.
+  const std::string deep = std::string(10000, '(') + "rbf" + std::string(10000, ')');
+  EXPECT_THAT(error_of(deep), HasSubstr("longer than the limit of 4096"));
+  const std::string nested = std::string(kMaxKernelSpecNesting + 1, '(') + "rbf" +
+                             std::string(kMaxKernelSpecNesting + 1, ')');
+  EXPECT_THAT(error_of(nested), HasSubstr("nested deeper than the limit of 16"));
+  const std::string at_limit =
+      std::string(kMaxKernelSpecNesting, '(') + "rbf" + std::string(kMaxKernelSpecNesting, ')');
+  EXPECT_NO_THROW(make_kernel(at_limit));
+
+  std::string many = "white";
+  for (int i = 1; i < kMaxKernelSpecTerms; ++i) many += "+white";
+  EXPECT_NO_THROW(make_kernel(many));
+  EXPECT_THAT(error_of(many + "+white"), HasSubstr("more kernels than the limit of 64"));
+
+  std::string list = "rbf(length_scale=[0.1";
+  for (std::size_t i = 1; i <= kMaxKernelSpecValues; ++i) list += ",0.1";
+  EXPECT_THAT(error_of(list + "])"), HasSubstr("more values in one list than the limit of 256"));
+}
+
 }  // namespace
 }  // namespace ilosa::kernels

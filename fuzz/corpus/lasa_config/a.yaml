@@ -1,0 +1,4 @@
+kernel: "const*matern32(ard)+white"
+restarts: 2
+every: 10
+seed: 3

@@ -1,0 +1,3 @@
+regressor: sparse-vfe
+inducing: 32
+stabilizer: variance-gradient

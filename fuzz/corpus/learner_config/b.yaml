@@ -1,0 +1,3 @@
+regressor: sparse-vfe
+inducing: 64
+inducing_selection: greedy-variance
