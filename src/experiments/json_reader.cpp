@@ -65,15 +65,14 @@ long long JsonReader::integer_at_least(const std::string& key, long long fallbac
                                        long long high) {
   const auto& v = raw(key);
   if (v.is_null()) return fallback;
-  // An unsigned value above LLONG_MAX would turn negative in get<long long>().
-  const bool representable =
-      v.is_number_integer() && !(v.is_number_unsigned() &&
-                                 v.get<std::uint64_t>() >
-                                     static_cast<std::uint64_t>(std::numeric_limits<long long>::max()));
-  if (!representable || v.get<long long>() < low)
+  if (!v.is_number_integer())
     fail_field(field_path(key), "must be an integer >= " + std::to_string(low), v);
-  if (v.get<long long>() > high)
+  // Compared as unsigned first: a value above LLONG_MAX would turn negative as a long long.
+  if (v.is_number_unsigned() ? v.get<std::uint64_t>() > static_cast<std::uint64_t>(high)
+                             : v.get<long long>() > high)
     fail_field(field_path(key), "must be an integer <= " + std::to_string(high), v);
+  if (v.get<long long>() < low)
+    fail_field(field_path(key), "must be an integer >= " + std::to_string(low), v);
   return v.get<long long>();
 }
 

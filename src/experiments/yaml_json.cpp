@@ -29,6 +29,13 @@ nlohmann::json plain_scalar(const std::string& text) {
     if (integer >= 0) return static_cast<std::uint64_t>(integer);
     return integer;
   }
+  if (errno == ERANGE && end != begin && *end == '\0' && text[0] != '-') {
+    // Above LLONG_MAX: still an integer while it fits 64 unsigned bits (a seed may), so that
+    // a range check reports it as the integer it is.
+    errno = 0;
+    const unsigned long long large = std::strtoull(begin, &end, 10);
+    if (errno == 0 && *end == '\0') return static_cast<std::uint64_t>(large);
+  }
   errno = 0;
   const double number = std::strtod(begin, &end);
   if (errno == 0 && end != begin && *end == '\0' && std::isfinite(number)) return number;
@@ -86,7 +93,7 @@ void require_utf8(const std::string& text, const std::string& source) {
 }
 
 nlohmann::json convert(const YAML::Node& node, const std::string& source, int depth = 0) {
-  require(depth <= kMaxYamlNesting, source, ": mappings and lists nested deeper than the limit of ",
+  require(depth < kMaxYamlNesting, source, ": mappings and lists nested deeper than the limit of ",
           kMaxYamlNesting, " (line ", node.Mark().line + 1, ")");
   switch (node.Type()) {
     case YAML::NodeType::Null:

@@ -57,8 +57,9 @@ std::string known_names() {
 class Parser {
  public:
   explicit Parser(const std::string& spec) : lexer_(spec), spec_(spec) {
-    require(spec.size() <= kMaxKernelSpecLength, "kernel spec of ", spec.size(),
-            " characters is longer than the limit of ", kMaxKernelSpecLength);
+    require(spec.size() <= kMaxKernelSpecLength, "kernel spec '", spec.substr(0, 40),
+            "…' of ", spec.size(), " characters is longer than the limit of ",
+            kMaxKernelSpecLength);
   }
 
   std::unique_ptr<Kernel> parse_all() {
@@ -70,8 +71,14 @@ class Parser {
 
  private:
   [[noreturn]] void fail(const Token& at, const std::string& what) const {
-    throw InvalidInput(detail::concat("kernel spec '", spec_, "': ", what, " at position ",
+    throw InvalidInput(detail::concat("kernel spec '", shown_spec(), "': ", what, " at position ",
                                       at.position + 1, " (found ", describe(at), ")"));
+  }
+
+  /// The spec as messages show it: a crafted one can be thousands of characters long.
+  std::string shown_spec() const {
+    constexpr std::size_t kShown = 160;
+    return spec_.size() <= kShown ? spec_ : spec_.substr(0, kShown) + "…";
   }
 
   std::unique_ptr<Kernel> parse_sum() {
@@ -136,7 +143,7 @@ class Parser {
     try {
       return factory(args);
     } catch (const InvalidInput& e) {
-      throw InvalidInput(detail::concat("kernel spec '", spec_, "': ", e.what(),
+      throw InvalidInput(detail::concat("kernel spec '", shown_spec(), "': ", e.what(),
                                         " (kernel at position ", token.position + 1, ")"));
     }
   }

@@ -4,3 +4,5 @@ add_test(NAME cli_gp_train COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gp_train_cli
 add_test(NAME cli_crash_safety
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/crash_safety_test.py $<TARGET_FILE:ilosa> 7)
 set_tests_properties(cli_crash_safety PROPERTIES TIMEOUT 900)
+add_test(NAME cli_hostile_input
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile_input_cli_test.sh $<TARGET_FILE:ilosa>)

@@ -3,7 +3,7 @@
 complete one or a new complete one, `sweep --resume` finishes with the summary of an
 uninterrupted sweep, and two sweeps writing into one folder at once do no harm.
 
-Usage: crash_safety_test.py ILOSA [SEED]. The kill moments are drawn from SEED (printed), the
+Usage: crash_safety_test.py ILOSA [SEED] [train|run|sweep …]. The kill moments are drawn from SEED (printed), the
 number of kills is fixed, and every process this test starts is killed when it ends."""
 import json
 import os
@@ -75,9 +75,20 @@ def assert_complete_files(folder):
 def without_timings(summary):
     """A summary's numbers that do not depend on how long the machine took."""
     for group in summary["variants"].values():
-        for key in [k for k in group["metrics"] if "wall" in k or k.endswith("_seconds")]:
+        # training_s is the wall time of hyper-parameter training; the rest is simulated time.
+        for key in [k for k in group["metrics"] if "wall" in k or k == "training_s"]:
             del group["metrics"][key]
     return summary
+
+
+def differences(a, b, path=""):
+    """The paths at which two JSON values differ, for a failure message."""
+    if isinstance(a, dict) and isinstance(b, dict):
+        out = []
+        for key in sorted(set(a) | set(b)):
+            out += differences(a.get(key), b.get(key), f"{path}.{key}")
+        return out
+    return [] if a == b else [f"{path}: {a!r} vs {b!r}"]
 
 
 def train_is_atomic(work):
@@ -130,7 +141,8 @@ def sweep_resumes(work):
     checked = assert_complete_files(interrupted)
     with open(os.path.join(interrupted, "summary.json")) as f:
         resumed = without_timings(json.load(f))
-    assert resumed == expected, "the resumed sweep's summary differs from the uninterrupted one"
+    assert resumed == expected, ("the resumed sweep's summary differs from the uninterrupted one: "
+                                 + "; ".join(differences(resumed, expected)[:10]))
     print(f"sweep: {kills} kills, resumed to the uninterrupted summary ({checked} files complete)")
 
     shared = os.path.join(work, "shared")
@@ -141,7 +153,9 @@ def sweep_resumes(work):
         assert process.returncode == 0, f"concurrent sweep: exit {process.returncode}: {err.decode()}"
     assert_complete_files(shared)
     with open(os.path.join(shared, "summary.json")) as f:
-        assert without_timings(json.load(f)) == expected, "two writers changed the summary"
+        shared_summary = without_timings(json.load(f))
+    assert shared_summary == expected, ("two writers changed the summary: "
+                                        + "; ".join(differences(shared_summary, expected)[:10]))
     print("sweep: two processes writing into one folder gave the uninterrupted summary")
 
 
@@ -163,9 +177,13 @@ def main():
     print(f"crash-safety test, seed {SEED}")
     work = tempfile.mkdtemp(prefix="ilosa-crash-")
     try:
-        train_is_atomic(work)
-        run_is_atomic(work)
-        sweep_resumes(work)
+        parts = sys.argv[3:] or ["train", "run", "sweep"]
+        if "train" in parts:
+            train_is_atomic(work)
+        if "run" in parts:
+            run_is_atomic(work)
+        if "sweep" in parts:
+            sweep_resumes(work)
     finally:
         for process in started:
             if process.poll() is None:

@@ -190,6 +190,44 @@ TEST(ExperimentsConfig, ErrorsNameTheFieldPathAndTheValue) {
             "variants.a b: a variant name may use letters, digits, - _ ., got \"a b\"");
 }
 
+TEST(ExperimentsConfig, CountsAndNamesAreBoundedWhereTheConfigIsRead) {
+  // 1e12 roll-outs used to wrap to -727379968 in an int and run no evaluation at all.
+  EXPECT_EQ(error_of(kBase + "evaluation: {rollouts: 1000000000000}\n"),
+            "evaluation.rollouts: must be an integer <= 1000, got 1000000000000");
+  EXPECT_EQ(error_of(kBase + "seeds: {first: 1, count: 1000000000000}\n"),
+            "seeds.count: must be an integer <= 100000, got 1000000000000");
+  EXPECT_EQ(error_of(kBase + "interaction: {max_correction_rounds: 18446744073709551615}\n"),
+            "interaction.max_correction_rounds: must be an integer <= 1000, got "
+            "18446744073709551615");
+  EXPECT_EQ(error_of(kBase + "teacher: {demonstrations: 21}\n"),
+            "teacher.demonstrations: must be an integer <= 20, got 21");
+  // The name is a folder under --out: it must not lead out of it.
+  EXPECT_EQ(error_of("name: ../../escape\ntask: {name: unplug}\n"),
+            "name: may use letters, digits, - _ . (not first: .), as a folder name, got "
+            "\"../../escape\"");
+  EXPECT_EQ(error_of("name: a/b\ntask: {name: unplug}\n").rfind("name: may use", 0), 0u);
+}
+
+TEST(ExperimentsYaml, RefusesBytesThatAreNotUtf8AndDocumentsTooDeepOrTooLarge) {
+  try {
+    parse_yaml("name: t\ntask: {name: unpl\xff}\n", "bad.yaml");
+    FAIL() << "no error";
+  } catch (const InvalidInput& e) {
+    EXPECT_STREQ(e.what(),
+                 "bad.yaml: line 2 column 18: byte 0xff is not UTF-8 (save the file as UTF-8)");
+  }
+  EXPECT_NO_THROW(parse_yaml("name: \xc3\xa9t\xc3\xa9\n", "utf8.yaml"));  // "été"
+  const std::string deep = std::string(kMaxYamlNesting + 1, '[') + std::string(kMaxYamlNesting + 1, ']');
+  try {
+    parse_yaml(deep, "deep.yaml");
+    FAIL() << "no error";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("nested deeper than the limit of 32"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(parse_yaml(std::string(kMaxYamlBytes + 1, ' '), "large.yaml"), InvalidInput);
+}
+
 TEST(ExperimentsConfig, QuickPatchAppliesOnlyInQuickMode) {
   const std::string yaml = kBase +
                            "seeds: [1, 2, 3]\ninteraction: {duration_s: 10}\n"
