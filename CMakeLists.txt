@@ -16,6 +16,7 @@ option(ILOSA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(ILOSA_BUILD_TESTS "Build the tests" ON)
 option(ILOSA_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(ILOSA_BUILD_PYTHON "Build the Python module (where pybind11 and the Python headers are found)" ON)
+option(ILOSA_BUILD_FUZZERS "Build the libFuzzer targets (clang; the `fuzz` preset)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -56,6 +57,9 @@ if(ILOSA_BUILD_TESTS)
 endif()
 if(ILOSA_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(ILOSA_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 include(cmake/IlosaInstall.cmake)

@@ -61,10 +61,17 @@ double JsonReader::positive(const std::string& key, double fallback) {
   return x;
 }
 
-long long JsonReader::integer_at_least(const std::string& key, long long fallback, long long low) {
+long long JsonReader::integer_at_least(const std::string& key, long long fallback, long long low,
+                                       long long high) {
   const auto& v = raw(key);
   if (v.is_null()) return fallback;
-  if (!v.is_number_integer() || v.get<long long>() < low)
+  if (!v.is_number_integer())
+    fail_field(field_path(key), "must be an integer >= " + std::to_string(low), v);
+  // Compared as unsigned first: a value above LLONG_MAX would turn negative as a long long.
+  if (v.is_number_unsigned() ? v.get<std::uint64_t>() > static_cast<std::uint64_t>(high)
+                             : v.get<long long>() > high)
+    fail_field(field_path(key), "must be an integer <= " + std::to_string(high), v);
+  if (v.get<long long>() < low)
     fail_field(field_path(key), "must be an integer >= " + std::to_string(low), v);
   return v.get<long long>();
 }
