@@ -115,7 +115,10 @@ TEST(ExperimentsCli, QuickRunOfWipeBoard) {
   const std::string out = temp_dir("cli_c");
   ASSERT_EQ(run("run " + kConfigs + "C-wipe-board.yaml --quick --out " + out), 0);
   expect_run_files(out + "/free/seed-1", {"consistency_m", "loops_completed"});
-  EXPECT_TRUE(fs::exists(out + "/free/seed-1/loops.csv"));
+  // loops.csv beside the run exactly when the roll-out made a turn about the loop centre.
+  const auto m = read_json(out + "/free/seed-1/metrics.json")["metrics"];
+  EXPECT_EQ(fs::exists(out + "/free/seed-1/loops.csv"),
+            m.contains("turns_about_centre") && m["turns_about_centre"].get<double>() > 0);
   expect_summary(out, {"free"});
 }
 
