@@ -266,11 +266,12 @@ FigureRecord contact_loss_figure(const PaperSuiteResult& suite, const std::strin
     const Eigen::VectorXd along = (r.position_m.rowwise() - r.position_m.row(0)) * direction;
     profiles.push_back({label, along, r.velocity_mps.rowwise().norm()});
     runs += (runs.empty() ? "" : ", ") + run->name();
-    // Where the box went away: the configured removal time along this roll-out.
-    const auto& config = run->record->config;
-    if (!loss_position && config.contains("task") && config["task"].contains("parameters") &&
-        config["task"]["parameters"].contains("remove_box_at_s")) {
-      const double t_loss = config["task"]["parameters"]["remove_box_at_s"].get<double>();
+    // Where the box went away: the time the run measured (a removal by push progress has no
+    // configured time).
+    const auto& metrics = run->record->metrics;
+    const auto loss = metrics.find("contact_loss_at_s");
+    if (!loss_position && loss != metrics.end() && std::isfinite(loss->second)) {
+      const double t_loss = loss->second;
       Eigen::Index i = 0;
       while (i + 1 < r.time_s.size() && r.time_s(i) < t_loss) ++i;
       loss_position = along(i);
