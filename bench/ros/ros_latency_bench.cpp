@@ -54,14 +54,14 @@ learners::Demonstration spiral(int n) {
   return d;
 }
 
-std::string write_model(const std::string& folder, int samples) {
+std::string write_model(const std::string& folder, int samples, long& points) {
   learners::LearnerConfig config;
   config.optimizer = "none";  // the latency, not the training, is measured
   learners::IlosaLearner learner(config);
-  learner.train(learners::build_training_set({spiral(2 * samples)}, 2));
+  learner.train(learners::build_training_set({spiral(samples)}, 1));
+  points = static_cast<long>(learner.size());
   const std::string path = folder + "/model.json";
   learners::save_model(learner, path);
-  std::cerr << "model: " << learner.size() << " points\n";
   return path;
 }
 
@@ -71,7 +71,8 @@ double quantile(std::vector<double> v, double q) {
 }
 
 nlohmann::json measure_latency(const ilosa::test::RosMaster& master, int samples, int poses) {
-  const std::string model = write_model(master.folder(), samples);
+  long points = 0;
+  const std::string model = write_model(master.folder(), samples, points);
   ilosa::test::ChildProcess node({ilosa::test::ilosa_program(), "ros-node", "--model", model},
                                  master.folder() + "/ros-node.log");
   ros::NodeHandle nh;
@@ -137,7 +138,7 @@ nlohmann::json measure_latency(const ilosa::test::RosMaster& master, int samples
   }
   node.stop(SIGTERM, 10.0);
   nlohmann::json out;
-  out["database_points"] = samples;
+  out["database_points"] = points;
   out["poses"] = poses;
   out["answered"] = latencies.size();
   out["unanswered"] = lost;
