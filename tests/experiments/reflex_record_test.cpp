@@ -59,6 +59,8 @@ TEST(ReflexRecord, TheRunRecordKeepsEveryReflexAndTheFirstEvaluationOnesValues) 
   RunRecord quiet = r;
   quiet.id = "default/seed-2";
   quiet.reflexes = reflexes_to_json({});
+  quiet.metrics["reflex"] = 0.0;
+  quiet.metrics.erase("reflex_at_s");
   const Summary s = Summary::from_json(summarize({r, quiet}, "D", 2).to_json(), "test");
   const GroupSummary& g = s.groups.at("default");
   EXPECT_EQ(g.reflexes, 2);
