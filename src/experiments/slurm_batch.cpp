@@ -1,8 +1,8 @@
 #include "experiments/slurm_batch.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
-#include <regex>
 #include <sstream>
 
 #include "common/errors.hpp"
@@ -51,13 +51,52 @@ std::string array_index_list(const std::vector<int>& indices) {
   return out;
 }
 
+namespace {
+
+bool all_digits(const std::string& text) {
+  return !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {
+    return std::isdigit(static_cast<unsigned char>(c)) != 0;
+  });
+}
+
+// Slurm's own formats: minutes, MM:SS, HH:MM:SS, D-HH, D-HH:MM, D-HH:MM:SS (no std::regex:
+// GCC 12 warns inside it under the sanitizers).
+bool is_slurm_time(std::string text) {
+  const auto dash = text.find('-');
+  if (dash != std::string::npos) {
+    if (!all_digits(text.substr(0, dash))) return false;
+    text = text.substr(dash + 1);
+  }
+  std::vector<std::string> parts;
+  std::size_t begin = 0;
+  while (true) {
+    const auto colon = text.find(':', begin);
+    parts.push_back(text.substr(begin, colon - begin));
+    if (colon == std::string::npos) break;
+    begin = colon + 1;
+  }
+  if (parts.size() > 3 || !all_digits(parts[0])) return false;
+  for (std::size_t i = 1; i < parts.size(); ++i)
+    if (parts[i].size() != 2 || !all_digits(parts[i])) return false;
+  return true;
+}
+
+bool is_partition_list(const std::string& text) {
+  if (text.empty() || text.front() == ',' || text.back() == ',' ||
+      text.find(",,") != std::string::npos)
+    return false;
+  return std::all_of(text.begin(), text.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '.' || c == '-' ||
+           c == ',';
+  });
+}
+
+}  // namespace
+
 void validate_slurm_options(const SlurmOptions& options) {
-  // Slurm's own formats: minutes, MM:SS, HH:MM:SS, D-HH, D-HH:MM, D-HH:MM:SS.
-  static const std::regex time_format(R"(^(\d+|\d+:\d{2}|\d+:\d{2}:\d{2}|\d+-\d+(:\d{2}){0,2})$)");
-  require(options.time.empty() || std::regex_match(options.time, time_format),
+  require(options.time.empty() || is_slurm_time(options.time),
           "--time: must be HH:MM:SS (or D-HH:MM:SS, MM:SS, MM), got '", options.time, "'");
-  static const std::regex partition_format(R"(^[A-Za-z0-9_.-]+(,[A-Za-z0-9_.-]+)*$)");
-  require(options.partition.empty() || std::regex_match(options.partition, partition_format),
+  require(options.partition.empty() || is_partition_list(options.partition),
           "--partition: must be a partition name (letters, digits, _ . -) or a comma-separated "
           "list, got '",
           options.partition, "'");
