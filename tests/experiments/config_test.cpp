@@ -177,7 +177,8 @@ TEST(ExperimentsConfig, ErrorsNameTheFieldPathAndTheValue) {
             "sweep.learner.add_point_threshold[1].learner.add_point_threshold: must be in "
             "(0, 1), got 2");
   EXPECT_EQ(error_of(kBase + "sweep: {learner.update_rule: []}\n"),
-            "sweep.learner.update_rule: must be a non-empty list, got []");
+            "sweep.learner.update_rule: must be a non-empty list, or a mapping of level name to "
+            "patch, got []");
   const std::string evaluation =
       error_of(kBase + "evaluation: {task_parameters: {release_force_n: 500}}\n");
   EXPECT_EQ(evaluation.rfind("evaluation.task_parameters: ", 0), 0u) << evaluation;

@@ -176,7 +176,8 @@ TEST(TeachingSession, ResetDuringADemonstrationDiscardsItAndPutsTheRobotBack) {
   const Eigen::Vector3d start = s->view().robot.p_WE_m;
   s->input(command(SessionCommand::kDemonstrate));
   EXPECT_EQ(s->phase(), Phase::kDemonstrate);
-  s->input(SessionInput::hand_force({0, 30, 0}));
+  // Up, out of the socket: sideways, the hole's wall holds the seated plug within its clearance.
+  s->input(SessionInput::hand_force({0, 0, 45}));
   advance(*s, 50);
   EXPECT_EQ(s->view().output.mode, control::ControlMode::kKinesthetic);
   EXPECT_GT((s->view().robot.p_WE_m - start).norm(), 0.01);
