@@ -26,8 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto path = ilosa::fuzz::write_input_file(data, size, ".csv");
   try {
     const ilosa::CsvTable events = ilosa::CsvTable::read(path);
-    auto learner =
-        ilosa::learners::model_from_json(nlohmann::json::parse(model_json()));
+    auto learner = ilosa::learners::model_from_json(nlohmann::json::parse(model_json()));
     ilosa::learners::replay_events(*learner, events);
   } catch (const ilosa::InvalidInput&) {
   }

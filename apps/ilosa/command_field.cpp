@@ -14,8 +14,8 @@
 
 #include "common/errors.hpp"
 #include "ilosa/command_registry.hpp"
-#include "learners/ilosa_learner.hpp"
 #include "ilosa/output_paths.hpp"
+#include "learners/ilosa_learner.hpp"
 #include "learners/model_file.hpp"
 #include "report/learner_plane.hpp"
 #include "viz/figure.hpp"
@@ -63,8 +63,9 @@ void run_field(const FieldArgs& args) {
     for (const auto* range : {&window.u, &window.v}) {
       require(std::abs(range->min) <= report::kMaxWorkspaceCoordinate_m &&
                   std::abs(range->max) <= report::kMaxWorkspaceCoordinate_m,
-              "--range: '", args.range, "' reaches outside the workspace (|value| <= ",
-              report::kMaxWorkspaceCoordinate_m, " m)");
+              "--range: '", args.range,
+              "' reaches outside the workspace (|value| <= ", report::kMaxWorkspaceCoordinate_m,
+              " m)");
     }
   }
   report::PlaneSampling sampling;

@@ -30,9 +30,9 @@ void add_run(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   // Unsigned and checked, so that a negative seed is an error rather than "no seed given".
-  auto* seed = cmd->add_option("--seed", args->seed,
-                               "run only this seed, >= 0 (replaces the config's list)")
-                   ->check(CLI::NonNegativeNumber);
+  auto* seed =
+      cmd->add_option("--seed", args->seed, "run only this seed, >= 0 (replaces the config's list)")
+          ->check(CLI::NonNegativeNumber);
   cmd->add_option("--out", args->out, "result directory (default out/<experiment name>)");
   cmd->add_flag("--quick", args->quick, "apply the config's quick patch (short runs)");
   cmd->add_option("--jobs", args->jobs, "local worker threads")->capture_default_str();

@@ -32,8 +32,8 @@ int main(int argc, char** argv) {
     for (const auto* sub : app.get_subcommands([](CLI::App*) { return true; })) {
       known += (known.empty() ? "" : ", ") + sub->get_name();
     }
-    std::cerr << "ilosa: error: unknown subcommand '" << argv[1] << "'; the subcommands are: "
-              << known << " (ilosa --help)\n";
+    std::cerr << "ilosa: error: unknown subcommand '" << argv[1]
+              << "'; the subcommands are: " << known << " (ilosa --help)\n";
     return 2;
   }
   try {

@@ -1,11 +1,11 @@
 #include "common/atomic_file.hpp"
 
+#include <signal.h>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <signal.h>
 #include <sstream>
 #include <system_error>
 
@@ -20,7 +20,8 @@ namespace fs = std::filesystem;
 
 /// True if `text` is a process id whose process no longer exists (a write it began was killed).
 bool is_dead_process_id(const std::string& text) {
-  if (text.empty() || text.size() > 9 || text.find_first_not_of("0123456789") != std::string::npos) {
+  if (text.empty() || text.size() > 9 ||
+      text.find_first_not_of("0123456789") != std::string::npos) {
     return false;
   }
   const auto pid = static_cast<pid_t>(std::stol(text));
@@ -35,8 +36,7 @@ void remove_stale_temporaries(const std::string& path) {
   const fs::path target(path);
   const fs::path directory = target.has_parent_path() ? target.parent_path() : fs::path(".");
   const std::string prefix = target.filename().string() + ".tmp.";
-  for (fs::directory_iterator it(directory, error), end; !error && it != end;
-       it.increment(error)) {
+  for (fs::directory_iterator it(directory, error), end; !error && it != end; it.increment(error)) {
     const std::string name = it->path().filename().string();
     if (name.compare(0, prefix.size(), prefix) == 0 &&
         is_dead_process_id(name.substr(prefix.size()))) {

@@ -223,9 +223,8 @@ RunConfig parse_run_config(const nlohmann::json& run_part, const std::string& pa
   c.learner = parse_learner(root.raw("learner"), root.field_path("learner"), c.learner_preset);
   {
     JsonReader r(root.raw("interaction"), root.field_path("interaction"));
-    c.interaction.max_correction_rounds = static_cast<int>(
-        r.integer_at_least("max_correction_rounds", c.interaction.max_correction_rounds, 0,
-                           kMaxCorrectionRounds));
+    c.interaction.max_correction_rounds = static_cast<int>(r.integer_at_least(
+        "max_correction_rounds", c.interaction.max_correction_rounds, 0, kMaxCorrectionRounds));
     c.interaction.duration_s = r.number_in("duration_s", c.interaction.duration_s, 0.01, 3600);
     r.finish();
   }
@@ -346,7 +345,8 @@ ExperimentDefinition parse_experiment(const nlohmann::json& original, const std:
       fail_field("variants", "must be a non-empty mapping of name to patch", variants);
     for (auto it = variants.begin(); it != variants.end(); ++it) {
       const std::string path = "variants." + it.key();
-      if (!is_folder_name(it.key())) fail_field(path, "a variant name may use letters, digits, - _ .", it.key());
+      if (!is_folder_name(it.key()))
+        fail_field(path, "a variant name may use letters, digits, - _ .", it.key());
       const nlohmann::json patch = it->is_null() ? nlohmann::json::object() : *it;
       if (!patch.is_object()) fail_field(path, "must be a mapping (a patch of the run)", *it);
       parse_run_config(merged(e.run_part, patch), path);

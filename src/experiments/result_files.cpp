@@ -122,12 +122,9 @@ nlohmann::json Summary::to_json() const {
                       {"median", number_or_null(ms.median)},
                       {"q1", number_or_null(ms.q1)},
                       {"q3", number_or_null(ms.q3)}};
-    variants[name] = {{"variant", g.variant},
-                      {"sweep_point", g.sweep_point},
-                      {"runs", g.runs},
-                      {"failed", g.failed},
-                      {"reflexes", g.reflexes},
-                      {"reflex_limits", g.reflex_limits},
+    variants[name] = {{"variant", g.variant},   {"sweep_point", g.sweep_point},
+                      {"runs", g.runs},         {"failed", g.failed},
+                      {"reflexes", g.reflexes}, {"reflex_limits", g.reflex_limits},
                       {"metrics", metrics}};
   }
   return {

@@ -78,8 +78,8 @@ void require_utf8(const std::string& text, const std::string& source) {
   std::size_t line = 1, column = 1;
   for (std::size_t i = 0; i < text.size();) {
     const std::size_t length = utf8_sequence_length(text, i);
-    require(length > 0, source, ": line ", line, " column ", column,
-            ": byte 0x", "0123456789abcdef"[static_cast<unsigned char>(text[i]) >> 4],
+    require(length > 0, source, ": line ", line, " column ", column, ": byte 0x",
+            "0123456789abcdef"[static_cast<unsigned char>(text[i]) >> 4],
             "0123456789abcdef"[static_cast<unsigned char>(text[i]) & 0xF],
             " is not UTF-8 (save the file as UTF-8)");
     if (text[i] == '\n') {

@@ -102,8 +102,8 @@ void require_exact_fits_in_memory(Eigen::Index n, int threads) {
   if (pages <= 0 || page_size <= 0) return;  // unknown: let the allocator decide
   const double available = static_cast<double>(pages) * static_cast<double>(page_size);
   require(needed <= available, "training: the exact GP on N = ", n, " samples needs about ",
-          needed / 1e9, " GB (3 N x N matrices per thread, ", threads, " thread(s)), more than the ",
-          available / 1e9,
+          needed / 1e9, " GB (3 N x N matrices per thread, ", threads,
+          " thread(s)), more than the ", available / 1e9,
           " GB of this machine; use a sparse or compact regressor, fewer samples or fewer threads");
 }
 

@@ -57,9 +57,8 @@ std::string known_names() {
 class Parser {
  public:
   explicit Parser(const std::string& spec) : lexer_(spec), spec_(spec) {
-    require(spec.size() <= kMaxKernelSpecLength, "kernel spec '", spec.substr(0, 40),
-            "…' of ", spec.size(), " characters is longer than the limit of ",
-            kMaxKernelSpecLength);
+    require(spec.size() <= kMaxKernelSpecLength, "kernel spec '", spec.substr(0, 40), "…' of ",
+            spec.size(), " characters is longer than the limit of ", kMaxKernelSpecLength);
   }
 
   std::unique_ptr<Kernel> parse_all() {
@@ -103,8 +102,8 @@ class Parser {
     const Token token = lexer_.next();
     if (token.kind == TokenKind::kOpenParen) {
       if (++depth_ > kMaxKernelSpecNesting) {
-        fail(token, detail::concat("parentheses nested deeper than the limit of ",
-                                   kMaxKernelSpecNesting));
+        fail(token,
+             detail::concat("parentheses nested deeper than the limit of ", kMaxKernelSpecNesting));
       }
       auto inner = parse_sum();
       expect(TokenKind::kCloseParen, "expected ')'");
@@ -178,8 +177,8 @@ class Parser {
       if (number.kind != TokenKind::kNumber) fail(number, "expected a number");
       values.push_back(number.number);
       if (values.size() > kMaxKernelSpecValues) {
-        fail(number, detail::concat("more values in one list than the limit of ",
-                                    kMaxKernelSpecValues));
+        fail(number,
+             detail::concat("more values in one list than the limit of ", kMaxKernelSpecValues));
       }
       const Token separator = lexer_.next();
       if (separator.kind == TokenKind::kCloseBracket) return values;

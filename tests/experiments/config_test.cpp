@@ -218,7 +218,8 @@ TEST(ExperimentsYaml, RefusesBytesThatAreNotUtf8AndDocumentsTooDeepOrTooLarge) {
                  "bad.yaml: line 2 column 18: byte 0xff is not UTF-8 (save the file as UTF-8)");
   }
   EXPECT_NO_THROW(parse_yaml("name: \xc3\xa9t\xc3\xa9\n", "utf8.yaml"));  // "été"
-  const std::string deep = std::string(kMaxYamlNesting + 1, '[') + std::string(kMaxYamlNesting + 1, ']');
+  const std::string deep =
+      std::string(kMaxYamlNesting + 1, '[') + std::string(kMaxYamlNesting + 1, ']');
   try {
     parse_yaml(deep, "deep.yaml");
     FAIL() << "no error";
