@@ -31,8 +31,18 @@ const char* reflex_mode_name(ReflexMode mode) {
   return mode == ReflexMode::kFranka ? "franka" : "off";
 }
 
+void CollisionThresholds::validate() const {
+  require(joint_torque_nm.allFinite() && (joint_torque_nm.array() > 0.0).all(),
+          "collision thresholds: joint_torque_nm must be > 0 and finite, got [",
+          joint_torque_nm.transpose(), "]");
+  require(cartesian_wrench.allFinite() && (cartesian_wrench.array() > 0.0).all(),
+          "collision thresholds: cartesian_wrench must be > 0 and finite, got [",
+          cartesian_wrench.transpose(), "]");
+}
+
 std::optional<Reflex> check_reflex_limits(const PandaParameters& p,
-                                          const CartesianLimits& cartesian, const RobotState& s,
+                                          const CartesianLimits& cartesian,
+                                          const CollisionThresholds& collision, const RobotState& s,
                                           const Vector7d& tau_d_previous_nm, double period_s) {
   const double t = s.time_s;
   for (int i = 0; i < kNumJoints; ++i) {
@@ -61,6 +71,14 @@ std::optional<Reflex> check_reflex_limits(const PandaParameters& p,
   const double w = s.V_WE.tail<3>().norm();
   if (over(w, cartesian.rotation_rad_per_s))
     return Reflex{"cartesian_rotation_velocity", 0, t, cartesian.rotation_rad_per_s, w};
+  for (int i = 0; i < kNumJoints; ++i) {
+    if (over(s.tau_ext_nm[i], collision.joint_torque_nm[i]))
+      return joint_reflex("joint_reflex", i, t, collision.joint_torque_nm[i], s.tau_ext_nm[i]);
+  }
+  for (int i = 0; i < 6; ++i) {
+    if (over(s.F_ext_hat_WE[i], collision.cartesian_wrench[i]))
+      return Reflex{"cartesian_reflex", i + 1, t, collision.cartesian_wrench[i], s.F_ext_hat_WE[i]};
+  }
   return std::nullopt;
 }
 

@@ -21,6 +21,12 @@ struct RobotState {
   /// tell (the real Panda estimates it; the simulation reports the external forces it applies).
   bool has_external_wrench = false;
   Vector6d F_ext_WE = Vector6d::Zero();
+  /// External torques at the joints: what the table, the scene and the TCP wrench apply to the
+  /// arm (the real robot estimates them as `tau_ext_hat_filtered`; the simulation knows them),
+  /// and their wrench at the TCP, J_WEᵀ⁺ τ_ext (damped least squares), [force (N); moment (Nm)] in
+  /// W (`O_F_ext_hat_K`). Its collision reflex watches both (reflexes.hpp).
+  Vector7d tau_ext_nm = Vector7d::Zero();
+  Vector6d F_ext_hat_WE = Vector6d::Zero();
   Vector7d tau_J_d_nm = Vector7d::Zero();  ///< commanded torque, exclusive of gravity
   Vector7d tau_J_nm = Vector7d::Zero();    ///< total torque acting at the joints
   double gripper_width_m = 0.0;

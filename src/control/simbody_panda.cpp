@@ -42,6 +42,7 @@ void SimbodyPandaOptions::validate() const {
   require(cartesian_limits.translation_m_per_s > 0.0 && cartesian_limits.rotation_rad_per_s > 0.0,
           "simbody panda: cartesian_limits must be > 0, got ", cartesian_limits.translation_m_per_s,
           " m/s and ", cartesian_limits.rotation_rad_per_s, " rad/s");
+  collision_thresholds.validate();
 }
 
 namespace {
@@ -63,7 +64,7 @@ SimbodyPanda::Impl::Impl(SimbodyPanda& owner_in, const SimbodyPandaOptions& opti
   // One thread: deterministic, and Simbody's worker threads cost more than they save here.
   forces.setNumberOfThreads(1);
   if (options.gravity) {
-    SimTK::Force::Gravity(forces, matter, -SimTK::ZAxis, params.gravity_m_per_s2);
+    gravity_force = SimTK::Force::Gravity(forces, matter, -SimTK::ZAxis, params.gravity_m_per_s2);
   }
   SimTK::MobilizedBody parent = matter.updGround();
   for (int i = 0; i < kNumJoints; ++i) {
@@ -151,6 +152,10 @@ void SimbodyPanda::Impl::ensure_initialized() {
 void SimbodyPanda::Impl::step_dynamics(double h) {
   const Clock::time_point t0 = timing_enabled ? Clock::now() : Clock::time_point{};
   system.realize(state, SimTK::Stage::Acceleration);
+  if (sample_external_torques) {
+    measure_external_torques();
+    sample_external_torques = false;
+  }
   const Clock::time_point t1 = timing_enabled ? Clock::now() : Clock::time_point{};
   // Semi-implicit Euler: u ← u + h u̇(q, u); q ← q + h N(q) u_new. Symplectic for the
   // conservative part, one force evaluation per step.
@@ -249,6 +254,7 @@ void SimbodyPanda::Impl::tick(const PolicyCallback& policy) {
   const Clock::time_point t2 = timing_enabled ? Clock::now() : Clock::time_point{};
 
   const double h = options.control_period_s / options.substeps;
+  sample_external_torques = true;  // at the tick's first step, as the robot samples at 1 kHz
   for (int k = 0; k < options.substeps; ++k) {
     step_dynamics(h);
     if (reflex) hold_on_brakes();
@@ -262,6 +268,8 @@ void SimbodyPanda::Impl::tick(const PolicyCallback& policy) {
 
   const Clock::time_point t3 = timing_enabled ? Clock::now() : Clock::time_point{};
   refresh_state();
+  robot_state.tau_ext_nm = tau_ext_sampled_nm;
+  robot_state.F_ext_hat_WE = wrench_at_tcp(nominal.J_WE(), tau_ext_sampled_nm);
   check_divergence();
   if (!reflex && options.reflexes == ReflexMode::kFranka) check_reflexes();
   if (timing_enabled) {
@@ -274,11 +282,31 @@ void SimbodyPanda::Impl::tick(const PolicyCallback& policy) {
 }
 
 void SimbodyPanda::Impl::check_reflexes() {
-  reflex = check_reflex_limits(params, options.cartesian_limits, robot_state, previous_tau_d_nm,
-                               options.control_period_s);
+  reflex = check_reflex_limits(params, options.cartesian_limits, options.collision_thresholds,
+                               robot_state, previous_tau_d_nm, options.control_period_s);
   if (!reflex) return;
   // The motion is aborted where it is: the brakes hold the joints from the next step on.
   braked_q_rad = robot_state.q_rad;
+}
+
+void SimbodyPanda::Impl::measure_external_torques() {
+  // Every body force of the realized state except gravity is a contact or the TCP wrench: the
+  // table, the scene's forces and compliant contact, the hand. Mapped to the arm's joints they
+  // are the torques the robot's joint sensors would see beyond its own model (a held object's
+  // weight is left out, like a payload configured on the robot).
+  body_forces = system.getRigidBodyForces(state, SimTK::Stage::Dynamics);
+  if (gravity_force) body_forces -= gravity_force->getBodyForces(state);
+  matter.multiplyBySystemJacobianTranspose(state, body_forces, generalized_forces);
+  for (int i = 0; i < kNumJoints; ++i) tau_ext_sampled_nm[i] = generalized_forces[u_index[i]];
+}
+
+Vector6d SimbodyPanda::Impl::wrench_at_tcp(const Jacobian& J, const Vector7d& tau_ext) {
+  // τ = Jᵀ F solved for F in the least-squares sense. The damping is far below J Jᵀ's
+  // eigenvalues in the workspace (1e-2 and up; the estimate is then exact to 1e-4), and keeps a
+  // near-singular arm from reporting a huge wrench for a small torque.
+  constexpr double kDamping = 1e-6;
+  const Matrix6d JJt = J * J.transpose() + kDamping * Matrix6d::Identity();
+  return JJt.ldlt().solve(J * tau_ext);
 }
 
 void SimbodyPanda::Impl::hold_on_brakes() {

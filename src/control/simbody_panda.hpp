@@ -64,6 +64,7 @@ struct SimbodyPandaOptions {
   /// its brakes until set_joint_state (the error recovery).
   ReflexMode reflexes = ReflexMode::kFranka;
   CartesianLimits cartesian_limits;
+  CollisionThresholds collision_thresholds;
   /// The table plane the links and held objects collide with (table.hpp).
   TableOptions table;
   /// false: zero motor torque (a passive arm), for tests of the bare dynamics.

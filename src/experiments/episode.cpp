@@ -1,5 +1,6 @@
 #include "experiments/episode.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -110,6 +111,8 @@ class Episode {
     out.record.config["teacher"]["profile_used"] = profile_used_;
     out.record.metrics = metrics_.finish(*learner_, recorder_, config_, task_->intent(0).loops > 1);
     add_reflex_metrics(reflexes_, out.record.metrics);
+    out.record.metrics["eval_peak_external_force_n"] = peak_external_force_eval_n_;
+    out.record.metrics["interaction_peak_external_force_n"] = peak_external_force_interaction_n_;
     out.record.reflexes = reflexes_to_json(reflexes_);
     out.record.text_metrics["policy_sha256"] = policy_sha256_;
     out.loops = metrics_.loops_table();
@@ -150,7 +153,20 @@ class Episode {
     std::vector<learners::Demonstration> demos;
     for (int i = 0; i < config_.teacher.demonstrations; ++i) {
       task_->reset(*robot_);
+      const double t_start = robot_->state().time_s;
       const auto recording = teacher_->demonstrate(*robot_, i);
+      if (robot_->reflex()) {
+        // The arm stopped under the person's hand: the demonstration is what was recorded up
+        // to there (the next reset is the error recovery).
+        control::Reflex r = *robot_->reflex();
+        r.at_s -= t_start;
+        ReflexEvent event;
+        event.demonstration = true;
+        event.episode = i;
+        event.reflex = r;
+        reflexes_.push_back(event);
+        say("reflex during demonstration " + std::to_string(i + 1) + ": " + r.limit);
+      }
       metrics_.add_demonstration(recording);
       demos.push_back(to_demonstration(recording));
     }
@@ -186,6 +202,11 @@ class Episode {
           learner_->command(s.p_WE_m, q, command_);
       }
       robot.set_command(to_impedance(command_, robot.command()));
+      // The external force the robot's collision reflex watches (at the policy rate here; the
+      // reflex itself checks every control tick).
+      double& peak = phase == Phase::kEvaluation ? peak_external_force_eval_n_
+                                                 : peak_external_force_interaction_n_;
+      peak = std::max(peak, s.F_ext_hat_WE.head<3>().norm());
       TimeseriesRow row;
       row.phase = phase;
       row.episode = episode;
@@ -302,6 +323,8 @@ class Episode {
   EpisodeMetrics metrics_;
   std::vector<ReflexEvent> reflexes_;
   bool last_reflex_ = false;  ///< the last roll-out ended in a reflex
+  double peak_external_force_eval_n_ = 0.0;
+  double peak_external_force_interaction_n_ = 0.0;
 };
 
 }  // namespace
@@ -313,6 +336,7 @@ control::SimbodyPandaOptions robot_options_for_run(control::SimbodyPandaOptions 
   // arm's joint friction (Gaz et al., docs/panda.md).
   task_options.joint_friction = task_options.joint_friction || robot.joint_friction;
   task_options.reflexes = robot.reflexes;
+  task_options.collision_thresholds = robot.collision_thresholds;
   return task_options;
 }
 

@@ -38,6 +38,35 @@ nlohmann::json numeric_mapping(JsonReader& r, const std::string& key) {
   return mapping;
 }
 
+// A list of `n` thresholds in (0, 10000] (robot.collision_thresholds.*); the fallback if absent.
+template <int N>
+Eigen::Matrix<double, N, 1> threshold_list(const nlohmann::json& list, const std::string& path,
+                                           const Eigen::Matrix<double, N, 1>& fallback) {
+  if (list.is_null()) return fallback;
+  if (!list.is_array() || list.size() != static_cast<std::size_t>(N))
+    fail_field(path, "must be a list of " + std::to_string(N) + " numbers", list);
+  Eigen::Matrix<double, N, 1> out;
+  for (int i = 0; i < N; ++i) {
+    const auto& v = list[static_cast<std::size_t>(i)];
+    if (!v.is_number() || !(v.get<double>() > 0.0) || v.get<double>() > 1e4)
+      fail_field(path + "[" + std::to_string(i) + "]", "must be a number in (0, 10000]", v);
+    out[i] = v.get<double>();
+  }
+  return out;
+}
+
+control::CollisionThresholds parse_collision_thresholds(const nlohmann::json& raw,
+                                                        const std::string& path,
+                                                        control::CollisionThresholds fallback) {
+  JsonReader r(raw, path);
+  fallback.joint_torque_nm = threshold_list<7>(
+      r.raw("joint_torque_nm"), r.field_path("joint_torque_nm"), fallback.joint_torque_nm);
+  fallback.cartesian_wrench = threshold_list<6>(
+      r.raw("cartesian_wrench"), r.field_path("cartesian_wrench"), fallback.cartesian_wrench);
+  r.finish();
+  return fallback;
+}
+
 // The learner's messages read "learner config: <field> <rule>"; say it as "<path>.<field>: <rule>".
 [[noreturn]] void rethrow_learner_error(const InvalidInput& e, const std::string& path) {
   std::string message = e.what();
@@ -152,7 +181,14 @@ nlohmann::json RunConfig::to_json() const {
                   {"demonstration_task_parameters", teacher.demonstration_task_parameters}};
   d["robot"] = {{"max_position_error_m", robot.max_position_error_m},
                 {"joint_friction", robot.joint_friction},
-                {"reflexes", control::reflex_mode_name(robot.reflexes)}};
+                {"reflexes", control::reflex_mode_name(robot.reflexes)},
+                {"collision_thresholds",
+                 {{"joint_torque_nm",
+                   std::vector<double>(robot.collision_thresholds.joint_torque_nm.data(),
+                                       robot.collision_thresholds.joint_torque_nm.data() + 7)},
+                  {"cartesian_wrench",
+                   std::vector<double>(robot.collision_thresholds.cartesian_wrench.data(),
+                                       robot.collision_thresholds.cartesian_wrench.data() + 6)}}}};
   d["learner"] = learners::config_to_json(learner);
   d["learner"]["preset"] = learner_preset;
   d["interaction"] = {{"max_correction_rounds", interaction.max_correction_rounds},
@@ -218,6 +254,9 @@ RunConfig parse_run_config(const nlohmann::json& run_part, const std::string& pa
     c.robot.reflexes = control::parse_reflex_mode(
         r.string("reflexes", control::reflex_mode_name(c.robot.reflexes)),
         r.field_path("reflexes"));
+    c.robot.collision_thresholds = parse_collision_thresholds(r.raw("collision_thresholds"),
+                                                              r.field_path("collision_thresholds"),
+                                                              c.robot.collision_thresholds);
     r.finish();
   }
   c.learner = parse_learner(root.raw("learner"), root.field_path("learner"), c.learner_preset);

@@ -73,6 +73,10 @@ struct RobotConfig {
   bool joint_friction = false;
   /// The robot's reflexes (`franka`: a broken Panda limit ends the roll-out as a failure).
   control::ReflexMode reflexes = control::ReflexMode::kFranka;
+  /// The collision reflex's upper thresholds (`robot.collision_thresholds: {joint_torque_nm:
+  /// [7], cartesian_wrench: [6]}`, each in (0, 10000]); default 50 everywhere, as the authors
+  /// configure their Panda for contact tasks (control/reflexes.hpp).
+  control::CollisionThresholds collision_thresholds;
 };
 
 struct InteractionConfig {

@@ -7,7 +7,10 @@ namespace ilosa::experiments {
 nlohmann::json reflexes_to_json(const std::vector<ReflexEvent>& events) {
   nlohmann::json list = nlohmann::json::array();
   for (const ReflexEvent& e : events) {
-    list.push_back({{"phase", e.phase == Phase::kEvaluation ? "evaluation" : "interaction"},
+    const char* phase = e.demonstration                 ? "demonstration"
+                        : e.phase == Phase::kEvaluation ? "evaluation"
+                                                        : "interaction";
+    list.push_back({{"phase", phase},
                     {"episode", e.episode},
                     {"reflex", e.reflex.limit},
                     {"joint", e.reflex.joint},
@@ -21,8 +24,10 @@ nlohmann::json reflexes_to_json(const std::vector<ReflexEvent>& events) {
 void add_reflex_metrics(const std::vector<ReflexEvent>& events,
                         std::map<std::string, double>& metrics) {
   int evaluation = 0;
+  int demonstration = 0;
   for (const ReflexEvent& e : events) {
-    if (e.phase != Phase::kEvaluation) continue;
+    if (e.demonstration) ++demonstration;
+    if (e.demonstration || e.phase != Phase::kEvaluation) continue;
     if (evaluation++ == 0) {
       metrics["reflex_at_s"] = e.reflex.at_s;
       metrics["reflex_limit"] = e.reflex.limit_value;
@@ -30,6 +35,7 @@ void add_reflex_metrics(const std::vector<ReflexEvent>& events,
     }
   }
   metrics["reflex"] = evaluation;
+  metrics["demonstration_reflexes"] = demonstration;
 }
 
 std::map<std::string, int> count_evaluation_reflexes(const nlohmann::json& reflexes) {

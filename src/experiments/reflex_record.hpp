@@ -20,12 +20,16 @@ struct ReflexEvent {
   Phase phase = Phase::kEvaluation;
   int episode = 0;
   control::Reflex reflex;  ///< at_s counted from the roll-out's start
+  /// A reflex during a kinesthetic demonstration (`episode` is the demonstration's index; the
+  /// recording ends there, as the person's would when the arm stops): `phase` is then unused.
+  bool demonstration = false;
 };
 
 /// The `reflexes` list of metrics.json.
 nlohmann::json reflexes_to_json(const std::vector<ReflexEvent>& events);
 
-/// Adds `reflex`, `reflex_at_s`, `reflex_limit`, `reflex_value` to a run's metrics.
+/// Adds `reflex`, `reflex_at_s`, `reflex_limit`, `reflex_value` (of the evaluation) and
+/// `demonstration_reflexes` to a run's metrics.
 void add_reflex_metrics(const std::vector<ReflexEvent>& events,
                         std::map<std::string, double>& metrics);
 

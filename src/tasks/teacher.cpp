@@ -84,8 +84,10 @@ DemonstrationRecording ScriptedTeacher::demonstrate(control::SimbodyPanda& robot
     if (calls++ % decimation == 0) samples.push_back(state);
     hand->update(state, policy_s);
   };
-  while (hand->moving(robot.state().time_s)) robot.run(policy_s, step);
-  if (intent.loops == 1) robot.run(DemonstrationHand::hold_s(), step);
+  // A reflex stops the arm on its brakes: the demonstration ends there, as it would for a
+  // person (the caller sees robot.reflex()).
+  while (hand->moving(robot.state().time_s) && !robot.reflex()) robot.run(policy_s, step);
+  if (intent.loops == 1 && !robot.reflex()) robot.run(DemonstrationHand::hold_s(), step);
   robot.clear_tcp_wrench_sources();
   robot.set_mode(control::ControlMode::kImpedance);
   control::ImpedanceCommand hold;

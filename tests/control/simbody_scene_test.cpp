@@ -59,7 +59,12 @@ TEST(SimbodyScene, CustomForceHoldsABodyOnASpring) {
 }
 
 TEST(SimbodyScene, AHandSphereRestsOnATableTheAttractorIsBelow) {
-  SimbodyPanda robot;
+  // The resting contact is the subject: the impact of the sudden descent would stop the arm on
+  // the collision reflex (50 N) before it settles, so the thresholds are out of reach here.
+  SimbodyPandaOptions options;
+  options.collision_thresholds.cartesian_wrench.setConstant(1e4);
+  options.collision_thresholds.joint_torque_nm.setConstant(1e4);
+  SimbodyPanda robot(options);
   const double radius = 0.01;
   const double table_z = 0.45;
   ContactMaterialSpec rubber;

@@ -70,8 +70,12 @@ TEST(Table, TheLargestControllerPressSinksLessThanTheStatedBound) {
   // The attractor goes down at 0.2 m/s to 30 cm below the table under the TCP: the clipped
   // error makes 2000 N/m x 0.05 m = 100 N, the largest push the arm can hold with the tool
   // pointing down (the push acts 8.8 cm off joint 6's axis: 8.8 Nm of its 12; at 5000 N/m the
-  // wrist saturates and buckles, and a faster descent breaks the joint velocity limit).
+  // wrist saturates and buckles, and a faster descent breaks the joint velocity limit). 100 N
+  // is beyond the collision reflex's 50 N: the thresholds are raised out of reach, as a lab
+  // pressing this hard would configure them.
   SimbodyPandaOptions options;
+  options.collision_thresholds.cartesian_wrench.setConstant(1e4);
+  options.collision_thresholds.joint_torque_nm.setConstant(1e4);
   SimbodyPanda robot(options);
   const Eigen::Vector3d held_tip_E(0.0, 0.0, 0.05);  // a held rod 5 cm beyond the TCP
   robot.add_held_sphere(held_tip_E, 0.005);

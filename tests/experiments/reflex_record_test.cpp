@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "common/errors.hpp"
+#include "control/simbody_panda.hpp"
 #include "experiments/episode.hpp"
 #include "experiments/experiment_config.hpp"
 #include "experiments/reflex_record.hpp"
@@ -88,6 +89,56 @@ TEST(ReflexRecord, RobotReflexesIsReadFromTheConfigAndReachesTheSimulatedArm) {
     EXPECT_NE(std::string(e.what()).find("robot.reflexes"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("'on'"), std::string::npos) << e.what();
   }
+}
+
+TEST(ReflexRecord, CollisionThresholdsAreReadFromTheConfigWithTheirRanges) {
+  const nlohmann::json base = {{"task", {{"name", "unplug"}}}};
+  const RunConfig plain = parse_run_config(base);
+  EXPECT_EQ(plain.robot.collision_thresholds.cartesian_wrench, control::Vector6d::Constant(50.0));
+  nlohmann::json raised = base;
+  raised["robot"] = {{"collision_thresholds", {{"cartesian_wrench", {80, 80, 80, 20, 20, 20}}}}};
+  const RunConfig c = parse_run_config(raised);
+  const control::SimbodyPandaOptions o = robot_options_for_run({}, c.robot);
+  EXPECT_EQ(o.collision_thresholds.cartesian_wrench[0], 80.0);
+  EXPECT_EQ(o.collision_thresholds.cartesian_wrench[5], 20.0);
+  EXPECT_EQ(o.collision_thresholds.joint_torque_nm, control::Vector7d::Constant(50.0));
+  EXPECT_EQ(c.to_json()["robot"]["collision_thresholds"]["cartesian_wrench"][0], 80.0);
+  for (const nlohmann::json& wrong :
+       {nlohmann::json{{"cartesian_wrench", {80, 80, 80}}},
+        nlohmann::json{{"joint_torque_nm", {50, 50, 50, -1, 50, 50, 50}}},
+        nlohmann::json{{"joint_torque", {50, 50, 50, 50, 50, 50, 50}}}}) {
+    nlohmann::json bad = base;
+    bad["robot"] = {{"collision_thresholds", wrong}};
+    try {
+      parse_run_config(bad);
+      FAIL() << "no error for " << wrong.dump();
+    } catch (const InvalidInput& e) {
+      EXPECT_NE(std::string(e.what()).find("robot.collision_thresholds"), std::string::npos)
+          << e.what();
+    }
+  }
+}
+
+// A demonstration that the collision reflex stops (a lab's thresholds far below the teacher's
+// pull on the latched plug) is recorded as such and ends where the arm stopped.
+TEST(ReflexRecord, AReflexDuringADemonstrationIsRecordedWithItsPhase) {
+  nlohmann::json config = {{"task", {{"name", "unplug"}}},
+                           {"interaction", {{"max_correction_rounds", 0}}},
+                           {"evaluation", {{"rollouts", 1}, {"duration_s", 0.5}}}};
+  config["robot"] = {{"collision_thresholds", {{"cartesian_wrench", {5, 5, 5, 50, 50, 50}}}}};
+  PlannedRun run;
+  run.group = run.variant = "low-thresholds";
+  run.config = parse_run_config(config);
+  const EpisodeOutput out = run_episode(run);
+  EXPECT_EQ(out.record.metrics.at("demonstration_reflexes"), 1.0);
+  ASSERT_GE(out.record.reflexes.size(), 1u);
+  EXPECT_EQ(out.record.reflexes[0]["phase"], "demonstration");
+  EXPECT_EQ(out.record.reflexes[0]["reflex"], "cartesian_reflex");
+  EXPECT_GT(out.record.reflexes[0]["reflex_value"].get<double>() *
+                out.record.reflexes[0]["reflex_value"].get<double>(),
+            25.0);
+  // The recording stopped with the arm: far shorter than the 7 s demonstration.
+  EXPECT_LT(out.record.metrics.at("demo_time_s"), 6.0);
 }
 
 }  // namespace

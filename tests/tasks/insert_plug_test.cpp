@@ -214,7 +214,12 @@ TEST(InsertPlugTask, AHardPushSlidingOnTheFaceDoesNotChatter) {
   // slides at 2 mm/s: the friction's regularisation keeps the explicit step from chattering
   // (without the cap on μ f_n / v_s the TCP shook at 2 cm/s).
   InsertPlugTask task({});
-  control::SimbodyPanda robot(task.robot_options());
+  // The contact's geometry is the subject, at forces above the 50 N at which the collision
+  // reflex would stop the arm: thresholds out of reach, as a lab could configure them.
+  control::SimbodyPandaOptions options = task.robot_options();
+  options.collision_thresholds.cartesian_wrench.setConstant(1e4);
+  options.collision_thresholds.joint_torque_nm.setConstant(1e4);
+  control::SimbodyPanda robot(options);
   task.build_scene(robot);
   task.reset(robot);
   control::ImpedanceCommand command = robot.command();

@@ -3,8 +3,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "common/errors.hpp"
 #include "tasks/task_registry.hpp"
@@ -124,6 +126,79 @@ TEST(PushBoxTask, RemovalByProgressHappensWhileRobotAndBoxMove) {
   none.drive(none.path_end(), 1000, 1.0, 1.2);
   EXPECT_TRUE(std::isnan(none.task->progress().metrics.at("contact_loss_at_s")));
   EXPECT_TRUE(std::isnan(none.task->progress().metrics.at("push_progress_at_contact_loss")));
+}
+
+// The probe of the contact's geometry: the pusher sphere led all around the box, a few
+// millimetres off its faces and over its top, touches nothing and moves nothing; only where the
+// sphere overlaps the box is there a force.
+TEST(PushBoxTask, ThePusherTouchesTheBoxOnlyWhereTheyOverlap) {
+  Scene scene;
+  const TaskProgress start = scene.task->progress();
+  const Eigen::Vector3d box(start.metrics.at("box_x_m"), start.metrics.at("box_y_m"), 0.15);
+  const double h = 0.05;                            // box_half_size_m
+  const double r = 0.015;                           // pusher_radius_m
+  auto clearance = [&](const Eigen::Vector3d& p) {  // sphere surface to box surface
+    const Eigen::Vector3d d = ((p - box).cwiseAbs() - Eigen::Vector3d::Constant(h)).cwiseMax(0.0);
+    return d.norm() - r;
+  };
+  // A ring around the box at mid-height, then over its top, 8 mm beyond the sphere's reach.
+  const double a = h + r + 0.008;
+  const std::vector<Eigen::Vector3d> corners = {
+      box + Eigen::Vector3d(-a, -a, 0), box + Eigen::Vector3d(a, -a, 0),
+      box + Eigen::Vector3d(a, a, 0),   box + Eigen::Vector3d(-a, a, 0),
+      box + Eigen::Vector3d(-a, -a, 0), box + Eigen::Vector3d(-a, -a, a),
+      box + Eigen::Vector3d(a, a, a),   box + Eigen::Vector3d(-a, a, a)};
+  ImpedanceCommand command = scene.robot.command();
+  command.stiffness.head<3>().setConstant(1500);
+  double min_clearance = 1e9;
+  double max_force_apart = 0.0;
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    const double t0 = scene.robot.state().time_s;
+    const Eigen::Vector3d from = i == 0 ? scene.robot.state().p_WE_m : corners[i - 1];
+    const Eigen::Vector3d to = corners[i];
+    const double move_s = std::max(0.5, (to - from).norm() / 0.05);
+    scene.robot.run(move_s + 0.5, [&](const RobotState& state, control::Robot& robot) {
+      const double s = std::min(1.0, (state.time_s - t0) / move_s);
+      command.p_WD = from + s * (to - from);
+      robot.set_command(command);
+      scene.task->observe(state, scene.robot);
+      const double c = clearance(state.p_WE_m);
+      if (i > 0) min_clearance = std::min(min_clearance, c);
+      if (c > 0.0)
+        max_force_apart =
+            std::max(max_force_apart, scene.task->progress().contact_force_W_n.norm());
+    });
+  }
+  if (scene.robot.reflex())
+    std::printf("reflex %s at %.3f s\n", scene.robot.reflex()->limit.c_str(),
+                scene.robot.reflex()->at_s);
+  const TaskProgress after = scene.task->progress();
+  std::printf("probe: closest %.4f m from the box, largest force while apart %.3g N\n",
+              min_clearance, max_force_apart);
+  EXPECT_FALSE(scene.robot.reflex());
+  EXPECT_LT(min_clearance, 0.012);  // the probe did pass close
+  EXPECT_EQ(max_force_apart, 0.0);
+  EXPECT_LT(after.metrics.at("box_travel_m"), 1e-4);
+  EXPECT_LT(after.metrics.at("box_tilt_rad"), 1e-3);
+
+  // Beside the -x face (off it, as on the ring), then 1 cm into it: now the box pushes the
+  // hand back out of it (−x).
+  double push_back_n = 0.0;
+  for (const Eigen::Vector3d& to :
+       {Eigen::Vector3d(box + Eigen::Vector3d(-a, 0, 0)),
+        Eigen::Vector3d(box + Eigen::Vector3d(-(h + r - 0.01), 0, 0))}) {
+    const double t0 = scene.robot.state().time_s;
+    const Eigen::Vector3d from = command.p_WD;
+    const double move_s = std::max(0.5, (to - from).norm() / 0.05);
+    scene.robot.run(move_s + 0.5, [&](const RobotState& state, control::Robot& robot) {
+      command.p_WD = from + std::min(1.0, (state.time_s - t0) / move_s) * (to - from);
+      robot.set_command(command);
+      scene.task->observe(state, scene.robot);
+      push_back_n = std::min(push_back_n, scene.task->progress().contact_force_W_n.x());
+    });
+  }
+  EXPECT_FALSE(scene.robot.reflex());
+  EXPECT_LT(push_back_n, -1.0);
 }
 
 TEST(PushBoxTask, BadParametersAreRejectedWithTheirValues) {

@@ -129,7 +129,12 @@ struct Drive {
 Drive drive_insertion(const std::function<Eigen::Vector3d(double)>& target, double k,
                       double seconds) {
   InsertPlugTask task({});
-  control::SimbodyPanda robot(task.robot_options());
+  // The contact's geometry is the subject, at forces above the 50 N at which the collision
+  // reflex would stop the arm: thresholds out of reach, as a lab could configure them.
+  control::SimbodyPandaOptions options = task.robot_options();
+  options.collision_thresholds.cartesian_wrench.setConstant(1e4);
+  options.collision_thresholds.joint_torque_nm.setConstant(1e4);
+  control::SimbodyPanda robot(options);
   task.build_scene(robot);
   task.reset(robot);
   control::ImpedanceCommand command = robot.command();

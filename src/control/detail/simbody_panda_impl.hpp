@@ -136,6 +136,8 @@ class SimbodyPanda::Impl {
   void require_scene_open(const char* what) const;
   void ensure_contact();
   void check_reflexes();
+  void measure_external_torques();
+  static Vector6d wrench_at_tcp(const Jacobian& J, const Vector7d& tau_ext);
   void hold_on_brakes();
 
   SimbodyPanda& owner;
@@ -172,6 +174,11 @@ class SimbodyPanda::Impl {
   std::optional<Reflex> reflex;
   Vector7d braked_q_rad = Vector7d::Zero();
   Vector7d previous_tau_d_nm = Vector7d::Zero();
+  std::optional<SimTK::Force::Gravity> gravity_force;
+  bool sample_external_torques = false;
+  Vector7d tau_ext_sampled_nm = Vector7d::Zero();
+  SimTK::Vector_<SimTK::SpatialVec> body_forces;
+  SimTK::Vector generalized_forces;
   std::vector<std::shared_ptr<TcpWrenchSource>> wrench_sources;
   double gripper_target_m = 0.08;
   long ticks = 0;
