@@ -9,6 +9,7 @@
 #include "common/errors.hpp"
 #include "control/simbody_panda.hpp"
 #include "experiments/episode_metrics.hpp"
+#include "gp/dense_cholesky.hpp"
 #include "experiments/reflex_record.hpp"
 #include "experiments/teacher_selection.hpp"
 #include "learners/model_file.hpp"
@@ -341,6 +342,11 @@ control::SimbodyPandaOptions robot_options_for_run(control::SimbodyPandaOptions 
 }
 
 EpisodeOutput run_episode(const PlannedRun& run, const ProgressSink& progress) {
+  // A run's numbers may not depend on the machine's core count: OpenBLAS splits its products
+  // over as many threads as there are cores, which changes their round-off (a quick wiping run
+  // ended with another goal error and another policy). One BLAS thread per run; the runner
+  // runs several runs side by side instead.
+  gp::set_blas_threads(1);
   return Episode(run, progress).run();
 }
 

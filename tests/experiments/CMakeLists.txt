@@ -32,3 +32,8 @@ endif()
 add_test(NAME experiments.slurm_cli
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_cli_check.sh $<TARGET_FILE:ilosa>
     ${PROJECT_SOURCE_DIR})
+# The same run on one and on two OpenBLAS threads gives the same bytes (seconds).
+add_test(NAME experiments.blas_thread_independence
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blas_threads_check.sh $<TARGET_FILE:ilosa>
+    ${PROJECT_SOURCE_DIR})
+set_tests_properties(experiments.blas_thread_independence PROPERTIES TIMEOUT 300)
