@@ -16,6 +16,9 @@ else()
                       "NLopt::nlopt_cxx")
 endif()
 find_package(Ceres 2.1 REQUIRED GLOBAL)
+include("${PROJECT_SOURCE_DIR}/cmake/IlosaCeresBlas.cmake")
+ilosa_link_ceres_to_our_blas()
+install(FILES "${PROJECT_SOURCE_DIR}/cmake/IlosaCeresBlas.cmake" DESTINATION lib/cmake/ilosa)
 
 ilosa_add_library(hyperopt
   SOURCES

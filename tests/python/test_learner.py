@@ -41,22 +41,17 @@ def cli_replay(cli, model, events, out, save=None):
     return values
 
 
-def assert_documents_close(a, b, rtol=1e-12, atol=1e-15, where="model"):
-    """Equal JSON documents, numbers to `rtol`: the module and the `ilosa` program link the same
-    libraries but resolve BLAS symbols in a different library order, so the last bit of a
-    Cholesky can differ (docs/python.md)."""
-    if isinstance(a, dict):
-        assert isinstance(b, dict) and sorted(a) == sorted(b), where
-        for key in a:
-            assert_documents_close(a[key], b[key], rtol, atol, f"{where}.{key}")
-    elif isinstance(a, list):
-        assert isinstance(b, list) and len(a) == len(b), where
-        for i, (x, y) in enumerate(zip(a, b)):
-            assert_documents_close(x, y, rtol, atol, f"{where}[{i}]")
-    elif isinstance(a, float) or isinstance(b, float):
-        assert a == pytest.approx(b, rel=rtol, abs=atol), where
-    else:
-        assert a == b, where
+def assert_same_file(a, b):
+    """Byte-equal files: the module and the `ilosa` program run the same code on the same BLAS
+    (OpenBLAS; cmake/IlosaCeresBlas.cmake keeps Ceres's ATLAS out of both), so the same training
+    and corrections give the same bits, not just the same numbers to round-off."""
+    with open(a, "rb") as fa, open(b, "rb") as fb:
+        left, right = fa.read(), fb.read()
+    if left != right:
+        first = next(i for i, (x, y) in enumerate(zip(left, right)) if x != y) if len(left) == len(right) \
+            else min(len(left), len(right))
+        pytest.fail(f"{a} and {b} differ at byte {first}: "
+                    f"{left[max(0, first - 40):first + 40]!r} vs {right[max(0, first - 40):first + 40]!r}")
 
 
 def as_matrix(replayed):
@@ -70,8 +65,7 @@ def test_train_gives_the_model_file_of_the_command_line(cli, files):
     assert summary["optimized"] and summary["samples"] == learner.size == 80
     learner.save(files["dir"] / "python.json")
     cli_train(cli, files["demo"], files["dir"] / "cli.json")
-    with open(files["dir"] / "python.json") as a, open(files["dir"] / "cli.json") as b:
-        assert_documents_close(json.load(a), json.load(b))
+    assert_same_file(files["dir"] / "python.json", files["dir"] / "cli.json")
     # An array with the CSV's columns trains the same learner.
     demo = np.loadtxt(files["demo"], delimiter=",", skiprows=1)
     from_array = ilosa.Learner(preset="reference")
@@ -88,11 +82,9 @@ def test_corrected_saved_and_loaded_learner_commands_like_the_command_line(cli, 
     expected = cli_replay(cli, d / "model.json", files["events"], d / "cli_out.csv", d / "cli_corrected.json")
     replayed = as_matrix(learner.replay(files["events"], out=str(d / "py_out.csv")))
     np.testing.assert_allclose(replayed, expected, rtol=1e-9, atol=1e-12)
-    assert read_csv(d / "py_out.csv")[0] == REPLAY_COLUMNS
+    assert_same_file(d / "py_out.csv", d / "cli_out.csv")
     learner.save(str(d / "py_corrected.json"))
-    with open(d / "py_corrected.json") as a, open(d / "cli_corrected.json") as b:
-        # Stiffness targets (up to 1400 N/m) back at 0 keep round-off of ~1e-13 N/m.
-        assert_documents_close(json.load(a), json.load(b), rtol=1e-9, atol=1e-9)
+    assert_same_file(d / "py_corrected.json", d / "cli_corrected.json")
 
     # Corrections from Python's command/correct, then saved: the command line replays the saved
     # model exactly as Python replays the one in memory.
@@ -106,11 +98,13 @@ def test_corrected_saved_and_loaded_learner_commands_like_the_command_line(cli, 
         x = x + 0.2 * command.attractor_distance
     assert corrected.counters["feedback_steps"] == 20
     corrected.save(str(d / "corrected.json"))
-    from_cli = cli_replay(cli, d / "corrected.json", files["events"], d / "corrected_out.csv")
-    from_python = as_matrix(ilosa.Learner.load(str(d / "corrected.json")).replay(files["events"]))
-    np.testing.assert_allclose(from_python, from_cli, rtol=1e-9, atol=1e-12)
+    cli_replay(cli, d / "corrected.json", files["events"], d / "corrected_out.csv")
+    ilosa.Learner.load(str(d / "corrected.json")).replay(files["events"], out=str(d / "loaded_out.csv"))
+    assert_same_file(d / "loaded_out.csv", d / "corrected_out.csv")
+    # The learner in memory updated its factorisation point by point while it was corrected; the
+    # loaded one factorised its data afresh, so these two agree to round-off only.
     in_memory = as_matrix(corrected.replay(files["events"]))
-    np.testing.assert_allclose(in_memory, from_cli, rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(in_memory, read_csv(d / "corrected_out.csv")[1], rtol=1e-9, atol=1e-12)
 
 
 def test_command_matches_replay_and_takes_an_orientation(files):
