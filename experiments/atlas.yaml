@@ -61,11 +61,16 @@ skip:
       factor exists only where the kernel is zero beyond a radius)
     when: {learner.regressor: compact}
     unless: {kernel: wendland}
+  - reason: the compact Wendland kernel runs where a regressor uses its compact support (the
+      compact regressor); with the exact and sparse regressors it is compared in
+      experiments/ablation-unplug-regressors.yaml (exact-wendland)
+    when: {kernel: wendland}
+    unless: {learner.regressor: compact}
 atlas:
   # The metrics drawn as heat maps over every pair of factors, per task.
   heat_maps: [success_rate, goal_error_m]
 # The CI slice: every task, two kernels (one compact), two update rules, the exact and the
-# compact regressor, one seed, short rounds.
+# compact regressor (so: rbf-ard with exact, wendland with compact), one seed, short rounds.
 quick:
   seeds: [1]
   learner: {optimizer_restarts: 1}

@@ -122,9 +122,9 @@ TEST(AtlasPlan, TheShippedAtlasPlansEveryTaskAndItsQuickSlice) {
     rules.insert(r.config.learner.update_rule);
     stabilizers.insert(r.config.learner.stabilizer);
     regressors.insert(r.config.learner.regressor);
-    if (r.config.learner.regressor == "compact") {
-      EXPECT_EQ(r.sweep_point["kernel"], "wendland");
-    }
+    // The compact regressor only with the compact kernel, and the compact kernel only with it.
+    EXPECT_EQ(r.config.learner.regressor == "compact", r.sweep_point["kernel"] == "wendland")
+        << r.id();
   }
   EXPECT_EQ(tasks, (std::set<std::string>{"unplug", "push-box", "wipe-board", "insert-plug"}));
   EXPECT_EQ(kernels.size(), 5u);
@@ -132,14 +132,32 @@ TEST(AtlasPlan, TheShippedAtlasPlansEveryTaskAndItsQuickSlice) {
   EXPECT_EQ(stabilizers.size(), 2u);
   EXPECT_EQ(regressors.size(), 4u);
   EXPECT_GE(full.seeds.size(), 3u);
-  // 4 tasks × (5 × 3 × 2 × 4 − 4 non-compact kernels × 3 × 2 with compact) × 3 seeds.
-  EXPECT_EQ(runs.size(), 4u * (120u - 24u) * 3u);
-  EXPECT_EQ(skipped.size(), 4u * 24u);
+  // 4 tasks × (4 non-compact kernels × 3 other regressors + wendland × compact) × 3 rules ×
+  // 2 stabilisers × 3 seeds; skipped per task: 5 × 4 − 13 kernel-regressor pairs × 3 × 2.
+  EXPECT_EQ(runs.size(), 4u * 13u * 6u * 3u);
+  EXPECT_EQ(skipped.size(), 4u * 7u * 6u);
+  // The skipped groups' labels hold the axes in alphabetical order:
+  // "...+regressor=R+stabilizer=...".
+  const auto regressor_of = [](const std::string& group) {
+    const auto begin = group.find("regressor=");
+    return group.substr(begin, group.find('+', begin) - begin);
+  };
+  std::set<std::string> wendland_regressors;
+  for (const auto& s : skipped)
+    if (s.group.find("kernel=wendland") != std::string::npos)
+      wendland_regressors.insert(regressor_of(s.group));
+  EXPECT_EQ(wendland_regressors, (std::set<std::string>{"regressor=exact", "regressor=sparse-fitc",
+                                                        "regressor=sparse-vfe"}));
   const auto quick = plan_runs(read_experiment(path, true));
   std::set<std::string> quick_tasks;
-  for (const auto& r : quick) quick_tasks.insert(r.config.task);
+  for (const auto& r : quick) {
+    quick_tasks.insert(r.config.task);
+    EXPECT_EQ(r.config.learner.regressor == "compact", r.sweep_point["kernel"] == "wendland")
+        << r.id();
+  }
   EXPECT_EQ(quick_tasks.size(), 4u);
-  EXPECT_EQ(quick.size(), 24u);
+  // 4 tasks × (rbf-ard + exact, wendland + compact) × 2 update rules.
+  EXPECT_EQ(quick.size(), 16u);
 }
 
 RunRecord make_record(const std::string& group, std::uint64_t seed, const nlohmann::json& point) {
@@ -333,7 +351,7 @@ TEST(AtlasSlurm, TheMergeJobWritesTheAtlasReportForAnAtlasConfig) {
   o.array_size = 0;
   std::ostringstream out;
   const auto s = submit_sweep_to_slurm(e, o, out);
-  EXPECT_EQ(s.array_size, 24);  // min(runs, 32)
+  EXPECT_EQ(s.array_size, 16);  // min(runs, 32)
   const std::string merge = read_file(dir + "/slurm/merge.sbatch");
   EXPECT_NE(merge.find(" atlas --config '" + fs::absolute(dir).string() +
                        "/slurm/config.yaml' --quick --out"),

@@ -28,7 +28,7 @@ for task in unplug push-box wipe-board insert-plug; do
     test "$signature" = "89504e470d0a1a0a" || { echo "$png is not a PNG"; exit 1; }
   done
 done
-grep -q "Skipped by the config's rules (not run): 8 combinations" "$md" ||
+grep -q "Skipped by the config's rules (not run): 16 combinations" "$md" ||
   { echo "atlas.md does not state the skipped combinations"; exit 1; }
 grep -q "^## Every combination and its run time" "$md" || { echo "no run-time table"; exit 1; }
 embedded=$(grep -o 'data:image/png;base64,' "$out/atlas.html" | wc -l)
