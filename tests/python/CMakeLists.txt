@@ -2,17 +2,17 @@
 # with the interpreter the module was built for and the package from the build tree.
 #
 # Under the asan preset the module is instrumented but Debian's python3 is not, so the ASan
-# runtime has to be loaded first: LD_PRELOAD of the compiler's libasan. Leak detection is off
-# there, since the interpreter itself leaves its allocations at exit by design (every import,
-# interned string and type object) and would drown the module's in reports; every other ASan and
-# UBSan check stays on and aborts the test.
+# runtime has to be loaded first: LD_PRELOAD of the compiler's libasan, and right after it
+# libstdc++. python3 does not link libstdc++ (only the module does, loaded later by dlopen), and
+# ASan resolves the real __cxa_throw behind its interceptor once, at start-up: without libstdc++
+# already loaded it finds none, and the first C++ exception (every InvalidInput that becomes a
+# ValueError) stops the process with "CHECK failed: real___cxa_throw != 0". Leak detection is
+# off there: the interpreter itself leaves its allocations at exit by design (every import,
+# interned string and type object), and a suppression cannot single them out, since LSan matches
+# a pattern against every frame of the allocation's stack and the interpreter's frames are in
+# every stack, the module's included (the C++ the module calls is leak-checked by the C++ tests).
+# Every other ASan and UBSan check stays on and aborts the test.
 if(NOT ILOSA_PYTHON_BUILT)
-  return()
-endif()
-# Not under the sanitizer build for now: with the LD_PRELOAD below, 4 of the 6 files abort
-# (first seen 2026-12-18, cause not yet found); the C++ the module calls runs under ASan and
-# UBSan in the C++ tests. Remove this once the aborts are understood.
-if(ILOSA_SANITIZE)
   return()
 endif()
 execute_process(COMMAND "${ILOSA_PYTHON_EXECUTABLE}" -c "import pytest, numpy"
@@ -32,7 +32,10 @@ set(python_test_environment
 if(ILOSA_SANITIZE)
   execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
     OUTPUT_VARIABLE libasan OUTPUT_STRIP_TRAILING_WHITESPACE)
-  list(APPEND python_test_environment "LD_PRELOAD=${libasan}"
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so
+    OUTPUT_VARIABLE libstdcxx OUTPUT_STRIP_TRAILING_WHITESPACE)
+  get_filename_component(libstdcxx "${libstdcxx}" REALPATH)
+  list(APPEND python_test_environment "LD_PRELOAD=${libasan}:${libstdcxx}"
     "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1"
     "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1"
     "ILOSA_SANITIZED=1")
