@@ -3,7 +3,8 @@
 // --shard only the I-th of N slices (run k belongs to slice k mod N, 0 <= I < N), so that a job
 // array (Slurm: --shard $SLURM_ARRAY_TASK_ID/N) covers the sweep; then `ilosa merge`.
 // `--slurm [--partition P] [--array-size N] [--time HH:MM:SS] [--dry-run]` submits that job
-// array and an afterok merge job instead (experiments/slurm_batch.hpp, docs/cluster.md); with
+// array, an afterok merge job and an afternotok one for killed tasks instead
+// (experiments/slurm_batch.hpp, docs/cluster.md); with
 // --slurm, --jobs is the CPUs of one array task (default 1) and --resume submits only the
 // missing shards.
 #include <filesystem>

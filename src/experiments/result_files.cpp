@@ -127,11 +127,14 @@ nlohmann::json Summary::to_json() const {
                       {"reflexes", g.reflexes}, {"reflex_limits", g.reflex_limits},
                       {"metrics", metrics}};
   }
-  return {
-      {"format", kSummaryFormat}, {"version", kResultVersion},
-      {"experiment", experiment}, {"runs_expected", runs_expected},
-      {"runs_found", runs_found}, {"complete", runs_expected > 0 && runs_found >= runs_expected},
-      {"variants", variants}};
+  return {{"format", kSummaryFormat},
+          {"version", kResultVersion},
+          {"experiment", experiment},
+          {"runs_expected", runs_expected},
+          {"runs_found", runs_found},
+          {"complete", runs_expected > 0 && runs_found >= runs_expected},
+          {"missing_runs", missing_runs},
+          {"variants", variants}};
 }
 
 Summary Summary::from_json(const nlohmann::json& d, const std::string& source) {
@@ -141,6 +144,7 @@ Summary Summary::from_json(const nlohmann::json& d, const std::string& source) {
     s.experiment = d.at("experiment").get<std::string>();
     s.runs_expected = d.at("runs_expected").get<int>();
     s.runs_found = d.at("runs_found").get<int>();
+    s.missing_runs = d.value("missing_runs", std::vector<std::string>());
     for (auto it = d.at("variants").begin(); it != d.at("variants").end(); ++it) {
       GroupSummary g;
       g.variant = it->at("variant").get<std::string>();
@@ -217,16 +221,20 @@ std::vector<RunRecord> read_run_records(const std::string& dir) {
 
 Summary write_summary(const std::string& dir) {
   std::string name;
-  int expected = 0;
+  std::vector<std::string> planned;
   const auto manifest_path = (fs::path(dir) / "experiment.json").string();
   if (fs::exists(manifest_path)) {
     const auto manifest = parse_json_file(manifest_path);
     require_format(manifest, kExperimentFormat, manifest_path);
     name = manifest.value("name", "");
-    expected = static_cast<int>(manifest.at("runs").size());
+    planned = manifest.at("runs").get<std::vector<std::string>>();
   }
   const auto records = read_run_records(dir);
-  const Summary s = summarize(records, name, expected);
+  Summary s = summarize(records, name, static_cast<int>(planned.size()));
+  std::set<std::string> found;
+  for (const auto& r : records) found.insert(r.id);
+  for (const auto& id : planned)
+    if (found.count(id) == 0) s.missing_runs.push_back(id);
   write_file_atomically((fs::path(dir) / "summary.json").string(), s.to_json().dump(2) + "\n");
   // The tidy table beside it, so that run, sweep and merge all leave one.
   write_file_atomically((fs::path(dir) / "runs.csv").string(), runs_csv(records));

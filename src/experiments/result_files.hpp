@@ -72,6 +72,8 @@ struct Summary {
   std::string experiment;
   int runs_expected = 0;  ///< from experiment.json (0 if absent)
   int runs_found = 0;
+  /// The planned runs (experiment.json) without a metrics.json, by id: a failed shard's runs.
+  std::vector<std::string> missing_runs;
   std::map<std::string, GroupSummary> groups;  ///< keyed by group (variant [+ sweep point])
 
   nlohmann::json to_json() const;

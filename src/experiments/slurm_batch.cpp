@@ -125,11 +125,14 @@ std::vector<int> missing_shards(const ExperimentDefinition& experiment, const st
 std::string array_script(const ExperimentDefinition& experiment, const SlurmOptions& options,
                          int array_size, const std::vector<int>& shards) {
   const std::string dir = absolute_dir(options.out_dir);
+  const std::string outcome =
+      shell_word(dir + "/slurm/outcomes") + "/shard-\"$SLURM_ARRAY_TASK_ID\"";
   std::ostringstream s;
   s << "#!/bin/bash\n"
     << "# " << experiment.name << ": task I of this job array runs shard I/" << array_size
     << " of the sweep into shards/I\n"
-    << "# (written by `ilosa sweep --slurm`; the merge job waits for it with afterok).\n"
+    << "# (written by `ilosa sweep --slurm`; a merge job waits for it with afterok, a second one\n"
+    << "# with afternotok).\n"
     << "#SBATCH --job-name=" << job_name(experiment) << "\n"
     << "#SBATCH --array=" << array_index_list(shards) << "\n"
     << "#SBATCH --cpus-per-task=" << options.cpus_per_task << "\n"
@@ -140,11 +143,24 @@ std::string array_script(const ExperimentDefinition& experiment, const SlurmOpti
     << "\" --out " << shell_word(dir + "/shards") << "/\"$SLURM_ARRAY_TASK_ID\" --jobs "
     << options.cpus_per_task << " --resume\n"
     << "status=$?\n"
-    << "# 1: some runs failed and their metrics.json say why; they are results (the summary\n"
-    << "# counts them as failed), not a failed task. Anything else fails the task, and its runs\n"
-    << "# stay missing until `ilosa sweep --slurm --resume`.\n"
-    << "if [ \"$status\" -eq 1 ]; then exit 0; fi\n"
-    << "exit \"$status\"\n";
+    << "# The shard's outcome, whatever it was: 0 every run done, 1 some runs failed (they are\n"
+    << "# results: their metrics.json say why, the summary counts them as failed), anything else\n"
+    << "# the shard failed and its runs without metrics.json stay missing. The task still exits "
+       "0,\n"
+    << "# so that the afterok merge runs and its summary lists the missing runs; only a task\n"
+    << "# killed from outside (time limit, node failure, out of memory) fails, and then the\n"
+    << "# afternotok merge runs instead. `ilosa sweep --slurm --resume` resubmits the missing.\n"
+    << "mkdir -p " << shell_word(dir + "/slurm/outcomes") << "\n"
+    << "printf '{\"shard\": %s, \"array_job\": \"%s\", \"job\": \"%s\", \"host\": \"%s\", "
+       "\"exit_status\": %s, \"ended\": \"%s\"}\\n' \\\n"
+    << "  \"$SLURM_ARRAY_TASK_ID\" \"${SLURM_ARRAY_JOB_ID:-}\" \"${SLURM_JOB_ID:-}\" "
+       "\"$(hostname)\" \"$status\" \\\n"
+    << "  \"$(date -u +%Y-%m-%dT%H:%M:%SZ)\" >" << outcome << ".json.tmp\n"
+    << "mv -f " << outcome << ".json.tmp " << outcome << ".json\n"
+    << "if [ \"$status\" -gt 1 ]; then\n"
+    << "  echo \"shard $SLURM_ARRAY_TASK_ID failed (exit $status); its runs are missing\" >&2\n"
+    << "fi\n"
+    << "exit 0\n";
   return s.str();
 }
 
@@ -153,18 +169,41 @@ std::string merge_script(const ExperimentDefinition& experiment, const SlurmOpti
   std::ostringstream s;
   s << "#!/bin/bash\n"
     << "# " << experiment.name << ": merges the shards into " << dir
-    << " (summary.json, runs.csv)\n"
-    << "# once every task of the array has succeeded (sbatch --dependency=afterok:<array>).\n"
+    << " (summary.json, runs.csv).\n"
+    << "# Submitted twice per array, the first argument says which: `afterok` runs once every\n"
+    << "# task has ended by itself (a failed shard included: its runs are missing),\n"
+    << "# `afternotok` once a task was killed (time limit, node failure); Slurm cancels the one\n"
+    << "# whose dependency can no longer hold (--kill-on-invalid-dep=yes).\n"
     << "#SBATCH --job-name=" << job_name(experiment) << "-merge\n"
     << "#SBATCH --cpus-per-task=1\n"
     << "#SBATCH --output=" << dir << "/slurm/logs/merge-%j.out\n"
     << common_directives(options) << "set -eu\n"
-    << shell_word(options.ilosa_program) << " merge " << shell_word(dir + "/shards") << "/* --out "
-    << shell_word(dir) << "\n";
+    << "if [ \"${1:-afterok}\" = afternotok ]; then\n"
+    << "  echo \"a task of the array was killed (time limit, node failure): merging the shards "
+       "that wrote results\"\n"
+    << "fi\n"
+    << "# Only the shards that got as far as writing their experiment.json (a shard that failed\n"
+    << "# at once has none, or no directory at all).\n"
+    << "shards=()\n"
+    << "for shard in " << shell_word(dir + "/shards") << "/*; do\n"
+    << "  if [ -f \"$shard/experiment.json\" ]; then shards+=(\"$shard\"); fi\n"
+    << "done\n"
+    << "if [ \"${#shards[@]}\" -eq 0 ]; then\n"
+    << "  echo \"no shard wrote results; see " << dir << "/slurm/logs\" >&2\n"
+    << "  exit 1\n"
+    << "fi\n"
+    << shell_word(options.ilosa_program) << " merge \"${shards[@]}\" --out " << shell_word(dir)
+    << "\n";
   if (experiment.document.contains("atlas"))
     s << shell_word(options.ilosa_program) << " atlas --config "
       << shell_word(dir + "/slurm/config.yaml") << (options.quick ? " --quick" : "") << " --out "
       << shell_word(dir) << " --report-only\n";
+  s << "# The shards that failed (their outcome, as each array task recorded it).\n"
+    << "for outcome in " << shell_word(dir + "/slurm/outcomes") << "/shard-*.json; do\n"
+    << "  if [ -f \"$outcome\" ] && ! grep -q '\"exit_status\": [01],' \"$outcome\"; then\n"
+    << "    echo \"failed shard: $(cat \"$outcome\")\"\n"
+    << "  fi\n"
+    << "done\n";
   return s.str();
 }
 

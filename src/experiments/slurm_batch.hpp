@@ -1,13 +1,18 @@
 #pragma once
 // An experiment's sweep as Slurm jobs (`ilosa sweep CONFIG --slurm`, docs/cluster.md): a job
-// array whose task I runs shard I/N into DIR/shards/I, and a merge job that depends on the whole
-// array with `afterok` and merges the shards into DIR (and writes the atlas report when the
-// config has an `atlas` section). Everything Slurm sees is under DIR/slurm/:
+// array whose task I runs shard I/N into DIR/shards/I and records its outcome, and a merge job
+// that depends on the whole array with `afterok` and merges the shards into DIR (and writes the
+// atlas report when the config has an `atlas` section). A task exits 0 also when its shard
+// failed (the merge's summary then lists the shard's runs as missing); for a task killed from
+// outside (time limit, node failure) a second merge job depends on the array with `afternotok`.
+// Slurm cancels whichever of the two can no longer start. Everything Slurm sees is under
+// DIR/slurm/:
 //
 //   DIR/slurm/config.yaml       the config as submitted (the jobs read this copy)
 //   DIR/slurm/array.sbatch      the job array (one task per shard)
 //   DIR/slurm/merge.sbatch      the merge (dependency given on the sbatch command line)
 //   DIR/slurm/submission.json   N, the config's document and every submission's job ids
+//   DIR/slurm/outcomes/         shard-<I>.json: each task's exit status, host, job ids
 //   DIR/slurm/logs/             shard-<A>_<I>.out, merge-<J>.out
 //
 // `resume` submits only the shards with a planned run that has no metrics.json yet (in its shard
@@ -45,6 +50,7 @@ struct SlurmSubmission {
   std::string array_script, merge_script;
   std::vector<std::string> commands;       ///< the sbatch command lines (run, or printed)
   std::string array_job_id, merge_job_id;  ///< empty for a dry run or nothing to submit
+  std::string fallback_merge_job_id;       ///< the afternotok merge (runs if a task is killed)
 };
 
 /// `word` as one single-quoted shell word (each ' written as '\'').

@@ -41,13 +41,12 @@ std::string job_id_of(const std::string& output, const std::string& command) {
 }
 
 // A resumed submission must not race the previous one: the previous array must have left the
-// queue (else its shards would run twice); a merge still queued then waits on an array that
-// failed (afterok) and can never start, so it is cancelled.
+// queue (else its shards would run twice); a merge still queued then waits on a dependency that
+// can no longer hold (where the site overrides --kill-on-invalid-dep), so it is cancelled.
 void settle_previous_submission(const nlohmann::json& last,
                                 const std::function<std::string(const std::string&)>& run,
                                 std::ostream& out) {
   const std::string array_job = last.value("array_job", "");
-  const std::string merge_job = last.value("merge_job", "");
   // %F: the array job id of an array task, the job id of any other job.
   const std::string queued = "\n" + run("squeue -h -o %F") + "\n";
   const auto in_queue = [&](const std::string& id) {
@@ -56,11 +55,23 @@ void settle_previous_submission(const nlohmann::json& last,
   require(!in_queue(array_job), "--resume: array job ", array_job,
           " of the previous submission is still queued or running; wait for it (squeue) or "
           "scancel it first");
-  if (in_queue(merge_job)) {
+  for (const char* key : {"merge_job", "fallback_merge_job"}) {
+    const std::string merge_job = last.value(key, "");
+    if (!in_queue(merge_job)) continue;
     run("scancel " + merge_job);
     out << "cancelled merge job " << merge_job
-        << " of the previous submission (its array failed, so afterok never holds)\n";
+        << " of the previous submission (its array has ended, so it would never start)\n";
   }
+}
+
+// The two merges of an array: `afterok` when every task ended by itself (the array script exits
+// 0 also for a failed shard), `afternotok` when a task was killed. Exactly one of the two
+// dependencies can hold; Slurm cancels the other job (--kill-on-invalid-dep=yes) rather than
+// leave it pending for ever.
+std::string merge_command(const std::string& dependency, const std::string& array_job,
+                          const std::string& script) {
+  return "sbatch --parsable --kill-on-invalid-dep=yes --dependency=" + dependency + ":" +
+         array_job + " " + shell_word(script) + " " + dependency;
 }
 
 std::string utc_now() {
@@ -139,26 +150,33 @@ SlurmSubmission submit_sweep_to_slurm(const ExperimentDefinition& experiment,
   out << experiment.name << ": " << runs.size() << " runs in " << submission.array_size
       << " shards; " << (options.resume ? "missing shards " : "shards ") << shards_text << "\n";
   if (options.dry_run) {
-    submission.commands.push_back("sbatch --parsable --dependency=afterok:<array job id> " +
-                                  shell_word(submission.merge_script));
+    for (const char* dependency : {"afterok", "afternotok"})
+      submission.commands.push_back(
+          merge_command(dependency, "<array job id>", submission.merge_script));
     out << "dry run: wrote " << submission.array_script << " and " << submission.merge_script
         << "; would run:\n";
     for (const auto& c : submission.commands) out << "  " << c << "\n";
   } else {
     const auto run = options.run_command ? options.run_command : run_with_popen;
     submission.array_job_id = job_id_of(run(array_command), array_command);
-    const std::string merge_command =
-        "sbatch --parsable --dependency=afterok:" + submission.array_job_id + " " +
-        shell_word(submission.merge_script);
-    submission.commands.push_back(merge_command);
-    submission.merge_job_id = job_id_of(run(merge_command), merge_command);
+    const auto submit_merge = [&](const char* dependency) {
+      const std::string command =
+          merge_command(dependency, submission.array_job_id, submission.merge_script);
+      submission.commands.push_back(command);
+      return job_id_of(run(command), command);
+    };
+    submission.merge_job_id = submit_merge("afterok");
+    submission.fallback_merge_job_id = submit_merge("afternotok");
     out << "submitted array job " << submission.array_job_id << " (tasks " << shards_text
         << ") and merge job " << submission.merge_job_id << " (afterok:" << submission.array_job_id
-        << ")\n"
+        << "); if a task is killed (time limit, node failure), merge job "
+        << submission.fallback_merge_job_id << " (afternotok:" << submission.array_job_id
+        << ") runs instead\n"
         << "scripts and logs: " << slurm_dir.string() << "; results: " << dir.string() << "\n";
     record["submissions"].push_back({{"time", utc_now()},
                                      {"array_job", submission.array_job_id},
                                      {"merge_job", submission.merge_job_id},
+                                     {"fallback_merge_job", submission.fallback_merge_job_id},
                                      {"shards", submission.shards}});
   }
   write_file_atomically(record_path.string(), record.dump(2) + "\n");

@@ -8,7 +8,7 @@ ilosa_add_test(experiments_cli_test SOURCES cli_test.cpp
 target_compile_definitions(experiments_cli_test PRIVATE ILOSA_EXE="$<TARGET_FILE:ilosa>")
 add_dependencies(experiments_cli_test ilosa)
 
-# The quick atlas (`ilosa atlas --quick`: 24 runs over the four tasks) end to end, and the same
+# The quick atlas (`ilosa atlas --quick`: 16 runs over the four tasks) end to end, and the same
 # slice submitted to a single-node Slurm cluster started by the test, whose merged summary must
 # equal the local one: the local run is a fixture, so the atlas runs once locally per CI job.
 # Not in the sanitizer build: the slice takes minutes there, and its code is instrumented by the

@@ -269,24 +269,38 @@ TEST(AtlasSlurm, SubmitsAnArrayAndAnAfterokMergeAndResumesOnlyMissingShards) {
   EXPECT_NE(array.find("--shard \"$SLURM_ARRAY_TASK_ID/4\""), std::string::npos);
   EXPECT_NE(array.find("'/opt/ilosa/bin/ilosa' sweep"), std::string::npos);
   EXPECT_NE(array.find("/res/slurm/logs/shard-%A_%a.out"), std::string::npos);
+  // A failed shard still ends its task with 0 after recording its outcome: the afterok merge
+  // runs and lists the shard's runs as missing.
+  EXPECT_NE(array.find("/res/slurm/outcomes'/shard-\"$SLURM_ARRAY_TASK_ID\".json"),
+            std::string::npos)
+      << array;
+  EXPECT_EQ(array.substr(array.size() - 7), "exit 0\n");
   const std::string merge = read_file(dir + "/res/slurm/merge.sbatch");
-  EXPECT_NE(merge.find(" merge '" + fs::absolute(dir).string() + "/res/shards'/* --out"),
+  EXPECT_NE(merge.find("for shard in '" + fs::absolute(dir).string() + "/res/shards'/*; do"),
             std::string::npos)
       << merge;
+  EXPECT_NE(merge.find(" merge \"${shards[@]}\" --out"), std::string::npos) << merge;
   EXPECT_EQ(merge.find(" atlas "), std::string::npos);  // no atlas section in this config
   EXPECT_EQ(read_file(dir + "/res/slurm/config.yaml"), kFactorYaml);
   EXPECT_NE(out.str().find("dry run"), std::string::npos);
 
-  // The real submission: the array, then the merge with afterok on the array's id.
+  // The real submission: the array, then the merge with afterok on the array's id and the
+  // fallback merge with afternotok, both cancelled by Slurm once their dependency cannot hold.
   Recorder recorder;
   SlurmOptions real = slurm_options(dir + "/res", config);
   real.run_command = std::ref(recorder);
   s = submit_sweep_to_slurm(e, real, out);
-  ASSERT_EQ(recorder.commands.size(), 2u);
+  ASSERT_EQ(recorder.commands.size(), 3u);
   EXPECT_NE(recorder.commands[0].find("sbatch --parsable '"), std::string::npos);
-  EXPECT_NE(recorder.commands[1].find("--dependency=afterok:100 "), std::string::npos);
+  EXPECT_NE(recorder.commands[1].find("--kill-on-invalid-dep=yes --dependency=afterok:100 "),
+            std::string::npos);
+  EXPECT_NE(recorder.commands[1].find("merge.sbatch' afterok"), std::string::npos);
+  EXPECT_NE(recorder.commands[2].find("--kill-on-invalid-dep=yes --dependency=afternotok:100 "),
+            std::string::npos);
   EXPECT_EQ(s.array_job_id, "100");
   EXPECT_EQ(s.merge_job_id, "101");
+  EXPECT_EQ(s.fallback_merge_job_id, "102");
+  EXPECT_NE(out.str().find("merge job 101 (afterok:100); if a task is killed"), std::string::npos);
   // A second plain submission into the same directory is refused.
   EXPECT_THROW(submit_sweep_to_slurm(e, real, out), InvalidInput);
 
@@ -304,19 +318,24 @@ TEST(AtlasSlurm, SubmitsAnArrayAndAnAfterokMergeAndResumesOnlyMissingShards) {
   resume.resume = true;
   resume.array_size = 0;  // taken from the first submission
   // While the first array is still in the queue, resuming would run its shards twice.
-  recorder.queue = "7\n100\n101\n";
+  recorder.queue = "7\n100\n101\n102\n";
   EXPECT_THROW(submit_sweep_to_slurm(e, resume, out), InvalidInput);
-  // The array is gone but its merge still waits (the array failed): it is cancelled.
-  recorder.queue = "7\n101\n";
+  // The array is gone but a merge still waits (a site that keeps jobs whose dependency cannot
+  // hold): it is cancelled.
+  recorder.queue = "7\n102\n";
   s = submit_sweep_to_slurm(e, resume, out);
-  EXPECT_NE(std::find(recorder.commands.begin(), recorder.commands.end(), "scancel 101"),
+  EXPECT_NE(std::find(recorder.commands.begin(), recorder.commands.end(), "scancel 102"),
+            recorder.commands.end());
+  EXPECT_EQ(std::find(recorder.commands.begin(), recorder.commands.end(), "scancel 101"),
             recorder.commands.end());
   recorder.queue = "";
   EXPECT_EQ(s.shards, (std::vector<int>{1}));
   EXPECT_NE(read_file(dir + "/res/slurm/array.sbatch").find("#SBATCH --array=1\n"),
             std::string::npos);
   EXPECT_NE(read_file(dir + "/res/slurm/array.sbatch").find("/4\""), std::string::npos);
-  EXPECT_NE(recorder.commands.back().find("afterok:102"), std::string::npos);
+  EXPECT_NE(recorder.commands[recorder.commands.size() - 2].find("afterok:103 "),
+            std::string::npos);
+  EXPECT_NE(recorder.commands.back().find("afternotok:103 "), std::string::npos);
   const auto record = nlohmann::json::parse(read_file(dir + "/res/slurm/submission.json"));
   EXPECT_EQ(record["submissions"].size(), 2u);
   EXPECT_EQ(record["array_size"], 4);

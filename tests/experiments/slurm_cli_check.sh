@@ -22,7 +22,10 @@ for f in array.sbatch merge.sbatch config.yaml submission.json; do
   test -s "$out/res/slurm/$f" || fail "dry run did not write slurm/$f"
 done
 grep -q '^#SBATCH --array=0-5$' "$out/res/slurm/array.sbatch" || fail "array.sbatch: $(cat "$out/res/slurm/array.sbatch")"
-grep -q 'sbatch --parsable --dependency=afterok:<array job id>' "$out/stdout" || fail "no afterok merge printed"
+grep -q 'sbatch --parsable --kill-on-invalid-dep=yes --dependency=afterok:<array job id> .* afterok$' "$out/stdout" ||
+  fail "no afterok merge printed"
+grep -q 'sbatch --parsable --kill-on-invalid-dep=yes --dependency=afternotok:<array job id> .* afternotok$' "$out/stdout" ||
+  fail "no afternotok merge printed"
 test ! -e "$out/res/summary.json" || fail "a dry run ran something"
 expect_exit 2 "--time: must be HH:MM:SS" sweep experiments/atlas.yaml --slurm --dry-run --time 1h --out "$out/t"
 expect_exit 2 "--partition: must be a partition name" sweep experiments/atlas.yaml --slurm --dry-run --partition 'a b' --out "$out/p"
