@@ -61,9 +61,9 @@ skip:
       factor exists only where the kernel is zero beyond a radius)
     when: {learner.regressor: compact}
     unless: {kernel: wendland}
-  - reason: the compact Wendland kernel runs where a regressor uses its compact support (the
-      compact regressor); with the exact and sparse regressors it is compared in
-      experiments/ablation-unplug-regressors.yaml (exact-wendland)
+  - reason: the compact Wendland kernel runs only with the regressor that uses its compact
+      support, the compact one (the exact and sparse regressors with it are compared in
+      experiments/ablation-unplug-regressors.yaml)
     when: {kernel: wendland}
     unless: {learner.regressor: compact}
 atlas:

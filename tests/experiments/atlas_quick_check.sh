@@ -28,8 +28,11 @@ for task in unplug push-box wipe-board insert-plug; do
     test "$signature" = "89504e470d0a1a0a" || { echo "$png is not a PNG"; exit 1; }
   done
 done
-grep -q "Skipped by the config's rules (not run): 16 combinations" "$md" ||
-  { echo "atlas.md does not state the skipped combinations"; exit 1; }
+for reason in "8 combinations, because the compact regressor needs a compactly supported kernel" \
+              "8 combinations, because the compact Wendland kernel runs only with the regressor"; do
+  grep "^Skipped by the config's rules (not run): " "$md" | grep -qF "$reason" ||
+    { echo "atlas.md does not state the skipped combinations: $reason"; exit 1; }
+done
 grep -q "^## Every combination and its run time" "$md" || { echo "no run-time table"; exit 1; }
 embedded=$(grep -o 'data:image/png;base64,' "$out/atlas.html" | wc -l)
 test "$embedded" -eq 8 || { echo "atlas.html embeds $embedded figures, expected 8"; exit 1; }
