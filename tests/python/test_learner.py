@@ -1,7 +1,6 @@
 """ilosa.Learner: trained, corrected, saved and loaded from Python, it gives the same model files
 and commands as the C++ command line (`ilosa train`, `ilosa replay`) on the same files."""
 import csv
-import json
 import os
 import subprocess
 import threading
