@@ -4,6 +4,7 @@ import csv
 import os
 import subprocess
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -152,12 +153,27 @@ def test_bad_input_is_a_value_error_naming_the_field(files, tmp_path):
 
 
 def test_train_releases_the_gil(files):
-    learner = ilosa.Learner(preset="reference")
+    # Enough restarts that training lasts a while (about 0.2 s here; 25 ms with the preset's 20,
+    # too short to tell on a loaded machine, where the waiting loop below is rarely scheduled).
+    learner = ilosa.Learner({"optimizer_restarts": 400}, preset="reference")
     ticks = []
-    worker = threading.Thread(target=lambda: learner.train(files["demo"]))
+    done = threading.Event()
+
+    def train():
+        learner.train(files["demo"])
+        done.set()
+
+    worker = threading.Thread(target=train)
+    start = time.perf_counter()
     worker.start()
-    while worker.is_alive():
-        ticks.append(1)
-        threading.Event().wait(0.001)
+    while not done.is_set():
+        ticks.append(time.perf_counter())
+        time.sleep(0.001)
     worker.join()
-    assert learner.trained and len(ticks) > 3
+    elapsed = time.perf_counter() - start
+    assert learner.trained
+    assert elapsed > 0.05, "the training was too quick to tell"
+    # With the GIL held for the whole training, the loop would tick only before it began and
+    # after it ended, never in its middle half.
+    middle = [t for t in ticks if 0.25 * elapsed < t - start < 0.75 * elapsed]
+    assert middle, f"no tick in the middle of {elapsed:.3f} s of training ({len(ticks)} ticks)"
