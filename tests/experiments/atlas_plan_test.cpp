@@ -122,9 +122,9 @@ TEST(AtlasPlan, TheShippedAtlasPlansEveryTaskAndItsQuickSlice) {
     rules.insert(r.config.learner.update_rule);
     stabilizers.insert(r.config.learner.stabilizer);
     regressors.insert(r.config.learner.regressor);
-    if (r.config.learner.regressor == "compact") {
-      EXPECT_EQ(r.sweep_point["kernel"], "wendland");
-    }
+    // The compact regressor only with the compact kernel, and the compact kernel only with it.
+    EXPECT_EQ(r.config.learner.regressor == "compact", r.sweep_point["kernel"] == "wendland")
+        << r.id();
   }
   EXPECT_EQ(tasks, (std::set<std::string>{"unplug", "push-box", "wipe-board", "insert-plug"}));
   EXPECT_EQ(kernels.size(), 5u);
@@ -132,14 +132,32 @@ TEST(AtlasPlan, TheShippedAtlasPlansEveryTaskAndItsQuickSlice) {
   EXPECT_EQ(stabilizers.size(), 2u);
   EXPECT_EQ(regressors.size(), 4u);
   EXPECT_GE(full.seeds.size(), 3u);
-  // 4 tasks × (5 × 3 × 2 × 4 − 4 non-compact kernels × 3 × 2 with compact) × 3 seeds.
-  EXPECT_EQ(runs.size(), 4u * (120u - 24u) * 3u);
-  EXPECT_EQ(skipped.size(), 4u * 24u);
+  // 4 tasks × (4 non-compact kernels × 3 other regressors + wendland × compact) × 3 rules ×
+  // 2 stabilisers × 3 seeds; skipped per task: 5 × 4 − 13 kernel-regressor pairs × 3 × 2.
+  EXPECT_EQ(runs.size(), 4u * 13u * 6u * 3u);
+  EXPECT_EQ(skipped.size(), 4u * 7u * 6u);
+  // The skipped groups' labels hold the axes in alphabetical order:
+  // "...+regressor=R+stabilizer=...".
+  const auto regressor_of = [](const std::string& group) {
+    const auto begin = group.find("regressor=");
+    return group.substr(begin, group.find('+', begin) - begin);
+  };
+  std::set<std::string> wendland_regressors;
+  for (const auto& s : skipped)
+    if (s.group.find("kernel=wendland") != std::string::npos)
+      wendland_regressors.insert(regressor_of(s.group));
+  EXPECT_EQ(wendland_regressors, (std::set<std::string>{"regressor=exact", "regressor=sparse-fitc",
+                                                        "regressor=sparse-vfe"}));
   const auto quick = plan_runs(read_experiment(path, true));
   std::set<std::string> quick_tasks;
-  for (const auto& r : quick) quick_tasks.insert(r.config.task);
+  for (const auto& r : quick) {
+    quick_tasks.insert(r.config.task);
+    EXPECT_EQ(r.config.learner.regressor == "compact", r.sweep_point["kernel"] == "wendland")
+        << r.id();
+  }
   EXPECT_EQ(quick_tasks.size(), 4u);
-  EXPECT_EQ(quick.size(), 24u);
+  // 4 tasks × (rbf-ard + exact, wendland + compact) × 2 update rules.
+  EXPECT_EQ(quick.size(), 16u);
 }
 
 RunRecord make_record(const std::string& group, std::uint64_t seed, const nlohmann::json& point) {
@@ -251,24 +269,38 @@ TEST(AtlasSlurm, SubmitsAnArrayAndAnAfterokMergeAndResumesOnlyMissingShards) {
   EXPECT_NE(array.find("--shard \"$SLURM_ARRAY_TASK_ID/4\""), std::string::npos);
   EXPECT_NE(array.find("'/opt/ilosa/bin/ilosa' sweep"), std::string::npos);
   EXPECT_NE(array.find("/res/slurm/logs/shard-%A_%a.out"), std::string::npos);
+  // A failed shard still ends its task with 0 after recording its outcome: the afterok merge
+  // runs and lists the shard's runs as missing.
+  EXPECT_NE(array.find("/res/slurm/outcomes'/shard-\"$SLURM_ARRAY_TASK_ID\".json"),
+            std::string::npos)
+      << array;
+  EXPECT_EQ(array.substr(array.size() - 7), "exit 0\n");
   const std::string merge = read_file(dir + "/res/slurm/merge.sbatch");
-  EXPECT_NE(merge.find(" merge '" + fs::absolute(dir).string() + "/res/shards'/* --out"),
+  EXPECT_NE(merge.find("for shard in '" + fs::absolute(dir).string() + "/res/shards'/*; do"),
             std::string::npos)
       << merge;
+  EXPECT_NE(merge.find(" merge \"${shards[@]}\" --out"), std::string::npos) << merge;
   EXPECT_EQ(merge.find(" atlas "), std::string::npos);  // no atlas section in this config
   EXPECT_EQ(read_file(dir + "/res/slurm/config.yaml"), kFactorYaml);
   EXPECT_NE(out.str().find("dry run"), std::string::npos);
 
-  // The real submission: the array, then the merge with afterok on the array's id.
+  // The real submission: the array, then the merge with afterok on the array's id and the
+  // fallback merge with afternotok, both cancelled by Slurm once their dependency cannot hold.
   Recorder recorder;
   SlurmOptions real = slurm_options(dir + "/res", config);
   real.run_command = std::ref(recorder);
   s = submit_sweep_to_slurm(e, real, out);
-  ASSERT_EQ(recorder.commands.size(), 2u);
+  ASSERT_EQ(recorder.commands.size(), 3u);
   EXPECT_NE(recorder.commands[0].find("sbatch --parsable '"), std::string::npos);
-  EXPECT_NE(recorder.commands[1].find("--dependency=afterok:100 "), std::string::npos);
+  EXPECT_NE(recorder.commands[1].find("--kill-on-invalid-dep=yes --dependency=afterok:100 "),
+            std::string::npos);
+  EXPECT_NE(recorder.commands[1].find("merge.sbatch' afterok"), std::string::npos);
+  EXPECT_NE(recorder.commands[2].find("--kill-on-invalid-dep=yes --dependency=afternotok:100 "),
+            std::string::npos);
   EXPECT_EQ(s.array_job_id, "100");
   EXPECT_EQ(s.merge_job_id, "101");
+  EXPECT_EQ(s.fallback_merge_job_id, "102");
+  EXPECT_NE(out.str().find("merge job 101 (afterok:100); if a task is killed"), std::string::npos);
   // A second plain submission into the same directory is refused.
   EXPECT_THROW(submit_sweep_to_slurm(e, real, out), InvalidInput);
 
@@ -286,19 +318,24 @@ TEST(AtlasSlurm, SubmitsAnArrayAndAnAfterokMergeAndResumesOnlyMissingShards) {
   resume.resume = true;
   resume.array_size = 0;  // taken from the first submission
   // While the first array is still in the queue, resuming would run its shards twice.
-  recorder.queue = "7\n100\n101\n";
+  recorder.queue = "7\n100\n101\n102\n";
   EXPECT_THROW(submit_sweep_to_slurm(e, resume, out), InvalidInput);
-  // The array is gone but its merge still waits (the array failed): it is cancelled.
-  recorder.queue = "7\n101\n";
+  // The array is gone but a merge still waits (a site that keeps jobs whose dependency cannot
+  // hold): it is cancelled.
+  recorder.queue = "7\n102\n";
   s = submit_sweep_to_slurm(e, resume, out);
-  EXPECT_NE(std::find(recorder.commands.begin(), recorder.commands.end(), "scancel 101"),
+  EXPECT_NE(std::find(recorder.commands.begin(), recorder.commands.end(), "scancel 102"),
+            recorder.commands.end());
+  EXPECT_EQ(std::find(recorder.commands.begin(), recorder.commands.end(), "scancel 101"),
             recorder.commands.end());
   recorder.queue = "";
   EXPECT_EQ(s.shards, (std::vector<int>{1}));
   EXPECT_NE(read_file(dir + "/res/slurm/array.sbatch").find("#SBATCH --array=1\n"),
             std::string::npos);
   EXPECT_NE(read_file(dir + "/res/slurm/array.sbatch").find("/4\""), std::string::npos);
-  EXPECT_NE(recorder.commands.back().find("afterok:102"), std::string::npos);
+  EXPECT_NE(recorder.commands[recorder.commands.size() - 2].find("afterok:103 "),
+            std::string::npos);
+  EXPECT_NE(recorder.commands.back().find("afternotok:103 "), std::string::npos);
   const auto record = nlohmann::json::parse(read_file(dir + "/res/slurm/submission.json"));
   EXPECT_EQ(record["submissions"].size(), 2u);
   EXPECT_EQ(record["array_size"], 4);
@@ -333,7 +370,7 @@ TEST(AtlasSlurm, TheMergeJobWritesTheAtlasReportForAnAtlasConfig) {
   o.array_size = 0;
   std::ostringstream out;
   const auto s = submit_sweep_to_slurm(e, o, out);
-  EXPECT_EQ(s.array_size, 24);  // min(runs, 32)
+  EXPECT_EQ(s.array_size, 16);  // min(runs, 32)
   const std::string merge = read_file(dir + "/slurm/merge.sbatch");
   EXPECT_NE(merge.find(" atlas --config '" + fs::absolute(dir).string() +
                        "/slurm/config.yaml' --quick --out"),
