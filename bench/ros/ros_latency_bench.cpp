@@ -11,13 +11,12 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <iostream>
-#include <mutex>
 #include <string>
 #include <thread>
 
 #include <geometry_msgs/PoseStamped.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 #include <std_msgs/String.h>
@@ -73,22 +72,23 @@ double quantile(std::vector<double> v, double q) {
 nlohmann::json measure_latency(const ilosa::test::RosMaster& master, int samples, int poses) {
   long points = 0;
   const std::string model = write_model(master.folder(), samples, points);
-  ilosa::test::ChildProcess node({ilosa::test::ilosa_program(), "ros-node", "--model", model},
-                                 master.folder() + "/ros-node.log");
+  ilosa::test::ChildProcess node(
+      {ilosa::test::ilosa_program(), "ros-node", "--model", model, "--json"},
+      master.folder() + "/ros-node.log");
   ros::NodeHandle nh;
-  std::mutex mutex;
-  std::condition_variable arrived;
+  // The answers are read on this thread (a queue of its own, served below), so the time is
+  // taken when the message is off the socket, not after a hand-over to the spinner's thread.
+  ros::CallbackQueue answers;
   long received = 0;
   Clock::time_point received_at;
-  ros::Subscriber sub = nh.subscribe<geometry_msgs::PoseStamped>(
+  ros::SubscribeOptions options = ros::SubscribeOptions::create<geometry_msgs::PoseStamped>(
       topics::kEquilibriumPose, 10,
       [&](const geometry_msgs::PoseStamped::ConstPtr&) {
-        std::lock_guard<std::mutex> lock(mutex);
-        ++received;
-        received_at = Clock::now();
-        arrived.notify_all();
+        if (++received == 1) received_at = Clock::now();
       },
-      ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+      ros::VoidConstPtr(), &answers);
+  options.transport_hints = ros::TransportHints().tcpNoDelay();
+  ros::Subscriber sub = nh.subscribe(options);
   ros::Publisher pose_pub = nh.advertise<geometry_msgs::PoseStamped>(topics::kCartesianPose, 1);
   ros::Publisher joints_pub = nh.advertise<sensor_msgs::JointState>(topics::kJointStates, 1);
   ros::Publisher command_pub = nh.advertise<std_msgs::String>(topics::kCommand, 1);
@@ -122,22 +122,27 @@ nlohmann::json measure_latency(const ilosa::test::RosMaster& master, int samples
   std::vector<double> latencies;
   long lost = 0;
   for (int k = 0; k < poses; ++k) {
-    std::unique_lock<std::mutex> lock(mutex);
-    const long before = received;
-    lock.unlock();
+    answers.callAvailable();  // an answer to an earlier pose must not count for this one
+    received = 0;
     const Clock::time_point sent = Clock::now();
     publish_state(k);
-    lock.lock();
-    if (arrived.wait_for(lock, std::chrono::milliseconds(100), [&] { return received > before; })) {
+    const Clock::time_point give_up = sent + std::chrono::milliseconds(100);
+    while (received == 0 && Clock::now() < give_up) {
+      answers.callAvailable(ros::WallDuration(0.001));
+    }
+    if (received > 0) {
       latencies.push_back(std::chrono::duration<double>(received_at - sent).count());
     } else {
       ++lost;
     }
-    lock.unlock();
     std::this_thread::sleep_for(std::chrono::milliseconds(15));
   }
   node.stop(SIGTERM, 10.0);
   nlohmann::json out;
+  const std::string log = node.log();
+  const std::size_t summary = log.rfind("\n{");
+  if (summary != std::string::npos)
+    out["ros_node_summary"] = nlohmann::json::parse(log.substr(summary + 1), nullptr, false);
   out["database_points"] = points;
   out["poses"] = poses;
   out["answered"] = latencies.size();

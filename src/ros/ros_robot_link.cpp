@@ -13,7 +13,12 @@ RosRobotLink::RosRobotLink(ros::NodeHandle& node, bool publish_ellipsoid)
   // A queue of one: only the newest state matters; tcpNoDelay, since Nagle's algorithm would
   // hold a 1 kHz stream of small messages back by up to 40 ms.
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
-  pose_sub_ = node.subscribe(topics::kCartesianPose, 1, &RosRobotLink::on_pose, this, hints);
+  ros::SubscribeOptions pose_options = ros::SubscribeOptions::create<geometry_msgs::PoseStamped>(
+      topics::kCartesianPose, 1,
+      [this](const geometry_msgs::PoseStamped::ConstPtr& msg) { on_pose(*msg); },
+      ros::VoidConstPtr(), &pose_queue_);
+  pose_options.transport_hints = hints;
+  pose_sub_ = node.subscribe(pose_options);
   joints_sub_ = node.subscribe(topics::kJointStates, 1, &RosRobotLink::on_joints, this, hints);
   wrench_sub_ = node.subscribe(topics::kForceTorqueExt, 1, &RosRobotLink::on_wrench, this, hints);
   pose_pub_ = node.advertise<geometry_msgs::PoseStamped>(topics::kEquilibriumPose, 1);
@@ -39,13 +44,12 @@ void RosRobotLink::on_pose(const geometry_msgs::PoseStamped& msg) {
     latest_->received_s = now_s();
     latest_->state.time_s = latest_->received_s;
     ++pose_count_;
+    latest_->sequence = pose_count_;
   } catch (const InvalidInput& e) {
     std::lock_guard<std::mutex> lock(mutex_);
     ++rejected_;
     ROS_WARN_THROTTLE(1.0, "ilosa: dropped a message: %s", e.what());
-    return;
   }
-  arrived_.notify_all();
 }
 
 void RosRobotLink::on_joints(const sensor_msgs::JointState& msg) {
@@ -86,9 +90,18 @@ std::optional<transport::RobotSample> RosRobotLink::latest_state() {
 }
 
 bool RosRobotLink::wait_for_state(double timeout_s) {
-  std::unique_lock<std::mutex> lock(mutex_);
-  return arrived_.wait_for(lock, std::chrono::duration<double>(timeout_s),
-                           [this] { return pose_count_ != pose_count_taken_; });
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  for (;;) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (pose_count_ != pose_count_taken_) return true;
+    }
+    const double left =
+        std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+    if (left <= 0.0) return false;
+    // Runs the pose callback here, as soon as roscpp's network thread has queued a message.
+    pose_queue_.callAvailable(ros::WallDuration(left));
+  }
 }
 
 void RosRobotLink::send_command(const control::ImpedanceCommand& command) {

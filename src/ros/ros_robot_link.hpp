@@ -3,12 +3,17 @@
 // reads /cartesian_pose, /joint_states and /force_torque_ext, writes /equilibrium_pose,
 // /stiffness, /equilibrium_configuration and, optionally, /stiffness_ellipsoid. Bad messages
 // are logged (throttled) and counted, and never replace the last valid state.
-#include <condition_variable>
+//
+// The pose has a callback queue of its own that wait_for_state() serves on the caller's thread:
+// a pose is read on the thread that ticks, with no hand-over from the spinner's thread between
+// its arrival and the command computed from it. The joints and the wrench go through the
+// process's spinner.
 #include <mutex>
 #include <optional>
 
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/WrenchStamped.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 
@@ -33,11 +38,11 @@ class RosRobotLink final : public transport::RobotLink {
   void on_joints(const sensor_msgs::JointState& msg);
   void on_wrench(const geometry_msgs::WrenchStamped& msg);
 
+  ros::CallbackQueue pose_queue_;
   ros::Subscriber pose_sub_, joints_sub_, wrench_sub_;
   ros::Publisher pose_pub_, stiffness_pub_, configuration_pub_, ellipsoid_pub_;
   bool publish_ellipsoid_;
   mutable std::mutex mutex_;
-  std::condition_variable arrived_;
   std::optional<transport::RobotSample> latest_;
   long pose_count_ = 0;
   long pose_count_taken_ = 0;

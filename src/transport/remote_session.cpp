@@ -92,11 +92,14 @@ void RemoteSession::turn() {
     ++stats_.stale_pauses;
     log_("run paused: no fresh robot state");
   }
+  // A tick only on a measurement not yet answered: ticking on a timer instead would answer an
+  // old pose and then make the next one wait for the following period.
   if (health == StateHealth::kFresh && sample->has_joints &&
-      now - last_tick_s_ >= period_s_ - 1e-4) {
+      sample->sequence != last_tick_sequence_ && now - last_tick_s_ >= period_s_ - 1e-4) {
     apply_teleop();
     tick(*sample);
     last_tick_s_ = now;
+    last_tick_sequence_ = sample->sequence;
   }
   report(false);
 }
@@ -155,7 +158,9 @@ void RemoteSession::tick(const RobotSample& sample) {
   state.time_s = sample.received_s - start_s_;
   const double t0 = steady_s();
   const session::TickOutput out = session_.step(state);
-  stats_.max_tick_s = std::max(stats_.max_tick_s, steady_s() - t0);
+  const double tick_s = steady_s() - t0;
+  stats_.max_tick_s = std::max(stats_.max_tick_s, tick_s);
+  stats_.total_tick_s += tick_s;
   ++stats_.ticks;
   last_state_ = state;
   control::ImpedanceCommand command = out.command;

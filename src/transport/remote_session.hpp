@@ -45,6 +45,7 @@ struct RemoteSessionStats {
   long guarded_commands = 0;  ///< robot commands the guard replaced by the last safe one
   long stale_pauses = 0;      ///< runs paused because the state went stale
   double max_tick_s = 0.0;    ///< the longest session tick (s)
+  double total_tick_s = 0.0;  ///< all session ticks together (s): their mean is total / ticks
 };
 
 /// Where the front end says what it is doing (stderr in the program, captured in tests).
@@ -84,6 +85,7 @@ class RemoteSession {
   double period_s_;
   double start_s_;
   double last_tick_s_ = -1e300;
+  long last_tick_sequence_ = 0;
   double last_report_s_ = -1e300;
   std::optional<control::RobotState> last_state_;
   Eigen::Vector3d teleop_sent_ = Eigen::Vector3d::Zero();

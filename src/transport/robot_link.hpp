@@ -14,6 +14,9 @@ struct RobotSample {
   control::RobotState state;  ///< time_s is the link's receive time, not the robot's clock
   bool has_joints = false;    ///< q_rad was received (joint states arrive on their own topic)
   double received_s = 0.0;
+  /// Counts the measurements the link received (1 for the first): a front end steps once per
+  /// measurement, never twice on the same one, so every command answers a new state.
+  long sequence = 0;
 };
 
 class RobotLink {

@@ -25,6 +25,7 @@ class FakeLink final : public RobotLink {
     s.state.q_rad << 0, -0.785, 0, -2.356, 0, 1.571, 0.785;
     s.has_joints = true;
     s.received_s = now;
+    s.sequence = sample ? sample->sequence + 1 : 1;
     sample = s;
   }
   std::optional<RobotSample> sample;
@@ -110,6 +111,22 @@ TEST(RemoteSession, AStaleStatePausesTheRunAndSendsNothing) {
   for (const control::ImpedanceCommand& c : f.link.sent) {
     EXPECT_TRUE(c.p_WD.allFinite() && c.stiffness.allFinite());
   }
+}
+
+TEST(RemoteSession, EveryCommandAnswersANewMeasurement) {
+  // The robot's poses arrive more slowly than the learner's rate: a turn that finds no new pose
+  // sends nothing, and the next pose is answered in the turn it arrives in.
+  Fixture f;
+  f.step(Eigen::Vector3d(0.4, 0, 0.3));
+  ASSERT_EQ(f.link.sent.size(), 1u);
+  f.link.now += 0.011;  // a period has passed, but no new pose
+  f.front->turn();
+  EXPECT_EQ(f.link.sent.size(), 1u) << "a tick on a pose already answered";
+  f.link.now += 0.004;
+  f.link.measure(Eigen::Vector3d(0.41, 0, 0.3));
+  f.front->turn();
+  ASSERT_EQ(f.link.sent.size(), 2u) << "the new pose waited for another period";
+  EXPECT_EQ(f.session->view().tick, 2);
 }
 
 TEST(RemoteSession, FinishSendsAHoldAtTheLastPose) {

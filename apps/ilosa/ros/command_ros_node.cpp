@@ -85,6 +85,8 @@ void run_ros_node(const RosNodeArgs& args) {
   out["guarded_commands"] = stats.guarded_commands;
   out["stale_pauses"] = stats.stale_pauses;
   out["max_tick_s"] = stats.max_tick_s;
+  out["mean_tick_s"] =
+      stats.ticks > 0 ? stats.total_tick_s / static_cast<double>(stats.ticks) : 0.0;
   out["rejected_messages"] = link.rejected_messages() + teleop.rejected_messages();
   out["phase"] = session::phase_name(session->phase());
   if (args.json) {
