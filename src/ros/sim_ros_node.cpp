@@ -117,6 +117,7 @@ class SimRosNode::Impl {
         options_.duration_s > 0.0 ? std::lround(options_.duration_s / period_s) : -1;
     const Clock::time_point start = Clock::now();
     Clock::time_point next = start;
+    epoch_ = ros::Time::now();
     for (long k = 0; (max_ticks < 0 || k < max_ticks) && !stop && ros::ok(); ++k) {
       if (reset_requested_.exchange(false)) reset_task();
       apply_pending_commands(stats);
@@ -131,8 +132,12 @@ class SimRosNode::Impl {
       }
       const control::RobotState& s = robot_->state();
       if (k % observe_every == 0) task_->observe(s, *robot_);
-      publish_state(s, k % joints_every == 0);
-      if (k % progress_every == 0) publish_progress();
+      // Stamped with the simulation's clock, as the real controller stamps the robot's state
+      // with the time it was measured: when the simulation falls behind the wall clock, a
+      // subscriber still knows the time between two states.
+      const ros::Time stamp = epoch_ + ros::Duration(static_cast<double>(k + 1) * period_s);
+      publish_state(s, stamp, k % joints_every == 0);
+      if (k % progress_every == 0) publish_progress(stamp);
       ++stats.ticks;
 
       next += period;
@@ -241,18 +246,27 @@ class SimRosNode::Impl {
     }
   }
 
-  void publish_state(const control::RobotState& s, bool with_joints) {
-    pose_pub_.publish(pose_message(s.p_WE_m, s.Q_WE, topics::kBaseFrame));
+  void publish_state(const control::RobotState& s, const ros::Time& stamp, bool with_joints) {
+    geometry_msgs::PoseStamped pose = pose_message(s.p_WE_m, s.Q_WE, topics::kBaseFrame);
+    pose.header.stamp = stamp;
+    pose_pub_.publish(pose);
     // What a force estimate of the real arm sees: the hand and the task's contacts.
     control::Vector6d F = s.F_ext_WE;
     F.head<3>() += task_->progress().contact_force_W_n;
-    wrench_pub_.publish(wrench_message(F, topics::kBaseFrame));
-    if (with_joints) joints_pub_.publish(joint_state_message(s));
+    geometry_msgs::WrenchStamped wrench = wrench_message(F, topics::kBaseFrame);
+    wrench.header.stamp = stamp;
+    wrench_pub_.publish(wrench);
+    if (with_joints) {
+      sensor_msgs::JointState joints = joint_state_message(s);
+      joints.header.stamp = stamp;
+      joints_pub_.publish(joints);
+    }
   }
 
-  void publish_progress() {
+  void publish_progress(const ros::Time& stamp) {
     const tasks::TaskProgress p = task_->progress();
     nlohmann::json j;
+    j["stamp_s"] = stamp.toSec();
     j["task"] = options_.task;
     j["success"] = p.success;
     j["done"] = p.done;
@@ -267,6 +281,7 @@ class SimRosNode::Impl {
   }
 
   SimRosOptions options_;
+  ros::Time epoch_;  ///< the ROS time of the simulation's start: stamps are epoch_ + its time
   std::unique_ptr<tasks::Task> task_;
   std::unique_ptr<control::SimbodyPanda> robot_;
   std::shared_ptr<HandWrenchSource> hand_;

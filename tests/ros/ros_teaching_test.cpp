@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 
 #include <cmath>
+#include <fstream>
 #include <iostream>
 
 #include <ros/service.h>
@@ -72,6 +73,9 @@ std::string phase_of(const std::optional<std::string>& status) {
   return nlohmann::json::parse(*status).value("phase", std::string());
 }
 
+/// The demonstration takes ~12 s of robot time; beyond this the simulation is not keeping up.
+constexpr double kDemonstrationWallLimitS = 60.0;
+
 TEST(RosTeaching, TaughtOverTopicsUnplugsAndAgreesWithTheInProcessTeacher) {
   const TeachingProtocol protocol;
   const InProcessResult reference = teach_in_process(protocol);
@@ -79,6 +83,7 @@ TEST(RosTeaching, TaughtOverTopicsUnplugsAndAgreesWithTheInProcessTeacher) {
             << reference.goal_error_m << " m, released " << reference.released << std::endl;
 
   RosMaster master;
+  std::ofstream(master.folder() + "/in_process_model.json") << reference.model.dump(1);
   const std::string record = master.folder() + "/record";
   ChildProcess sim({ilosa_program(), "sim-ros", "--task", protocol.task, "--json"},
                    master.folder() + "/sim-ros.log");
@@ -98,7 +103,10 @@ TEST(RosTeaching, TaughtOverTopicsUnplugsAndAgreesWithTheInProcessTeacher) {
 
   // Demonstrate: the node makes the controller passive, the teacher's hand drags the arm.
   ASSERT_EQ(ros_ctl(master, {"demonstrate"}), 0) << node.log();
-  teacher.demonstrate(0);
+  ASSERT_TRUE(teacher.demonstrate(0, kDemonstrationWallLimitS))
+      << "the demonstration did not finish within " << kDemonstrationWallLimitS
+      << " s of wall-clock time\n"
+      << sim.log() << node.log();
   ASSERT_EQ(ros_ctl(master, {"stop"}), 0) << node.log();
   EXPECT_EQ(teacher.progress().metrics["released"], 1.0) << "the demonstration unplugged";
   ASSERT_EQ(ros_ctl(master, {"train"}), 0) << node.log();
@@ -114,15 +122,22 @@ TEST(RosTeaching, TaughtOverTopicsUnplugsAndAgreesWithTheInProcessTeacher) {
     sleep_s(0.3);
     ASSERT_EQ(ros_ctl(master, {"reset"}), 0) << node.log();
   };
-  for (int round = 0; round < protocol.correction_rounds; ++round) {
-    back_to_start();
+  // The run's length is robot time from the node's "run"; the wall clock only limits the wait.
+  const double run_wall_limit_s = 3.0 * protocol.run_s + 10.0;
+  auto run = [&](bool correct) {
+    teacher.expect_run(protocol.run_s, correct);
     ASSERT_EQ(ros_ctl(master, {"run"}), 0) << node.log();
-    teacher.correct(protocol.run_s, /*correct=*/true);
+    ASSERT_TRUE(teacher.wait_run(run_wall_limit_s))
+        << "the run did not end within " << run_wall_limit_s << " s of wall-clock time\n"
+        << sim.log() << node.log();
+  };
+  for (int round = 0; round < protocol.correction_rounds; ++round) {
+    ASSERT_NO_FATAL_FAILURE(back_to_start());
+    ASSERT_NO_FATAL_FAILURE(run(/*correct=*/true));
     ASSERT_EQ(ros_ctl(master, {"stop"}), 0) << node.log();
   }
-  back_to_start();
-  ASSERT_EQ(ros_ctl(master, {"run"}), 0) << node.log();
-  teacher.correct(protocol.run_s, /*correct=*/false);
+  ASSERT_NO_FATAL_FAILURE(back_to_start());
+  ASSERT_NO_FATAL_FAILURE(run(/*correct=*/false));
   const tasks::TaskProgress result = teacher.progress();
   ASSERT_EQ(ros_ctl(master, {"stop"}), 0) << node.log();
   const std::string model = master.folder() + "/model.json";

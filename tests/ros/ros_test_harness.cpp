@@ -4,11 +4,13 @@
 #include <fcntl.h>
 #include <netinet/in.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -57,10 +59,17 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::stri
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
+  const pid_t parent = ::getpid();
   pid_ = ::fork();
   if (pid_ < 0) throw std::runtime_error("fork failed for " + argv.front());
   if (pid_ == 0) {
     ::setpgid(0, 0);
+    // When the test dies without running its destructors (CTest's timeout kills it, or a
+    // crash), the kernel sends the child SIGTERM: roscore then stops the master and rosout it
+    // started, sim-ros and ros-node exit as on Ctrl-C. (The signal follows the forking thread:
+    // children are started from the test's main thread.)
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (::getppid() != parent) ::_exit(127);  // the test died before prctl took effect
     const int fd = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd >= 0) {
       ::dup2(fd, 1);
@@ -148,6 +157,10 @@ RosMaster::RosMaster() {
 RosMaster::~RosMaster() {
   if (core_) core_->stop(SIGINT, 10.0);
   core_.reset();
+  if (std::getenv("ILOSA_KEEP_ROS_TEST_DIR") != nullptr) {
+    std::fprintf(stderr, "kept %s (ILOSA_KEEP_ROS_TEST_DIR)\n", folder_.c_str());
+    return;
+  }
   const std::string command = "rm -rf '" + folder_ + "'";
   if (std::system(command.c_str()) != 0) {
     // A leftover temporary folder is not worth failing a test for.

@@ -3,7 +3,9 @@
 // 127.0.0.1 (ROS_MASTER_URI points there, ROS_HOME and ROS_LOG_DIR into a fresh temporary
 // folder, so nothing touches ~/.ros or another test's master), and child processes
 // (`ilosa sim-ros`, `ilosa ros-node`) in process groups of their own. Destructors stop them:
-// SIGTERM (SIGINT for roscore), then SIGKILL after a grace period.
+// SIGTERM (SIGINT for roscore), then SIGKILL after a grace period. A test killed without its
+// destructors (CTest's timeout) takes its children with it: each gets SIGTERM when it dies.
+// ILOSA_KEEP_ROS_TEST_DIR=1 keeps the temporary folder (logs, recordings) for a look afterwards.
 #include <sys/types.h>
 
 #include <memory>

@@ -1,6 +1,7 @@
 #include "teacher_over_topics.hpp"
 
 #include <chrono>
+#include <functional>
 #include <thread>
 
 #include <geometry_msgs/Vector3.h>
@@ -21,7 +22,20 @@ double steady_s() { return std::chrono::duration<double>(Clock::now().time_since
 /// The velocity estimate's low-pass: a person (and the teacher's damping) sees motion over a few
 /// milliseconds, not the jitter of 1 ms differences.
 constexpr double kVelocityFilter = 0.1;
+/// The session's policy period: the in-process teacher acts once per session tick.
 constexpr double kPolicyPeriodS = 0.01;
+
+bool wait_until(std::mutex& mutex, double wall_limit_s, const std::function<bool()>& done) {
+  const double deadline = steady_s() + wall_limit_s;
+  for (;;) {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (done()) return true;
+    }
+    if (steady_s() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
 
 }  // namespace
 
@@ -38,31 +52,83 @@ TeacherOverTopics::TeacherOverTopics(ros::NodeHandle& node, const tasks::Task& t
 }
 
 void TeacherOverTopics::on_pose(const geometry_msgs::PoseStamped& msg) {
-  const double now = steady_s();
+  const double t = msg.header.stamp.toSec();
   std::lock_guard<std::mutex> lock(mutex_);
   const Eigen::Vector3d p(msg.pose.position.x, msg.pose.position.y, msg.pose.position.z);
-  if (have_state_ && now > last_pose_s_) {
-    const Eigen::Vector3d v = (p - state_.p_WE_m) / (now - last_pose_s_);
+  if (have_state_ && t <= state_.time_s) return;  // not newer than the last one
+  if (have_state_) {
+    const Eigen::Vector3d v = (p - state_.p_WE_m) / (t - state_.time_s);
     state_.V_WE.head<3>() += kVelocityFilter * (v - state_.V_WE.head<3>());
   }
   state_.p_WE_m = p;
   state_.Q_WE = Eigen::Quaterniond(msg.pose.orientation.w, msg.pose.orientation.x,
                                    msg.pose.orientation.y, msg.pose.orientation.z);
-  // The wrist's damping would need the angular velocity; 0.5 Nms/rad of it is left out.
-  state_.time_s = now;
-  last_pose_s_ = now;
+  state_.time_s = t;
   have_state_ = true;
-  if (hand_) {
-    const control::Vector6d F = hand_->wrench(state_);
-    geometry_msgs::WrenchStamped w;
-    w.header.frame_id = topics::kBaseFrame;
-    w.wrench.force.x = F[0];
-    w.wrench.force.y = F[1];
-    w.wrench.force.z = F[2];
-    w.wrench.torque.x = F[3];
-    w.wrench.torque.y = F[4];
-    w.wrench.torque.z = F[5];
-    hand_pub_.publish(w);
+  if (mode_ == Mode::kIdle || t < next_period_s_ - 1e-9) return;
+  // One period per pose at most; a gap in the poses is not made up with a burst of decisions.
+  while (next_period_s_ <= t + 1e-9) next_period_s_ += kPolicyPeriodS;
+  if (mode_ == Mode::kDemonstrate) hand_period();
+  if (mode_ == Mode::kRun && run_started_) run_period();
+}
+
+void TeacherOverTopics::hand_period() {
+  // As teach_in_process does per session tick: done?, plan, then the hand's force, held until
+  // the next period (the session's hand input is a force on the TCP).
+  if (hand_->finished(state_.time_s)) {
+    let_go();
+    demonstration_done_ = true;
+    mode_ = Mode::kIdle;
+    return;
+  }
+  hand_->update(state_, kPolicyPeriodS);
+  const control::Vector6d F = hand_->wrench(state_);
+  geometry_msgs::WrenchStamped w;
+  w.header.frame_id = topics::kBaseFrame;
+  w.header.stamp = ros::Time(state_.time_s);
+  w.wrench.force.x = F[0];
+  w.wrench.force.y = F[1];
+  w.wrench.force.z = F[2];
+  hand_pub_.publish(w);
+}
+
+void TeacherOverTopics::run_period() {
+  if (state_.time_s >= run_end_s_ - 1e-9) {
+    let_go();
+    run_done_ = true;
+    mode_ = Mode::kIdle;
+    return;
+  }
+  if (!run_correct_) return;
+  const tasks::TeleopInput in =
+      teacher_.feedback(state_, progress_.value_or(tasks::TaskProgress{}));
+  // The offset every period (spacenav_node publishes continuously; the node reads a silent
+  // device as zero after 0.5 s), the button on a change.
+  geometry_msgs::Vector3 u;
+  u.x = in.u.x();
+  u.y = in.u.y();
+  u.z = in.u.z();
+  offset_pub_.publish(u);
+  u_sent_ = in.u;
+  if (in.goal_pressed != button_down_) {
+    sensor_msgs::Joy joy;
+    joy.buttons = {in.goal_pressed ? 1 : 0, 0};
+    joy_pub_.publish(joy);
+    button_down_ = in.goal_pressed;
+  }
+}
+
+void TeacherOverTopics::let_go() {
+  geometry_msgs::WrenchStamped zero;
+  zero.header.frame_id = topics::kBaseFrame;
+  hand_pub_.publish(zero);
+  if (!u_sent_.isZero()) offset_pub_.publish(geometry_msgs::Vector3());
+  u_sent_.setZero();
+  if (button_down_) {
+    sensor_msgs::Joy joy;
+    joy.buttons = {0, 0};
+    joy_pub_.publish(joy);
+    button_down_ = false;
   }
 }
 
@@ -78,23 +144,26 @@ void TeacherOverTopics::on_progress(const std_msgs::String& msg) {
   p.metrics = j["metrics"].get<std::map<std::string, double>>();
   std::lock_guard<std::mutex> lock(mutex_);
   progress_ = p;
+  progress_stamp_s_ = j.value("stamp_s", -1.0);
 }
 
 void TeacherOverTopics::on_status(const std_msgs::String& msg) {
+  const std::string phase = nlohmann::json::parse(msg.data).value("phase", std::string());
   std::lock_guard<std::mutex> lock(mutex_);
   status_ = msg.data;
+  if (phase == "run" && phase_ != "run" && mode_ == Mode::kRun && !run_started_ && have_state_) {
+    // The node took the command and steps the policy from the next pose on: the run's clock
+    // starts at the robot's time now.
+    run_started_ = true;
+    run_end_s_ = state_.time_s + run_duration_s_;
+    next_period_s_ = state_.time_s;
+    teacher_.begin_episode();
+  }
+  phase_ = phase;
 }
 
 bool TeacherOverTopics::wait_ready(double timeout_s) {
-  const double deadline = steady_s() + timeout_s;
-  while (steady_s() < deadline) {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (have_state_ && progress_) return true;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return false;
+  return wait_until(mutex_, timeout_s, [this] { return have_state_ && progress_.has_value(); });
 }
 
 control::RobotState TeacherOverTopics::state() {
@@ -112,60 +181,41 @@ std::optional<std::string> TeacherOverTopics::status() {
   return status_;
 }
 
-void TeacherOverTopics::demonstrate(int index) {
+bool TeacherOverTopics::demonstrate(int index, double wall_limit_s) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    hand_ = std::make_shared<tasks::DemonstrationHand>(task_, profile_, seed_, index, state_);
+    hand_ = std::make_unique<tasks::DemonstrationHand>(task_, profile_, seed_, index, state_);
+    demonstration_done_ = false;
+    next_period_s_ = state_.time_s;
+    mode_ = Mode::kDemonstrate;
   }
-  auto next = Clock::now();
-  for (;;) {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (hand_->finished(state_.time_s)) break;
-      hand_->update(state_, kPolicyPeriodS);
-    }
-    next += std::chrono::milliseconds(10);
-    std::this_thread::sleep_until(next);
-  }
+  const bool done = wait_until(mutex_, wall_limit_s, [this] { return demonstration_done_; });
   std::lock_guard<std::mutex> lock(mutex_);
+  if (!done) let_go();
+  mode_ = Mode::kIdle;
   hand_.reset();
-  geometry_msgs::WrenchStamped zero;
-  zero.header.frame_id = topics::kBaseFrame;
-  hand_pub_.publish(zero);  // the hand lets go
+  return done;
 }
 
-void TeacherOverTopics::correct(double duration_s, bool correct) {
-  teacher_.begin_episode();
-  auto next = Clock::now();
-  const auto end =
-      next + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(duration_s));
-  bool button_down = false;
-  while (Clock::now() < end) {
-    const control::RobotState s = state();
-    const tasks::TeleopInput in = teacher_.feedback(s, progress());
-    if (correct) {
-      geometry_msgs::Vector3 u;
-      u.x = in.u.x();
-      u.y = in.u.y();
-      u.z = in.u.z();
-      offset_pub_.publish(u);
-      if (in.goal_pressed != button_down) {
-        sensor_msgs::Joy joy;
-        joy.buttons = {in.goal_pressed ? 1 : 0, 0};
-        joy_pub_.publish(joy);
-        button_down = in.goal_pressed;
-      }
-    }
-    next += std::chrono::milliseconds(10);
-    std::this_thread::sleep_until(next);
-  }
-  geometry_msgs::Vector3 zero;
-  offset_pub_.publish(zero);
-  if (button_down) {
-    sensor_msgs::Joy joy;
-    joy.buttons = {0, 0};
-    joy_pub_.publish(joy);
-  }
+void TeacherOverTopics::expect_run(double duration_s, bool correct) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  run_duration_s_ = duration_s;
+  run_correct_ = correct;
+  run_started_ = false;
+  run_done_ = false;
+  // A latched status from before the command does not start the run: the phase must change.
+  if (phase_ == "run") phase_.clear();
+  mode_ = Mode::kRun;
+}
+
+bool TeacherOverTopics::wait_run(double wall_limit_s) {
+  const bool done = wait_until(mutex_, wall_limit_s, [this] {
+    return run_done_ && progress_stamp_s_ >= run_end_s_ - 1e-9;
+  });
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!done) let_go();
+  mode_ = Mode::kIdle;
+  return done;
 }
 
 }  // namespace ilosa::test

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "learners/config_io.hpp"
+#include "learners/model_file.hpp"
 #include "session/recording.hpp"
 #include "tasks/demonstration_hand.hpp"
 #include "tasks/teacher.hpp"
@@ -72,6 +73,7 @@ InProcessResult teach_in_process(const TeachingProtocol& protocol) {
   result.goal_error_m = progress.goal_error_m;
   const auto released = progress.metrics.find("released");
   result.released = released != progress.metrics.end() ? released->second : 0.0;
+  if (s->learner() != nullptr) result.model = learners::model_to_json(*s->learner());
   return result;
 }
 

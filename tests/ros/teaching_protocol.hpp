@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 namespace ilosa::test {
 
 struct TeachingProtocol {
@@ -22,6 +24,7 @@ struct InProcessResult {
   bool success = false;
   double goal_error_m = 0.0;
   double released = 0.0;
+  nlohmann::json model;  ///< the taught model (learners::model_to_json)
 };
 
 /// The protocol on a simulated session (make_simulated_session), the teacher acting at the
