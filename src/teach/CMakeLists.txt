@@ -9,11 +9,13 @@ ilosa_add_library(teach
     api_requests.cpp
     control_arbiter.cpp
     field_slice.cpp
+    run_playback.cpp
     realtime_loop.cpp
     scene_json.cpp
     static_files.cpp
     task_props.cpp
     teach_server.cpp
+    view_server.cpp
   PUBLIC_DEPS ilosa::session ilosa::report ilosa::control ilosa::common
     nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE_DEPS ${HTTPLIB_LINK_LIBRARIES})

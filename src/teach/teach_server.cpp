@@ -13,6 +13,7 @@
 #include "teach/api_requests.hpp"
 #include "teach/control_arbiter.hpp"
 #include "teach/field_slice.hpp"
+#include "teach/http_json.hpp"
 #include "teach/realtime_loop.hpp"
 #include "teach/scene_json.hpp"
 #include "teach/static_files.hpp"
@@ -28,16 +29,6 @@ constexpr std::size_t kWorkerThreads = 32;
 /// Bodies above kMaxRequestBytes are refused with a 400 by the parser; far larger ones are not
 /// even read (and get the same answer).
 constexpr std::size_t kPayloadLimitBytes = 1 << 20;
-
-void send_json(httplib::Response& res, int status, const nlohmann::json& body) {
-  res.status = status;
-  // With the charset, cpp-httplib does not compress it: a few hundred bytes, sent at once.
-  res.set_content(body.dump(), "application/json; charset=utf-8");
-}
-
-void send_error(httplib::Response& res, int status, const std::string& message) {
-  send_json(res, status, {{"error", message}});
-}
 
 bool is_loopback(const std::string& host) {
   return host == "127.0.0.1" || host == "localhost" || host == "::1";

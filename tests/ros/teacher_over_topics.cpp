@@ -209,9 +209,8 @@ void TeacherOverTopics::expect_run(double duration_s, bool correct) {
 }
 
 bool TeacherOverTopics::wait_run(double wall_limit_s) {
-  const bool done = wait_until(mutex_, wall_limit_s, [this] {
-    return run_done_ && progress_stamp_s_ >= run_end_s_ - 1e-9;
-  });
+  const bool done = wait_until(
+      mutex_, wall_limit_s, [this] { return run_done_ && progress_stamp_s_ >= run_end_s_ - 1e-9; });
   std::lock_guard<std::mutex> lock(mutex_);
   if (!done) let_go();
   mode_ = Mode::kIdle;

@@ -10,6 +10,13 @@ target_compile_options(teach_test PRIVATE ${HTTPLIB_TEST_CFLAGS_OTHER})
 # Real time: the server's loop keeps the clock, so these run alone.
 gtest_discover_tests(teach_test TEST_PREFIX "teach." WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
+# Playback of a recorded run: not real-time, runs beside other tests.
+add_executable(view_test view_test.cpp)
+target_link_libraries(view_test PRIVATE ilosa::teach GTest::gtest_main ilosa_compile_options
+  ${HTTPLIB_TEST_LINK_LIBRARIES})
+target_compile_options(view_test PRIVATE ${HTTPLIB_TEST_CFLAGS_OTHER})
+gtest_discover_tests(view_test TEST_PREFIX "teach." WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  DISCOVERY_TIMEOUT 60)
 
 find_program(NODE_EXECUTABLE node)
 if(NODE_EXECUTABLE)
@@ -24,5 +31,11 @@ if(NODE_EXECUTABLE)
         ${CMAKE_CURRENT_BINARY_DIR}/browser_e2e ${CMAKE_CURRENT_BINARY_DIR}/teach.png
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(teach.browser_end_to_end PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
+    # Playback in the page: the slider moves the drawn robot (a recorded run, no real time).
+    add_test(NAME teach.view_browser
+      COMMAND ${NODE_EXECUTABLE} web/test/view_e2e.mjs $<TARGET_FILE:ilosa>
+        tests/teach/data/run-unplug ${CMAKE_CURRENT_BINARY_DIR}/view.png
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(teach.view_browser PROPERTIES TIMEOUT 180)
   endif()
 endif()

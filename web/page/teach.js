@@ -3,6 +3,10 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { draggedHandForce, KeyRamp, TELEOP_KEYS, COMMAND_KEYS } from '/static/input_mapping.js';
+import { startPlayback, viewPanelRows } from '/static/playback.js';
+
+// Set by /api/scene when the page plays a recorded run (`ilosa view`) instead of a session.
+let viewSummary = null;
 
 const clientId = sessionStorage.getItem('ilosaClient') ||
   (() => { const id = 'tab-' + Math.random().toString(36).slice(2, 10);
@@ -154,7 +158,7 @@ trailGeometry.setAttribute('position', new THREE.BufferAttribute(new Float32Arra
 const trail = new THREE.Line(trailGeometry, new THREE.LineBasicMaterial({ color: 0x66e0ff }));
 trail.frustumCulled = false;
 scene.add(trail);
-let trailCount = 0, lastPhase = null;
+let trailCount = 0, lastPhase = null, lastRow = null;
 const attractor = new THREE.Mesh(new THREE.SphereGeometry(0.014, 16, 12), new THREE.MeshBasicMaterial({ color: 0xff5050 }));
 scene.add(attractor);
 const attractorLineGeometry = new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(), new THREE.Vector3()]);
@@ -238,7 +242,7 @@ function showPanel(s) {
   const mine = !s.controller || s.controller === clientId;
   $('readonly').hidden = mine;
   $('readonly').textContent = mine ? '' : 'another tab or client (' + s.controller + ') has control: this tab watches read-only';
-  const rows = [
+  const rows = viewSummary ? viewPanelRows(s, fmt, viewSummary) : [
     ['t', fmt(s.t, 2) + ' s'], ['real-time factor', fmt(s.real_time_factor, 2) + ' (speed ' + s.speed + ')'],
     ['missed deadlines', s.missed_deadlines], ['database', s.n_data + ' points, ' + s.demonstrations + ' demo(s)' +
       (s.phase === 'demonstrate' ? ', recording ' + s.demonstration_samples : '')],
@@ -298,8 +302,12 @@ function applyFrame(s) {
     m.quaternion.copy(q).multiply(new THREE.Quaternion(l[4], l[5], l[6], l[3]));
   });
   // A new trail for each demonstration and run, so that it shows this motion only.
-  if (s.phase !== lastPhase && (s.phase === 'demonstrate' || s.phase === 'run')) trailCount = 0;
-  lastPhase = s.phase;
+  // (A recorded run: for each episode; and anew after a jump of the slider.)
+  const motion = viewSummary ? s.phase + s.episode : s.phase;
+  const jumped = viewSummary && probe.state && lastRow !== null && Math.abs(s.row - lastRow) > 50;
+  if ((motion !== lastPhase && (viewSummary || s.phase === 'demonstrate' || s.phase === 'run')) || jumped) trailCount = 0;
+  lastPhase = motion;
+  lastRow = viewSummary ? s.row : null;
   const pos = trailGeometry.attributes.position;
   if (trailCount === 0 || tcp.distanceTo(new THREE.Vector3().fromBufferAttribute(pos, (trailCount - 1) % TRAIL)) > 0.002) {
     if (trailCount >= TRAIL) { pos.array.copyWithin(0, 3); trailCount = TRAIL - 1; }
@@ -377,7 +385,7 @@ setInterval(() => {
   if (u.some((x, i) => x !== lastSent[i])) { lastSent = u; sendInput({ teleop: u }); }
 }, 20);
 window.addEventListener('keydown', (e) => {
-  if (e.target.tagName === 'INPUT') return;
+  if (viewSummary || e.target.tagName === 'INPUT') return;
   const key = e.key.toLowerCase();
   if (TELEOP_KEYS[key]) {
     e.preventDefault();
@@ -400,7 +408,8 @@ let fieldBusy = false;
 setInterval(async () => {
   if (fieldBusy || !probe.state || !probe.state.has_learner) { if (probe.state && !probe.state.has_learner) drawField(null); return; }
   fieldBusy = true;
-  try { const r = await fetch(withToken('/api/field')); if (r.ok) drawField(await r.json()); } catch (e) { /* next time */ }
+  const route = viewSummary ? '/api/field?row=' + probe.state.row : '/api/field';
+  try { const r = await fetch(withToken(route)); if (r.ok) drawField(await r.json()); } catch (e) { /* next time */ }
   fieldBusy = false;
 }, 250);
 
@@ -433,4 +442,13 @@ function animate(now) {
   renderer.render(scene, camera);
 }
 
-fetch(withToken('/api/scene')).then((r) => r.json()).then((s) => { buildScene(s); connect(); animate(); });
+fetch(withToken('/api/scene')).then((r) => r.json()).then((s) => {
+  buildScene(s);
+  if (s.view) {
+    viewSummary = s.view;
+    startPlayback(s.view, { applyFrame, withToken, probe, $ });
+  } else {
+    connect();
+  }
+  animate();
+});

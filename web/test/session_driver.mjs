@@ -8,9 +8,10 @@ import puppeteer from 'puppeteer-core';
 
 export const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
-// Starts the server on a free port; resolves with { url, child, exited } once it prints its URL.
-export function startServer(ilosa, args) {
-  const child = spawn(ilosa, ['teach', '--port', '0', ...args], { stdio: ['ignore', 'pipe', 'pipe'] });
+// Starts `ilosa teach` (or `ilosa view`: command 'view') on a free port; resolves with
+// { url, child, exited } once it prints its URL.
+export function startServer(ilosa, args, command = 'teach') {
+  const child = spawn(ilosa, [command, '--port', '0', ...args], { stdio: ['ignore', 'pipe', 'pipe'] });
   let output = '';
   const exited = new Promise((resolve) => child.on('exit', (code, signal) => resolve({ code, signal })));
   return new Promise((resolve, reject) => {
@@ -42,13 +43,14 @@ export async function launchBrowser() {
   return { browser, close };
 }
 
-export async function openPage(browser, url) {
+// Opens the page and waits for `minFrames` drawn states (a playback draws one until it moves).
+export async function openPage(browser, url, minFrames = 6) {
   const page = await browser.newPage();
   const errors = [];
   page.on('pageerror', (e) => errors.push(String(e)));
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   await page.goto(url, { waitUntil: 'load' });
-  await page.waitForFunction(() => window.__ilosa && window.__ilosa.frames > 5, { timeout: 30000 });
+  await page.waitForFunction((n) => window.__ilosa && window.__ilosa.frames >= n, { timeout: 30000 }, minFrames);
   return { page, errors };
 }
 
