@@ -33,14 +33,14 @@ if(ILOSA_BUILD_TESTS)
 endif()
 
 # Libraries, lowest layer first (see docs/architecture.md).
-foreach(layer common kernels hyperopt gp learners control tasks session viz experiments lasa report teach)
+foreach(layer common kernels hyperopt gp learners control tasks session transport viz experiments lasa report teach)
   if(EXISTS "${PROJECT_SOURCE_DIR}/src/${layer}/CMakeLists.txt")
     add_subdirectory(src/${layer})
   endif()
 endforeach()
 
-# The transports of robots outside the process (above session: they are its front ends' links).
-foreach(layer transport ros)
+# ROS 1, when it is found (the transport layer above is plain C++ and built with the rest).
+foreach(layer ros)
   if(EXISTS "${PROJECT_SOURCE_DIR}/src/${layer}/CMakeLists.txt")
     add_subdirectory(src/${layer})
   endif()

@@ -15,6 +15,7 @@
 #include "learners/model_file.hpp"
 #include "session/recording.hpp"
 #include "tasks/task_registry.hpp"
+#include "teach/spacenav_input.hpp"
 #include "teach/static_files.hpp"
 #include "teach/teach_server.hpp"
 
@@ -78,6 +79,9 @@ void run_teach(const TeachArgs& args) {
 
   teach::TeachServer server(session::make_simulated_session(setup), setup, options);
   server.start();
+  std::string spacenav_message;
+  const teach::SpacenavInput spacenav(server, spacenav_message);
+  std::cout << "ilosa teach: " << spacenav_message << std::endl;
   std::cout << "ilosa teach: task " << setup.task << ", open " << server.url() << "  (Ctrl-C stops)"
             << std::endl;
   int signal_number = 0;

@@ -12,11 +12,12 @@ ilosa_add_library(teach
     run_playback.cpp
     realtime_loop.cpp
     scene_json.cpp
+    spacenav_input.cpp
     static_files.cpp
     task_props.cpp
     teach_server.cpp
     view_server.cpp
-  PUBLIC_DEPS ilosa::session ilosa::report ilosa::control ilosa::common
+  PUBLIC_DEPS ilosa::session ilosa::transport ilosa::report ilosa::control ilosa::common
     nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE_DEPS ${HTTPLIB_LINK_LIBRARIES})
 # The library was built with these (TLS, compression): the header must see the same ones.

@@ -114,10 +114,10 @@ class TeachServer::Impl {
     return id.empty() ? std::string("api") : id.substr(0, 64);
   }
 
-  // Control, flood guard, then the inputs one by one under the session's lock.
-  void apply(const httplib::Request& req, httplib::Response& res,
-             const std::vector<session::SessionInput>& inputs) {
-    const std::string client = client_of(req);
+  // Control, flood guard, then the inputs one by one under the session's lock; the HTTP status
+  // and the reply (or the error).
+  int apply_inputs(const std::string& client, const std::vector<session::SessionInput>& inputs,
+                   nlohmann::json& reply) {
     ControlArbiter::Verdict verdict;
     std::string holder;
     {
@@ -125,17 +125,20 @@ class TeachServer::Impl {
       verdict = arbiter.request(client, now_s());
       holder = arbiter.holder(now_s());
     }
-    if (verdict == ControlArbiter::Verdict::kOtherHasControl)
-      return send_error(res, 409,
-                        "another client (" + holder +
-                            ") has control; this one watches read-only until it has been "
-                            "silent for 10 s");
-    if (verdict == ControlArbiter::Verdict::kTooManyRequests)
-      return send_error(res, 429, "too many requests: at most 200 per second");
+    if (verdict == ControlArbiter::Verdict::kOtherHasControl) {
+      reply = {{"error", "another client (" + holder +
+                             ") has control; this one watches read-only until it has been "
+                             "silent for 10 s"}};
+      return 409;
+    }
+    if (verdict == ControlArbiter::Verdict::kTooManyRequests) {
+      reply = {{"error", "too many requests: at most 200 per second"}};
+      return 429;
+    }
     const bool training = inputs.size() == 1 && inputs[0].kind == session::InputKind::kCommand &&
                           inputs[0].command == session::SessionCommand::kTrain;
     if (training) busy = "training";
-    nlohmann::json reply;
+    int status = 200;
     try {
       std::lock_guard<std::mutex> guard(lock);
       for (const auto& in : inputs) {
@@ -149,14 +152,21 @@ class TeachServer::Impl {
                {"phase", session::phase_name(session->phase())},
                {"notice", session->view().notice}};
     } catch (const InvalidInput& e) {
-      busy = nullptr;
-      return send_error(res, 400, e.what());
+      reply = {{"error", e.what()}};
+      status = 400;
     } catch (const NumericalError& e) {
-      busy = nullptr;
-      return send_error(res, 500, std::string("numerical failure: ") + e.what());
+      reply = {{"error", std::string("numerical failure: ") + e.what()}};
+      status = 500;
     }
     busy = nullptr;
-    send_json(res, 200, reply);
+    return status;
+  }
+
+  void apply(const httplib::Request& req, httplib::Response& res,
+             const std::vector<session::SessionInput>& inputs) {
+    nlohmann::json reply;
+    const int status = apply_inputs(client_of(req), inputs, reply);
+    send_json(res, status, reply);
   }
 
   // Under the session's lock: the log so far, ended at this tick, and the model, so that the
@@ -339,6 +349,15 @@ void TeachServer::stop() {
   m.session->finish_log();
   if (!m.options.record_dir.empty())
     session::write_recording_state(m.options.record_dir, *m.session);
+}
+
+bool TeachServer::local_input(const std::string& client,
+                              const std::vector<session::SessionInput>& inputs,
+                              std::string& error) {
+  nlohmann::json reply;
+  const bool ok = impl_->apply_inputs(client, inputs, reply) == 200;
+  error = ok ? std::string() : reply.value("error", std::string());
+  return ok;
 }
 
 std::string TeachServer::url() const {

@@ -12,6 +12,7 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "session/recording.hpp"
 #include "session/teaching_session.hpp"
@@ -45,6 +46,10 @@ class TeachServer {
   /// Idempotent: stops serving and stepping, ends the log and writes the recording.
   void stop();
   int port() const { return port_; }
+  /// Inputs from a device of this machine (the 3-D mouse) as client `client`, under the same
+  /// rules as a request (control, flood guard); false with `error` when refused.
+  bool local_input(const std::string& client, const std::vector<session::SessionInput>& inputs,
+                   std::string& error);
   /// The page's address (with the token when there is one).
   std::string url() const;
 

@@ -130,27 +130,15 @@ void RemoteSession::apply_teleop() {
   Eigen::Vector3d u = Eigen::Vector3d::Zero();
   const std::optional<TeleopReading> offset = teleop_->latest_offset();
   if (offset && link_.now_s() - offset->received_s <= options_.teleop_timeout_s) u = offset->u;
-  if (u != teleop_sent_) {
-    session_.input(session::SessionInput::teleop(u));
-    teleop_sent_ = u;
-  }
-  // The SpaceNavigator's buttons: a press of the first labels the goal (in a run), of the second
-  // pauses / resumes a run.
-  const std::optional<ButtonReading> buttons = teleop_->latest_buttons();
-  if (!buttons) return;
-  try {
-    if (buttons->pressed[0] && !buttons_before_[0]) {
-      session_.input(session::SessionInput::goal());
-      log_("button 0: goal");
+  for (const session::SessionInput& in : teleop_inputs_.take(u, teleop_->latest_buttons())) {
+    try {
+      session_.input(in);
+      if (in.kind != session::InputKind::kTeleop)
+        log_(in.kind == session::InputKind::kGoal ? "button 0: goal" : "button 1: pause");
+    } catch (const InvalidInput& e) {
+      log_(std::string("button refused: ") + e.what());
     }
-    if (buttons->pressed[1] && !buttons_before_[1]) {
-      session_.input(session::SessionInput::make_command(session::SessionCommand::kPause));
-      log_("button 1: pause");
-    }
-  } catch (const InvalidInput& e) {
-    log_(std::string("button refused: ") + e.what());
   }
-  buttons_before_ = buttons->pressed;
 }
 
 void RemoteSession::tick(const RobotSample& sample) {

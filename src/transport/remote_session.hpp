@@ -19,6 +19,7 @@
 #include "transport/command_guard.hpp"
 #include "transport/remote_command.hpp"
 #include "transport/robot_link.hpp"
+#include "transport/teleop_inputs.hpp"
 #include "transport/teleop_source.hpp"
 
 namespace ilosa::transport {
@@ -88,8 +89,7 @@ class RemoteSession {
   long last_tick_sequence_ = 0;
   double last_report_s_ = -1e300;
   std::optional<control::RobotState> last_state_;
-  Eigen::Vector3d teleop_sent_ = Eigen::Vector3d::Zero();
-  std::array<bool, 2> buttons_before_ = {false, false};
+  TeleopInputs teleop_inputs_;
   std::string last_command_;
   std::string last_error_;
   std::string health_ = "none";
