@@ -212,11 +212,13 @@ class TeachServer::Impl {
         "text/event-stream",
         [this, links, last_sent, next_send](std::size_t, httplib::DataSink& sink) {
           if (stopping) return false;
-          // At most every kStreamPeriodS, and at once when a tick or an input changed the state
-          // (an input shows in the next event, not a period later).
-          std::this_thread::sleep_until(*next_send);
+          // A tick's state at most every kStreamPeriodS; an input's effect at once, without
+          // waiting for the period (the key round trip would otherwise carry up to a period).
           {
             std::unique_lock<std::mutex> guard(snapshot_lock);
+            snapshot_changed.wait_until(guard, *next_send, [&] {
+              return stopping || snapshot.last_input != last_sent->second;
+            });
             snapshot_changed.wait_for(guard, std::chrono::milliseconds(200), [&] {
               return stopping || snapshot.tick != last_sent->first ||
                      snapshot.last_input != last_sent->second;
