@@ -156,14 +156,28 @@ TEST(RosTeaching, TaughtOverTopicsUnplugsAndAgreesWithTheInProcessTeacher) {
   const int sim_status = sim.stop(SIGTERM, 10.0);
   EXPECT_TRUE(WIFEXITED(sim_status) && WEXITSTATUS(sim_status) == 0) << sim.log();
   std::cout << "ros-node: " << node.log() << "\nsim-ros: " << sim.log() << "\n";
-  // The recording replays to the same model, as `ilosa teach --replay` would: the same
-  // counters and databases. Not bit for bit across processes: the GP training's last digits
-  // differ between the node's process and this one (~1e-14 relative, BLAS summation order), so
-  // numbers are compared to 1e-9.
+  // The recording replays in another process, `ilosa teach --replay`, to the node's model byte
+  // for byte.
+  const std::string replayed_path = master.folder() + "/replayed-model.json";
+  ChildProcess replay({ilosa_program(), "teach", "--replay", record, "--out", replayed_path},
+                      master.folder() + "/replay.log");
+  int replay_status = 0;
+  ASSERT_TRUE(replay.wait_exit(120.0, replay_status)) << "the replay did not finish in 120 s";
+  ASSERT_TRUE(WIFEXITED(replay_status) && WEXITSTATUS(replay_status) == 0) << replay.log();
+  EXPECT_EQ(read_text(replayed_path), read_text(record + "/model.json"))
+      << "the replay in a fresh process differs from the node's model\n"
+      << replay.log();
+  // In this process, which trained the in-process reference first, the same replay agrees to
+  // ~1e-14 relative, not bit for bit: the training's last digits depend on what the process did
+  // before (the heap's layout under OpenBLAS's kernels is the suspect; not proven), so here the
+  // counters are compared exactly and the numbers to 1e-9.
   const std::unique_ptr<session::TeachingSession> replayed = session::replay_recording(record);
   ASSERT_NE(replayed->learner(), nullptr);
   const nlohmann::json replayed_model = learners::model_to_json(*replayed->learner());
   const nlohmann::json live_model = nlohmann::json::parse(read_text(record + "/model.json"));
+  std::cout << "replay in this process: "
+            << (replayed_model == live_model ? "identical to" : "differs in the last digits from")
+            << " the node's model" << std::endl;
   EXPECT_EQ(replayed_model["counters"], live_model["counters"]);
   EXPECT_TRUE(numbers_agree(replayed_model["database"], live_model["database"], 1e-9));
   EXPECT_TRUE(numbers_agree(replayed_model["theta"], live_model["theta"], 1e-9));
