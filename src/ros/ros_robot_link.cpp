@@ -42,6 +42,7 @@ void RosRobotLink::on_pose(const geometry_msgs::PoseStamped& msg) {
     latest_->state.p_WE_m = pose.p_m;
     latest_->state.Q_WE = pose.Q;
     latest_->received_s = now_s();
+    latest_->stamp_s = msg.header.stamp.toSec();
     latest_->state.time_s = latest_->received_s;
     ++pose_count_;
     latest_->sequence = pose_count_;

@@ -95,11 +95,17 @@ void RemoteSession::turn() {
   // A tick only on a measurement not yet answered: ticking on a timer instead would answer an
   // old pose and then make the next one wait for the following period.
   if (health == StateHealth::kFresh && sample->has_joints &&
-      sample->sequence != last_tick_sequence_ && now - last_tick_s_ >= period_s_ - 1e-4) {
-    apply_teleop();
-    tick(*sample);
-    last_tick_s_ = now;
-    last_tick_sequence_ = sample->sequence;
+      sample->sequence != last_tick_sequence_) {
+    // The period on the robot's clock when it stamps its states (a robot restarted with an
+    // earlier clock starts the count anew), else on the arrival times.
+    const double t = sample->stamp_s > 0.0 ? sample->stamp_s : sample->received_s;
+    if (t < last_tick_s_) last_tick_s_ = -1e300;
+    if (t - last_tick_s_ >= period_s_ - 1e-4) {
+      apply_teleop();
+      tick(*sample);
+      last_tick_s_ = t;
+      last_tick_sequence_ = sample->sequence;
+    }
   }
   report(false);
 }
@@ -143,7 +149,12 @@ void RemoteSession::apply_teleop() {
 
 void RemoteSession::tick(const RobotSample& sample) {
   control::RobotState state = sample.state;
-  state.time_s = sample.received_s - start_s_;
+  if (sample.stamp_s > 0.0) {
+    if (first_stamp_s_ < 0.0) first_stamp_s_ = sample.stamp_s;
+    state.time_s = sample.stamp_s - first_stamp_s_;
+  } else {
+    state.time_s = sample.received_s - start_s_;
+  }
   const double t0 = steady_s();
   const session::TickOutput out = session_.step(state);
   const double tick_s = steady_s() - t0;

@@ -85,8 +85,9 @@ class RemoteSession {
   RemoteSessionStats stats_;
   double period_s_;
   double start_s_;
-  double last_tick_s_ = -1e300;
+  double last_tick_s_ = -1e300;  ///< on the robot's clock when it stamps, else arrival
   long last_tick_sequence_ = 0;
+  double first_stamp_s_ = -1.0;  ///< the robot's clock at the first tick, when it stamps
   double last_report_s_ = -1e300;
   std::optional<control::RobotState> last_state_;
   TeleopInputs teleop_inputs_;

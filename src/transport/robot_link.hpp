@@ -14,6 +14,10 @@ struct RobotSample {
   control::RobotState state;  ///< time_s is the link's receive time, not the robot's clock
   bool has_joints = false;    ///< q_rad was received (joint states arrive on their own topic)
   double received_s = 0.0;
+  /// The robot's clock at the measurement (the message's stamp, s), 0 when it sent none. The
+  /// front end measures its period and the session's time on it, so that the learner steps on
+  /// the robot's time as in-process, whatever the delays of the messages.
+  double stamp_s = 0.0;
   /// Counts the measurements the link received (1 for the first): a front end steps once per
   /// measurement, never twice on the same one, so every command answers a new state.
   long sequence = 0;

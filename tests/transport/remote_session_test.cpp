@@ -129,6 +129,21 @@ TEST(RemoteSession, EveryCommandAnswersANewMeasurement) {
   EXPECT_EQ(f.session->view().tick, 2);
 }
 
+TEST(RemoteSession, TheLearnersPeriodIsMeasuredOnTheRobotsClock) {
+  // The robot stamps its poses 1 ms apart, but they arrive 1.2 ms apart (a backlog): the learner
+  // still steps every 10 ms of the robot's time, and the session's time is the robot's.
+  Fixture f;
+  const double start = f.link.now;
+  for (int k = 0; k <= 20; ++k) {
+    f.link.now = start + 0.0012 * k;
+    f.link.measure(Eigen::Vector3d(0.4, 0, 0.3));
+    f.link.sample->stamp_s = 1000.0 + 0.001 * k;
+    f.front->turn();
+  }
+  EXPECT_EQ(f.front->stats().ticks, 3) << "at the poses stamped 0, 10 and 20 ms";
+  EXPECT_NEAR(f.session->view().time_s, 0.020, 1e-9);
+}
+
 TEST(RemoteSession, FinishSendsAHoldAtTheLastPose) {
   Fixture f;
   f.command("demonstrate");
