@@ -92,11 +92,20 @@ void RemoteSession::turn() {
     ++stats_.stale_pauses;
     log_("run paused: no fresh robot state");
   }
+  // A tick only on a measurement not yet answered: ticking on a timer instead would answer an
+  // old pose and then make the next one wait for the following period.
   if (health == StateHealth::kFresh && sample->has_joints &&
-      now - last_tick_s_ >= period_s_ - 1e-4) {
-    apply_teleop();
-    tick(*sample);
-    last_tick_s_ = now;
+      sample->sequence != last_tick_sequence_) {
+    // The period on the robot's clock when it stamps its states (a robot restarted with an
+    // earlier clock starts the count anew), else on the arrival times.
+    const double t = sample->stamp_s > 0.0 ? sample->stamp_s : sample->received_s;
+    if (t < last_tick_s_) last_tick_s_ = -1e300;
+    if (t - last_tick_s_ >= period_s_ - 1e-4) {
+      apply_teleop();
+      tick(*sample);
+      last_tick_s_ = t;
+      last_tick_sequence_ = sample->sequence;
+    }
   }
   report(false);
 }
@@ -127,35 +136,30 @@ void RemoteSession::apply_teleop() {
   Eigen::Vector3d u = Eigen::Vector3d::Zero();
   const std::optional<TeleopReading> offset = teleop_->latest_offset();
   if (offset && link_.now_s() - offset->received_s <= options_.teleop_timeout_s) u = offset->u;
-  if (u != teleop_sent_) {
-    session_.input(session::SessionInput::teleop(u));
-    teleop_sent_ = u;
-  }
-  // The SpaceNavigator's buttons: a press of the first labels the goal (in a run), of the second
-  // pauses / resumes a run.
-  const std::optional<ButtonReading> buttons = teleop_->latest_buttons();
-  if (!buttons) return;
-  try {
-    if (buttons->pressed[0] && !buttons_before_[0]) {
-      session_.input(session::SessionInput::goal());
-      log_("button 0: goal");
+  for (const session::SessionInput& in : teleop_inputs_.take(u, teleop_->latest_buttons())) {
+    try {
+      session_.input(in);
+      if (in.kind != session::InputKind::kTeleop)
+        log_(in.kind == session::InputKind::kGoal ? "button 0: goal" : "button 1: pause");
+    } catch (const InvalidInput& e) {
+      log_(std::string("button refused: ") + e.what());
     }
-    if (buttons->pressed[1] && !buttons_before_[1]) {
-      session_.input(session::SessionInput::make_command(session::SessionCommand::kPause));
-      log_("button 1: pause");
-    }
-  } catch (const InvalidInput& e) {
-    log_(std::string("button refused: ") + e.what());
   }
-  buttons_before_ = buttons->pressed;
 }
 
 void RemoteSession::tick(const RobotSample& sample) {
   control::RobotState state = sample.state;
-  state.time_s = sample.received_s - start_s_;
+  if (sample.stamp_s > 0.0) {
+    if (first_stamp_s_ < 0.0) first_stamp_s_ = sample.stamp_s;
+    state.time_s = sample.stamp_s - first_stamp_s_;
+  } else {
+    state.time_s = sample.received_s - start_s_;
+  }
   const double t0 = steady_s();
   const session::TickOutput out = session_.step(state);
-  stats_.max_tick_s = std::max(stats_.max_tick_s, steady_s() - t0);
+  const double tick_s = steady_s() - t0;
+  stats_.max_tick_s = std::max(stats_.max_tick_s, tick_s);
+  stats_.total_tick_s += tick_s;
   ++stats_.ticks;
   last_state_ = state;
   control::ImpedanceCommand command = out.command;

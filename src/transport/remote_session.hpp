@@ -19,6 +19,7 @@
 #include "transport/command_guard.hpp"
 #include "transport/remote_command.hpp"
 #include "transport/robot_link.hpp"
+#include "transport/teleop_inputs.hpp"
 #include "transport/teleop_source.hpp"
 
 namespace ilosa::transport {
@@ -45,6 +46,7 @@ struct RemoteSessionStats {
   long guarded_commands = 0;  ///< robot commands the guard replaced by the last safe one
   long stale_pauses = 0;      ///< runs paused because the state went stale
   double max_tick_s = 0.0;    ///< the longest session tick (s)
+  double total_tick_s = 0.0;  ///< all session ticks together (s): their mean is total / ticks
 };
 
 /// Where the front end says what it is doing (stderr in the program, captured in tests).
@@ -83,11 +85,12 @@ class RemoteSession {
   RemoteSessionStats stats_;
   double period_s_;
   double start_s_;
-  double last_tick_s_ = -1e300;
+  double last_tick_s_ = -1e300;  ///< on the robot's clock when it stamps, else arrival
+  long last_tick_sequence_ = 0;
+  double first_stamp_s_ = -1.0;  ///< the robot's clock at the first tick, when it stamps
   double last_report_s_ = -1e300;
   std::optional<control::RobotState> last_state_;
-  Eigen::Vector3d teleop_sent_ = Eigen::Vector3d::Zero();
-  std::array<bool, 2> buttons_before_ = {false, false};
+  TeleopInputs teleop_inputs_;
   std::string last_command_;
   std::string last_error_;
   std::string health_ = "none";
