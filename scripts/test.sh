@@ -1,9 +1,14 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs every test with CTest.
-# Usage: scripts/test.sh [release|asan]
+# Usage: scripts/test.sh [release|asan|fuzz]
+#   fuzz: the libFuzzer targets under ASan + UBSan for a bounded time each (scripts/fuzz.sh;
+#   ILOSA_FUZZ_SECONDS per target, default 20, as CI runs them).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 preset="${1:-release}"
+if [[ "$preset" == fuzz ]]; then
+  exec bash "$root/scripts/fuzz.sh" --seconds "${ILOSA_FUZZ_SECONDS:-20}"
+fi
 bash "$root/scripts/build.sh" "$preset"
 cd "$root"
 ctest --preset "$preset" -j "$(nproc)"

@@ -17,6 +17,7 @@
 
 #include "common/errors.hpp"
 #include "ilosa/command_registry.hpp"
+#include "ilosa/output_paths.hpp"
 #include "lasa/lasa_config.hpp"
 #include "lasa/shape_run.hpp"
 
@@ -47,6 +48,8 @@ void run_lasa(const LasaArguments& args) {
           "lasa: give exactly one of --data SHAPE.csv or --all FOLDER");
   const lasa::LasaConfig config =
       args.config.empty() ? lasa::LasaConfig{} : lasa::read_lasa_config(args.config);
+  // Before the (long) learning: an --out that cannot be created is refused at once.
+  require_creatable_folder({"--out", args.out});
   if (!args.data.empty()) {
     run_one(args.data, args.out, config);
     return;
@@ -59,6 +62,9 @@ void run_lasa(const LasaArguments& args) {
       files.push_back(entry.path().string());
   std::sort(files.begin(), files.end());
   require(!files.empty(), "lasa: --all '", args.all, "' holds no .csv file");
+  // Every shape is read before the first is learned, so that a bad file is refused before any
+  // output is written (rather than after the shapes before it, with no summary).
+  for (const auto& file : files) lasa::load_shape(file, config.unit_m);
   std::vector<lasa::SummaryRow> rows;
   for (const auto& file : files) {
     const std::string name = std::filesystem::path(file).stem().string();

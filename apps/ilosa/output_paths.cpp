@@ -50,4 +50,16 @@ void require_writable_file(const FileArgument& output) {
           "': the folder '", folder.string(), "' is not writable");
 }
 
+void require_creatable_folder(const FileArgument& output) {
+  std::error_code error;
+  require(!output.path.empty(), output.option, ": the path is empty");
+  fs::path existing = fs::absolute(output.path, error);
+  while (!fs::exists(existing, error) && existing.has_relative_path())
+    existing = existing.parent_path();
+  require(fs::is_directory(existing, error), output.option, " '", output.path, "': '",
+          existing.string(), "' is a file, not a folder");
+  require(::access(existing.c_str(), W_OK | X_OK) == 0, output.option, " '", output.path,
+          "': the folder '", existing.string(), "' is not writable");
+}
+
 }  // namespace ilosa::app

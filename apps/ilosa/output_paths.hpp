@@ -24,4 +24,9 @@ void require_distinct_files(const std::vector<FileArgument>& inputs,
 /// its folder is missing, is not a folder, or is not writable, or the path is a folder.
 void require_writable_file(const FileArgument& output);
 
+/// Throws InvalidInput naming the option and the path if the output folder can be neither used
+/// nor created: the path is a file, or its nearest existing ancestor is a file or not writable.
+/// Creates nothing, so that a command refused later leaves no empty folder behind.
+void require_creatable_folder(const FileArgument& output);
+
 }  // namespace ilosa::app

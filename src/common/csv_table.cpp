@@ -39,13 +39,15 @@ CsvTable CsvTable::read(const std::string& path) {
   std::ifstream in(path);
   require(static_cast<bool>(in), "cannot read CSV file '", path, "'");
   std::string line;
-  require(static_cast<bool>(std::getline(in, line)) && !trim(line).empty(), "CSV file '", path,
-          "' is empty: a header row is required");
-  // Spreadsheet programs save UTF-8 with a byte-order mark; it is not part of the first name.
+  const bool has_line = static_cast<bool>(std::getline(in, line));
+  // Spreadsheet programs save UTF-8 with a byte-order mark; it is not part of the first name
+  // (and a file of only the mark is as empty as one without it).
   const std::string byte_order_mark = "\xEF\xBB\xBF";
   if (line.compare(0, byte_order_mark.size(), byte_order_mark) == 0) {
     line.erase(0, byte_order_mark.size());
   }
+  require(has_line && !trim(line).empty(), "CSV file '", path,
+          "' is empty: a header row is required");
   CsvTable table;
   table.source_ = path;
   table.header_ = split_cells(line);

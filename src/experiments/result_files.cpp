@@ -237,9 +237,28 @@ Summary read_summary(const std::string& path) {
   return Summary::from_json(parse_json_file(path), path);
 }
 
+namespace {
+
+/// A run of a merge's inputs that `out` does not hold yet.
+struct PlannedCopy {
+  std::string dir;  ///< the input it comes from
+  fs::path from, to;
+  RunRecord record;
+};
+
+void require_same_result(const RunRecord& a, const RunRecord& b, const std::string& where_a,
+                         const std::string& where_b) {
+  require(a.to_json().at("metrics") == b.to_json().at("metrics") && a.ok == b.ok, "merge: run ",
+          a.id, " is in two directories with different results ('", where_a, "' and '", where_b,
+          "')");
+}
+
+}  // namespace
+
 Summary merge_results(const std::vector<std::string>& inputs, const std::string& out) {
   require(!inputs.empty(), "merge: no result directories given");
-  fs::create_directories(out);
+  // Every input is read and every conflict found before anything is written, so that a merge
+  // that fails leaves `out` as it was: no empty folder, no half of the runs.
   const auto out_manifest_path = (fs::path(out) / "experiment.json").string();
   nlohmann::json manifest;
   if (fs::exists(out_manifest_path)) manifest = parse_json_file(out_manifest_path);
@@ -256,26 +275,33 @@ Summary merge_results(const std::vector<std::string>& inputs, const std::string&
               out, "' (", m.value("name", ""), " vs ", manifest.value("name", ""), ")");
     }
   }
+  std::vector<PlannedCopy> copies;
   for (const auto& dir : inputs) {
     if (fs::exists(out) && fs::equivalent(dir, out)) continue;
-    for (const auto& record : read_run_records(dir)) {
-      const fs::path from = fs::path(dir) / record.id;
+    for (auto& record : read_run_records(dir)) {
       const fs::path to = fs::path(out) / record.id;
       if (fs::exists(to / "metrics.json")) {
-        const auto existing = read_run_record((to / "metrics.json").string());
-        require(existing.to_json().at("metrics") == record.to_json().at("metrics") &&
-                    existing.ok == record.ok,
-                "merge: run ", record.id, " is in two directories with different results ('", dir,
-                "' and '", out, "')");
+        require_same_result(record, read_run_record((to / "metrics.json").string()), dir, out);
         continue;
       }
-      fs::create_directories(to.parent_path());
-      // Copy to a temporary name, then rename: a reader never sees half a run directory.
-      const fs::path temporary = to.string() + ".merging";
-      fs::remove_all(temporary);
-      fs::copy(from, temporary, fs::copy_options::recursive);
-      fs::rename(temporary, to);
+      const auto planned = std::find_if(copies.begin(), copies.end(),
+                                        [&](const PlannedCopy& c) { return c.to == to; });
+      if (planned != copies.end()) {
+        require_same_result(record, planned->record, dir, planned->dir);
+        continue;
+      }
+      const fs::path from = fs::path(dir) / record.id;
+      copies.push_back({dir, from, to, std::move(record)});
     }
+  }
+  fs::create_directories(out);
+  for (const auto& copy : copies) {
+    fs::create_directories(copy.to.parent_path());
+    // Copy to a temporary name, then rename: a reader never sees half a run directory.
+    const fs::path temporary = copy.to.string() + ".merging";
+    fs::remove_all(temporary);
+    fs::copy(copy.from, temporary, fs::copy_options::recursive);
+    fs::rename(temporary, copy.to);
   }
   write_file_atomically(out_manifest_path, manifest.dump(2) + "\n");
   return write_summary(out);

@@ -111,6 +111,8 @@ nlohmann::json convert(const YAML::Node& node, const std::string& source, int de
     case YAML::NodeType::Map: {
       nlohmann::json out = nlohmann::json::object();
       for (const auto& item : node) {
+        require(item.first.IsScalar(), source, ": line ", item.first.Mark().line + 1,
+                ": a key must be a name, not a list or mapping");
         const std::string key = item.first.Scalar();
         require(!out.contains(key), source, ": key '", key, "' given twice (line ",
                 item.first.Mark().line + 1, ")");

@@ -122,7 +122,9 @@ LasaConfig parse_lasa_config(const std::string& text, const std::string& path, L
     auto all = fields(base);
     std::set<std::string> seen;
     for (const auto& item : root) {
-      const std::string key = item.first.as<std::string>();
+      require(item.first.IsScalar(), "lasa config ", path, ": line ", item.first.Mark().line + 1,
+              ": a key must be a field name, not a list or mapping");
+      const std::string key = item.first.Scalar();
       require(seen.insert(key).second, "lasa config ", path, ": key '", key, "' given twice");
       const Field* field = nullptr;
       for (const auto& f : all)

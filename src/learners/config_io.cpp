@@ -156,7 +156,9 @@ LearnerConfig read_config_file(const std::string& path, LearnerConfig base) {
   auto all = fields(base);
   std::set<std::string> seen;
   for (const auto& item : root) {
-    const std::string key = item.first.as<std::string>();
+    require(item.first.IsScalar(), "learner config ", path, ": line ", item.first.Mark().line + 1,
+            ": a key must be a field name, not a list or mapping");
+    const std::string key = item.first.Scalar();
     require(seen.insert(key).second, "learner config ", path, ": key '", key, "' given twice");
     assign_from_yaml(find_field(all, key), item.second);
   }

@@ -240,8 +240,10 @@ PaperReportResult write_paper_report(const PaperReportOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   PaperReportResult result;
   const std::string& dir = options.suite.out_dir;
-  fs::create_directories(dir);
+  // The suite validates every config before it creates DIR/runs/…: a refused suite leaves no
+  // empty report folder.
   result.suite = run_paper_suite(options.suite);
+  fs::create_directories(dir);
   if (options.suite.progress) *options.suite.progress << "[paper] figures" << std::endl;
   result.figures = render_paper_figures(result.suite, dir);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -16,8 +16,17 @@ if(NOT ILOSA_ROS1_FOUND)
 endif()
 message(STATUS "ROS 1 found (roscpp ${ILOSA_ROS1_roscpp_VERSION}): building ilosa::ros")
 
+# The messages and their validation on their own, so that a fuzz target (fuzz/) can check the
+# validation on plain message structs without the node, the simulation or a roscore.
+add_library(ilosa_ros_messages ros_messages.cpp)
+add_library(ilosa::ros_messages ALIAS ilosa_ros_messages)
+target_include_directories(ilosa_ros_messages PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(ilosa_ros_messages
+  PUBLIC ilosa::control ilosa::common PkgConfig::ILOSA_ROS1
+  PRIVATE ilosa_compile_options)
+target_compile_options(ilosa_ros_messages PUBLIC ${ILOSA_ISA_FLAGS})
+
 add_library(ilosa_ros
-  ros_messages.cpp
   ros_runtime.cpp
   ros_robot_link.cpp
   ros_teleop_source.cpp
@@ -26,6 +35,7 @@ add_library(ilosa_ros
 add_library(ilosa::ros ALIAS ilosa_ros)
 target_include_directories(ilosa_ros PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(ilosa_ros
-  PUBLIC ilosa::transport ilosa::tasks ilosa::control ilosa::common PkgConfig::ILOSA_ROS1
+  PUBLIC ilosa::ros_messages ilosa::transport ilosa::tasks ilosa::control ilosa::common
+    PkgConfig::ILOSA_ROS1
   PRIVATE nlohmann_json::nlohmann_json ilosa_compile_options)
 target_compile_options(ilosa_ros PUBLIC ${ILOSA_ISA_FLAGS})

@@ -6,3 +6,6 @@ add_test(NAME cli_crash_safety
 set_tests_properties(cli_crash_safety PROPERTIES TIMEOUT 900)
 add_test(NAME cli_hostile_input
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile_input_cli_test.sh $<TARGET_FILE:ilosa>)
+# run, sweep, merge, paper and lasa refused early leave no output folder behind.
+add_test(NAME cli_failed_commands
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/failed_commands_cli_test.sh $<TARGET_FILE:ilosa>)

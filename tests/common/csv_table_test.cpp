@@ -73,6 +73,14 @@ TEST(CsvTable, SkipsAUtf8ByteOrderMarkBeforeTheHeader) {
   EXPECT_EQ(table.values()(0, 1), 1.0);
 }
 
+TEST(CsvTable, AFileOfOnlyAByteOrderMarkIsEmpty) {
+  // Found by csv_table_fuzzer: the header was empty once the mark was removed, and the row
+  // count divided by its zero width.
+  EXPECT_THAT(error_of(write_temp("only_bom.csv", "\xEF\xBB\xBF")), HasSubstr("is empty"));
+  EXPECT_THAT(error_of(write_temp("bom_blank.csv", "\xEF\xBB\xBF \t\n1,2\n")),
+              HasSubstr("is empty"));
+}
+
 TEST(CsvTable, RefusesARepeatedColumnName) {
   EXPECT_THAT(error_of(write_temp("repeat.csv", "t,x,x\n0,1,2\n")),
               HasSubstr("header column 3 repeats the name 'x' of column 2"));

@@ -42,6 +42,9 @@ TEST(ExperimentsYaml, PlainScalarsAreTypedAndQuotedOnesAreStrings) {
 
 TEST(ExperimentsYaml, DuplicateKeysAndBadSyntaxNameTheSource) {
   EXPECT_THROW(parse_yaml("a: 1\na: 2\n", "dup.yaml"), InvalidInput);
+  // A key that is a list or a mapping used to become the empty name.
+  EXPECT_THROW(parse_yaml("[a, b]: 1\n", "key.yaml"), InvalidInput);
+  EXPECT_THROW(parse_yaml("name: x\n? {a: 1}\n: 2\n", "key.yaml"), InvalidInput);
   try {
     parse_yaml("a: [1, 2\n", "bad.yaml");
     FAIL();

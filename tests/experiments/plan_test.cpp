@@ -173,6 +173,21 @@ TEST(ExperimentsMerge, CombinesShardsAndRejectsConflicts) {
   EXPECT_THROW(merge_results({testing::temp_dir("merge_empty")}, out), InvalidInput);
 }
 
+TEST(ExperimentsMerge, FailedMergeWritesNothing) {
+  const std::string a = testing::temp_dir("merge_fail_a"), c = testing::temp_dir("merge_fail_c");
+  write_results(a, {record("g", 5, 0.1, true), record("g", 7, 0.3, true)});
+  write_results(c, {record("g", 7, 0.9, true)});
+  // The second input is not a result directory: the new output folder is not even created.
+  const std::string fresh = testing::temp_dir("merge_fail_out") + "/new";
+  EXPECT_THROW(merge_results({a, testing::temp_dir("merge_fail_empty")}, fresh), InvalidInput);
+  EXPECT_FALSE(fs::exists(fresh));
+  // Two inputs disagree on run g/seed-7: none of the runs is copied, not even g/seed-5.
+  EXPECT_THROW(merge_results({a, c}, fresh), InvalidInput);
+  EXPECT_FALSE(fs::exists(fresh));
+  EXPECT_THROW(merge_results({c, a}, fresh), InvalidInput);
+  EXPECT_FALSE(fs::exists(fresh));
+}
+
 TEST(ExperimentsResultFiles, RunRecordRoundTripAndBadFiles) {
   RunRecord r = record("g", 3, 0.25, true);
   r.config = {{"task", "unplug"}};

@@ -118,4 +118,13 @@ TEST(LasaConfig, ReadsYamlAndNamesBadKeys) {
                  "magic");
 }
 
+TEST(LasaConfig, AKeyThatIsAListOrMappingIsAnError) {
+  // Such a key escaped as yaml-cpp's own exception (exit 1) before it was refused.
+  expect_invalid([] { ilosa::lasa::read_lasa_config(temp_file("m.yaml", "[every]: 20\n")); },
+                 "a key must be a field name");
+  expect_invalid(
+      [] { ilosa::lasa::read_lasa_config(temp_file("n.yaml", "every: 20\n{a: 1}: 2\n")); },
+      "line 2");
+}
+
 }  // namespace

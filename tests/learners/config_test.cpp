@@ -137,5 +137,16 @@ TEST(ConfigIo, ReadsYamlOverAPreset) {
   EXPECT_THROW(read_config_file(path), InvalidInput);
 }
 
+TEST(ConfigIo, AKeyThatIsAListOrMappingIsAnError) {
+  // Found by learner_config_fuzzer: such a key escaped as yaml-cpp's own exception (exit 1).
+  const std::string path = testing::temp_path("learner_config_key_test.yaml");
+  std::ofstream(path) << "update_rule: pseudo-inverse\n[theta]: 0.4\n";
+  EXPECT_THAT([&] { read_config_file(path); },
+              ::testing::ThrowsMessage<InvalidInput>(HasSubstr("a key must be a field name")));
+  std::ofstream(path) << "? {theta: 1}\n: 0.4\n";
+  EXPECT_THAT([&] { read_config_file(path); },
+              ::testing::ThrowsMessage<InvalidInput>(HasSubstr("line 1")));
+}
+
 }  // namespace
 }  // namespace ilosa::learners

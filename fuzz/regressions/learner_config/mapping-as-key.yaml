@@ -1,0 +1,1 @@
+{"stabilizer": Çnone",ÿ "theta": 0.4}:
