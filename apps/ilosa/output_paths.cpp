@@ -1,5 +1,8 @@
 #include "ilosa/output_paths.hpp"
 
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <system_error>
 
@@ -58,8 +61,13 @@ void require_creatable_folder(const FileArgument& output) {
     existing = existing.parent_path();
   require(fs::is_directory(existing, error), output.option, " '", output.path, "': '",
           existing.string(), "' is a file, not a folder");
-  require(::access(existing.c_str(), W_OK | X_OK) == 0, output.option, " '", output.path,
-          "': the folder '", existing.string(), "' is not writable");
+  // access() says yes to root everywhere and knows nothing of /proc or read-only mounts: make
+  // (and remove) a folder where the output's first missing folder would go.
+  std::string probe = (existing / ".ilosa-probe-XXXXXX").string();
+  const bool can_create = ::mkdtemp(probe.data()) != nullptr;
+  if (can_create) ::rmdir(probe.c_str());
+  require(can_create, output.option, " '", output.path, "': cannot create a folder in '",
+          existing.string(), "' (", std::strerror(errno), ")");
 }
 
 }  // namespace ilosa::app

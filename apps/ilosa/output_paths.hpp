@@ -25,8 +25,9 @@ void require_distinct_files(const std::vector<FileArgument>& inputs,
 void require_writable_file(const FileArgument& output);
 
 /// Throws InvalidInput naming the option and the path if the output folder can be neither used
-/// nor created: the path is a file, or its nearest existing ancestor is a file or not writable.
-/// Creates nothing, so that a command refused later leaves no empty folder behind.
+/// nor created: the path is a file, or no folder can be created in its nearest existing
+/// ancestor. Leaves nothing behind (the check's own probe folder is removed at once), so that a
+/// command refused later leaves no empty folder.
 void require_creatable_folder(const FileArgument& output);
 
 }  // namespace ilosa::app

@@ -63,4 +63,8 @@ printf 'demo,t,x,y,vx,vy\n0,0,1,2,3\n' >"$work/shapes/Broken.csv"
 refused "Broken.csv" "$work/l3" lasa --all "$work/shapes" --out "$work/l3"
 refused "is a file, not a folder" "$work/file/l4" lasa --data data/lasa/Angle.csv \
   --out "$work/file/l4"
+# /proc takes no new folder (also for root, whom access() lets write anywhere): refused before
+# the shape is learned.
+refused "cannot create a folder in '/proc'" /proc/ilosa-no/l5 lasa --data data/lasa/Angle.csv \
+  --out /proc/ilosa-no/l5
 echo "failed commands: every refusal exits 2 and leaves no output folder"
