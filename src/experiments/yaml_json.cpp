@@ -92,9 +92,14 @@ void require_utf8(const std::string& text, const std::string& source) {
   }
 }
 
-nlohmann::json convert(const YAML::Node& node, const std::string& source, int depth = 0) {
+/// `values` counts the values converted so far: an alias (*name) is converted again at every
+/// use, so that a few lines of aliases of aliases would otherwise expand to billions.
+nlohmann::json convert(const YAML::Node& node, const std::string& source, std::size_t& values,
+                       int depth = 0) {
   require(depth < kMaxYamlNesting, source, ": mappings and lists nested deeper than the limit of ",
           kMaxYamlNesting, " (line ", node.Mark().line + 1, ")");
+  require(++values <= kMaxYamlValues, source, ": more than the limit of ", kMaxYamlValues,
+          " values (line ", node.Mark().line + 1, "; aliases count at every use)");
   switch (node.Type()) {
     case YAML::NodeType::Null:
     case YAML::NodeType::Undefined:
@@ -105,7 +110,7 @@ nlohmann::json convert(const YAML::Node& node, const std::string& source, int de
       return plain_scalar(node.Scalar());
     case YAML::NodeType::Sequence: {
       nlohmann::json out = nlohmann::json::array();
-      for (const auto& item : node) out.push_back(convert(item, source, depth + 1));
+      for (const auto& item : node) out.push_back(convert(item, source, values, depth + 1));
       return out;
     }
     case YAML::NodeType::Map: {
@@ -116,7 +121,7 @@ nlohmann::json convert(const YAML::Node& node, const std::string& source, int de
         const std::string key = item.first.Scalar();
         require(!out.contains(key), source, ": key '", key, "' given twice (line ",
                 item.first.Mark().line + 1, ")");
-        out[key] = convert(item.second, source, depth + 1);
+        out[key] = convert(item.second, source, values, depth + 1);
       }
       return out;
     }
@@ -136,7 +141,8 @@ nlohmann::json parse_yaml(const std::string& text, const std::string& source) {
   } catch (const YAML::Exception& e) {
     throw InvalidInput(source + ": not valid YAML: " + e.what());
   }
-  return convert(root, source);
+  std::size_t values = 0;
+  return convert(root, source, values);
 }
 
 nlohmann::json read_yaml_file(const std::string& path) { return parse_yaml(read_file(path), path); }

@@ -14,9 +14,13 @@ namespace ilosa::experiments {
 /// and nests 5 levels): a larger or deeper one is refused before it is converted.
 inline constexpr std::size_t kMaxYamlBytes = 1 << 20;
 inline constexpr int kMaxYamlNesting = 32;
+/// Values (scalars, lists, mappings) in the converted document, with every alias counted at each
+/// place it is used.
+inline constexpr std::size_t kMaxYamlValues = 100000;
 
 /// Parses YAML (JSON is YAML too). Errors name `source`, the line and the column; text that is
-/// not UTF-8, larger than kMaxYamlBytes or nested deeper than kMaxYamlNesting is refused.
+/// not UTF-8, larger than kMaxYamlBytes, nested deeper than kMaxYamlNesting or holding more than
+/// kMaxYamlValues values is refused.
 nlohmann::json parse_yaml(const std::string& text, const std::string& source);
 
 /// Reads and parses the file at `path`.

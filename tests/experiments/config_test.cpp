@@ -231,6 +231,20 @@ TEST(ExperimentsYaml, RefusesBytesThatAreNotUtf8AndDocumentsTooDeepOrTooLarge) {
         << e.what();
   }
   EXPECT_THROW(parse_yaml(std::string(kMaxYamlBytes + 1, ' '), "large.yaml"), InvalidInput);
+  // Aliases of aliases: 10^9 values from a few hundred bytes (this hung `ilosa run`).
+  std::string bomb = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i < 9; ++i) {
+    bomb += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
+    for (int k = 0; k < 10; ++k) bomb += (k ? ", *a" : "*a") + std::to_string(i - 1);
+    bomb += "]\n";
+  }
+  try {
+    parse_yaml(bomb, "bomb.yaml");
+    ADD_FAILURE() << "the alias bomb was converted";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("100000 values"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(parse_yaml("a: &a [1, 2]\nb: *a\nc: *a\n", "alias.yaml"));
 }
 
 TEST(ExperimentsConfig, QuickPatchAppliesOnlyInQuickMode) {
