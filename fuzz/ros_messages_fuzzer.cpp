@@ -158,6 +158,13 @@ void command_text(const std::string& text) {
   }
   const bool is_save = command.kind == ilosa::transport::RemoteCommandKind::kSave;
   if (is_save == command.path.empty()) __builtin_trap();
+  if (is_save) {
+    // Nothing of the text is dropped: only white space follows the path.
+    const std::size_t at = text.rfind(command.path);
+    if (at == std::string::npos ||
+        text.find_first_not_of(" \t\n\r\f\v", at + command.path.size()) != std::string::npos)
+      __builtin_trap();
+  }
   const auto again = ilosa::transport::parse_remote_command(ilosa::transport::to_string(command));
   if (again.kind != command.kind || again.path != command.path) __builtin_trap();
 }

@@ -105,6 +105,14 @@ SessionInput SessionInput::make_command(SessionCommand command, std::string path
   return in;
 }
 
+void require_printable_path(const std::string& path, const std::string& field) {
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const auto byte = static_cast<unsigned char>(path[i]);
+    require(byte >= 0x20 && byte != 0x7f, field, ": the path may not hold a control character (a ",
+            "line break, a tab, a NUL), got byte ", static_cast<int>(byte), " at position ", i);
+  }
+}
+
 void SessionInput::validate() const {
   switch (kind) {
     case InputKind::kHandForce:
@@ -123,6 +131,7 @@ void SessionInput::validate() const {
     case InputKind::kCommand:
       require(command != SessionCommand::kSave || !path.empty(),
               "save: a \"path\" for the model file is required");
+      require_printable_path(path, "save");
       break;
     case InputKind::kGoal:
       break;

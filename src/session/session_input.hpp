@@ -51,9 +51,14 @@ struct SessionInput {
 
   /// Throws ilosa::InvalidInput naming the field and the value: a non-finite number, a teleop
   /// component outside [−1, 1], a hand force above kMaxHandForceN, a gripper width outside
-  /// [0, 0.08], a save without a path.
+  /// [0, 0.08], a save without a path or with a path that is not printable.
   void validate() const;
 };
+
+/// Throws ilosa::InvalidInput naming `field` if `path` holds a control character (a line break,
+/// a tab, a NUL): the event log could not read such a path back, and the file system would cut
+/// it at a NUL and write another file than the one named.
+void require_printable_path(const std::string& path, const std::string& field);
 
 /// The strongest pull a person's hand gives in the session (N); a larger one is refused.
 inline constexpr double kMaxHandForceN = 100.0;

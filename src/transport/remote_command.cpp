@@ -1,8 +1,9 @@
 #include "transport/remote_command.hpp"
 
-#include <sstream>
+#include <algorithm>
 
 #include "common/errors.hpp"
+#include "session/session_input.hpp"
 
 namespace ilosa::transport {
 namespace {
@@ -34,21 +35,24 @@ const std::vector<std::string>& remote_command_words() {
 }
 
 RemoteCommand parse_remote_command(const std::string& text) {
-  std::istringstream in(text);
-  std::string word;
-  in >> word;
+  // The word, then everything after it (a path may hold spaces) without the surrounding white
+  // space; a line break inside is kept, so that the path check refuses it rather than the rest
+  // of the text being dropped.
+  constexpr const char* kSpace = " \t\n\r\f\v";
+  const std::size_t word_begin = std::min(text.find_first_not_of(kSpace), text.size());
+  const std::size_t word_end = std::min(text.find_first_of(kSpace, word_begin), text.size());
+  const std::string word = text.substr(word_begin, word_end - word_begin);
   std::string argument;
-  std::getline(in >> std::ws, argument);
-  while (!argument.empty() && (argument.back() == ' ' || argument.back() == '\t' ||
-                               argument.back() == '\n' || argument.back() == '\r')) {
-    argument.pop_back();
-  }
+  const std::size_t argument_begin = text.find_first_not_of(kSpace, word_end);
+  if (argument_begin != std::string::npos)
+    argument = text.substr(argument_begin, text.find_last_not_of(kSpace) - argument_begin + 1);
   for (const Word& w : kWords) {
     if (word != w.text) continue;
     RemoteCommand command;
     command.kind = w.kind;
     if (w.kind == RemoteCommandKind::kSave) {
       require(!argument.empty(), "command 'save' needs a PATH, got '", text, "'");
+      session::require_printable_path(argument, "command 'save'");
       command.path = argument;
     } else {
       require(argument.empty(), "command '", word, "' takes no argument, got '", text, "'");

@@ -50,5 +50,20 @@ TEST(SessionInput, RejectsValuesOutOfRangeNamingThem) {
   EXPECT_EQ(message_of(SessionInput::make_command(SessionCommand::kSave, "m.json")), "");
 }
 
+TEST(SessionInput, RefusesASavePathWithAControlCharacter) {
+  // Found by teach_api_fuzzer: POST /api/command took {"command": "save", "path": "a\nb"}, and
+  // the recording's event log could then not be read back (an unterminated quote); a NUL would
+  // have saved to "a".
+  for (const std::string& path : {std::string("a\nb.json"), std::string("a\0b.json", 8),
+                                  std::string("\tm.json"), std::string("m\x7f.json")}) {
+    EXPECT_NE(message_of(SessionInput::make_command(SessionCommand::kSave, path))
+                  .find("control character"),
+              std::string::npos)
+        << path;
+  }
+  EXPECT_EQ(message_of(SessionInput::make_command(SessionCommand::kSave, "out/m, final é.json")),
+            "");
+}
+
 }  // namespace
 }  // namespace ilosa::session

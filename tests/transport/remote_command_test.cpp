@@ -33,5 +33,13 @@ TEST(RemoteCommand, BadTextIsRefusedNamingIt) {
   EXPECT_THROW(parse_remote_command(""), InvalidInput);
 }
 
+TEST(RemoteCommand, APathWithALineBreakIsRefusedNotCut) {
+  // The text after a line break used to be dropped: "save a\nb.json" saved to "a".
+  EXPECT_THROW(parse_remote_command("save a\nb.json"), InvalidInput);
+  EXPECT_THROW(parse_remote_command(std::string("save a\0b.json", 14)), InvalidInput);
+  EXPECT_EQ(parse_remote_command("\tsave   /tmp/a b.json\r\n").path, "/tmp/a b.json");
+  EXPECT_THROW(parse_remote_command("train\nnow"), InvalidInput);
+}
+
 }  // namespace
 }  // namespace ilosa::transport
