@@ -1,5 +1,8 @@
 #include "ilosa/output_paths.hpp"
 
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <system_error>
 
@@ -48,6 +51,23 @@ void require_writable_file(const FileArgument& output) {
           folder.string(), "' does not exist");
   require(::access(folder.c_str(), W_OK | X_OK) == 0, output.option, " '", output.path,
           "': the folder '", folder.string(), "' is not writable");
+}
+
+void require_creatable_folder(const FileArgument& output) {
+  std::error_code error;
+  require(!output.path.empty(), output.option, ": the path is empty");
+  fs::path existing = fs::absolute(output.path, error);
+  while (!fs::exists(existing, error) && existing.has_relative_path())
+    existing = existing.parent_path();
+  require(fs::is_directory(existing, error), output.option, " '", output.path, "': '",
+          existing.string(), "' is a file, not a folder");
+  // access() says yes to root everywhere and knows nothing of /proc or read-only mounts: make
+  // (and remove) a folder where the output's first missing folder would go.
+  std::string probe = (existing / ".ilosa-probe-XXXXXX").string();
+  const bool can_create = ::mkdtemp(probe.data()) != nullptr;
+  if (can_create) ::rmdir(probe.c_str());
+  require(can_create, output.option, " '", output.path, "': cannot create a folder in '",
+          existing.string(), "' (", std::strerror(errno), ")");
 }
 
 }  // namespace ilosa::app
