@@ -25,6 +25,7 @@
 #include "gp/exact_gp.hpp"
 #include "gp/regressor_registry.hpp"
 #include "gp/training.hpp"
+#include "hyperopt/registry.hpp"
 #include "ilosa/command_registry.hpp"
 #include "kernels/kernel_registry.hpp"
 
@@ -72,6 +73,10 @@ long peak_memory_bytes() {
 }
 
 int run_gp_train(const GpTrainArguments& args) {
+  // Every name first, before any data is read.
+  gp::regressor_registry().require_known(args.regressor, "--regressor");
+  hyperopt::optimizer_registry().require_known(args.optimizer, "--optimizer");
+  auto kernel = kernels::make_kernel(args.kernel);
   const CsvTable table = CsvTable::read(args.data);
   require(args.every >= 1, "--every must be >= 1, got ", args.every);
   const Eigen::Index rows = (table.rows() + args.every - 1) / args.every;
@@ -82,7 +87,6 @@ int run_gp_train(const GpTrainArguments& args) {
     X.row(r) = all_X.row(r * args.every);
     Y.row(r) = all_Y.row(r * args.every);
   }
-  auto kernel = kernels::make_kernel(args.kernel);
   kernel->bind_input_dimension(static_cast<int>(X.cols()));
   for (const auto& b : args.bounds) apply_bounds(*kernel, b);
 
@@ -144,10 +148,12 @@ void add_gp_train(CLI::App& app) {
   cmd->add_option("--data", args->data, "CSV file with a header row")->required();
   cmd->add_option("--inputs", args->inputs, "input columns, comma-separated")->required();
   cmd->add_option("--outputs", args->outputs, "output columns, comma-separated")->required();
-  cmd->add_option("--kernel", args->kernel, "kernel spec or preset, e.g. const*rbf(ard)+white")
+  cmd->add_option("--kernel", args->kernel,
+                  "kernel spec or preset, e.g. const*rbf(ard)+white\n" + kernels::kernel_help())
       ->capture_default_str();
   cmd->add_option("--bounds", args->bounds, "GROUP=LOWER:UPPER, e.g. rbf.length_scale=0.01:1");
-  cmd->add_option("--optimizer", args->optimizer, "nlopt-lbfgs or ceres-lbfgs")
+  cmd->add_option("--optimizer", args->optimizer,
+                  "one of " + join_names(hyperopt::optimizer_names()))
       ->capture_default_str();
   cmd->add_option("--restarts", args->restarts, "random restarts besides the initial point")
       ->capture_default_str();
@@ -158,7 +164,7 @@ void add_gp_train(CLI::App& app) {
   cmd->add_option("--jitter", args->jitter, "diagonal jitter of the factorisation")
       ->capture_default_str();
   cmd->add_option("--regressor", args->regressor,
-                  "exact, sparse-vfe, sparse-fitc or compact (the training objective)")
+                  "the training objective, one of " + join_names(gp::regressor_names()))
       ->capture_default_str();
   cmd->add_option("--inducing", args->inducing, "inducing inputs M of a sparse regressor")
       ->capture_default_str();

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/errors.hpp"
+#include "common/math_constants.hpp"
 #include "control/simbody_panda.hpp"
 #include "ilosa/command_registry.hpp"
 
@@ -28,7 +29,6 @@ struct SimArgs {
 
 constexpr double kCircleRadius_m = 0.10;
 constexpr double kCirclePeriod_s = 10.0;
-constexpr double kPi = 3.14159265358979323846;
 
 // CPU time of this thread (s): the real-time factor a busy shared machine cannot distort.
 double thread_cpu_s() {

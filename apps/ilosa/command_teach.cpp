@@ -92,7 +92,7 @@ void add_teach(CLI::App& app) {
   auto args = std::make_shared<TeachArgs>();
   CLI::App* cmd = app.add_subcommand(
       "teach", "Teach the simulated Panda yourself in the browser, or replay a recorded session");
-  cmd->add_option("--task", args->task, "unplug, push-box, wipe-board or insert-plug")
+  cmd->add_option("--task", args->task, "one of " + join_names(tasks::task_names()))
       ->capture_default_str();
   cmd->add_option("--config", args->config, "learner configuration (YAML or JSON)");
   cmd->add_option("--model", args->model, "start from this saved model (trained)");

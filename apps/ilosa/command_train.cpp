@@ -32,6 +32,7 @@ void run_train(const TrainArgs& args) {
   if (!args.config.empty()) inputs.push_back({"--config", args.config});
   require_distinct_files(inputs, {{"--out", args.out}});
   require_writable_file({"--out", args.out});
+  learners::learner_preset_registry().require_known(args.preset, "--preset");
   learners::LearnerConfig config = learners::learner_preset(args.preset);
   if (!args.config.empty()) config = learners::read_config_file(args.config, config);
   config.validate();
@@ -58,7 +59,8 @@ void add_train(CLI::App& app) {
   cmd->add_option("--out", args->out, "model file to write (JSON)")->required();
   cmd->add_option("--config", args->config, "learner configuration (YAML or JSON) over the preset")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--preset", args->preset, "configuration preset: default or reference")
+  cmd->add_option("--preset", args->preset,
+                  "configuration preset, one of " + learners::learner_preset_names())
       ->capture_default_str();
   cmd->callback([args] { run_train(*args); });
 }

@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "common/errors.hpp"
+#include "common/math_constants.hpp"
 
 namespace ilosa::control {
 
@@ -42,19 +43,14 @@ RandomForceDisturbance::RandomForceDisturbance(const Options& options)
 }
 
 double RandomForceDisturbance::uniform01() {
-  // splitmix64: small, seedable and identical on every platform.
-  rng_state_ += 0x9E3779B97F4A7C15ULL;
-  std::uint64_t z = rng_state_;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  z ^= z >> 31;
+  const std::uint64_t z = splitmix64_next(rng_state_);
   return (static_cast<double>(z >> 11) + 0.5) * (1.0 / 9007199254740992.0);
 }
 
 double RandomForceDisturbance::standard_normal() {
   const double u1 = uniform01();
   const double u2 = uniform01();
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * kPi * u2);
 }
 
 Vector6d RandomForceDisturbance::wrench(const RobotState& state) {

@@ -1,11 +1,10 @@
 #include "control/panda_parameters.hpp"
+#include "common/math_constants.hpp"
 
 #include <cmath>
 
 namespace ilosa::control {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 BodyInertia make_body(double m, double cx, double cy, double cz, double ixx, double iyy, double izz,
                       double ixy, double ixz, double iyz) {

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "common/errors.hpp"
+#include "common/math_constants.hpp"
 #include "control/simbody_panda.hpp"
 #include "experiments/episode_metrics.hpp"
 #include "experiments/reflex_record.hpp"
@@ -58,10 +59,7 @@ tasks::ParameterMap task_parameters(const nlohmann::json& object) {
 
 // A seed for roll-out k's disturbance, distinct per run seed and roll-out (splitmix64 mix).
 std::uint64_t disturbance_seed(std::uint64_t seed, int rollout) {
-  std::uint64_t z = seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(rollout) + 1;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
+  return splitmix64_mix(seed * kSplitMix64Increment + static_cast<std::uint64_t>(rollout) + 1);
 }
 
 // The disturbance source also reports what it pushed, for the time series.

@@ -104,6 +104,20 @@ control::RandomForceDisturbance::Options parse_disturbance(const nlohmann::json&
   return o;
 }
 
+// Builds the task in one phase's scene (the run's parameters patched by the phase's), so that a
+// bad name or parameter fails when the config is read, under the field path that gave it.
+void require_task_scene(const std::string& task, const nlohmann::json& parameters,
+                        const std::string& path) {
+  tasks::ParameterMap map;
+  for (auto it = parameters.begin(); it != parameters.end(); ++it)
+    map[it.key()] = it->get<double>();
+  try {
+    tasks::make_task(task, map);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(path + ": " + e.what());
+  }
+}
+
 // RFC 7386 merge patch: objects merge key by key, null deletes, anything else replaces.
 nlohmann::json merged(nlohmann::json target, const nlohmann::json& patch) {
   target.merge_patch(patch);
@@ -250,33 +264,12 @@ RunConfig parse_run_config(const nlohmann::json& run_part, const std::string& pa
     r.finish();
   }
   root.finish();
-  // The task and the teacher validate their own parameters; their messages name the key.
-  tasks::ParameterMap parameters;
-  for (auto it = c.task_parameters.begin(); it != c.task_parameters.end(); ++it)
-    parameters[it.key()] = it->get<double>();
-  try {
-    tasks::make_task(c.task, parameters);
-  } catch (const InvalidInput& e) {
-    throw InvalidInput(root.field_path("task") + ": " + e.what());
-  }
-  const tasks::ParameterMap teaching_parameters = parameters;
-  for (auto it = c.evaluation.task_parameters.begin(); it != c.evaluation.task_parameters.end();
-       ++it)
-    parameters[it.key()] = it->get<double>();
-  try {
-    tasks::make_task(c.task, parameters);
-  } catch (const InvalidInput& e) {
-    throw InvalidInput(root.field_path("evaluation.task_parameters") + ": " + e.what());
-  }
-  parameters = teaching_parameters;
-  for (auto it = c.teacher.demonstration_task_parameters.begin();
-       it != c.teacher.demonstration_task_parameters.end(); ++it)
-    parameters[it.key()] = it->get<double>();
-  try {
-    tasks::make_task(c.task, parameters);
-  } catch (const InvalidInput& e) {
-    throw InvalidInput(root.field_path("teacher.demonstration_task_parameters") + ": " + e.what());
-  }
+  // The task validates its parameters in each phase's scene; its messages name the key.
+  require_task_scene(c.task, c.task_parameters, root.field_path("task"));
+  require_task_scene(c.task, evaluation_task_parameters(c),
+                     root.field_path("evaluation.task_parameters"));
+  require_task_scene(c.task, demonstration_task_parameters(c),
+                     root.field_path("teacher.demonstration_task_parameters"));
   for (std::size_t k = 0; k < c.teacher.profiles.size(); ++k)
     teacher_for_run(c.teacher, k, root.field_path("teacher"));
   return c;

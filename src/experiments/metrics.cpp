@@ -5,11 +5,11 @@
 #include <limits>
 
 #include "common/errors.hpp"
+#include "common/math_constants.hpp"
 
 namespace ilosa::experiments {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kPi = 3.14159265358979323846;
 }  // namespace
 
 MeanStd mean_and_std(const std::vector<double>& values) {

@@ -9,51 +9,16 @@
 #include <cholmod.h>
 
 #include "common/errors.hpp"
+#include "common/math_constants.hpp"
 #include "gp/dense_cholesky.hpp"
 #include "gp/exact_gp.hpp"
 #include "gp/exact_lml.hpp"
 #include "gp/row_storage.hpp"
-#include "kernels/composite_kernels.hpp"
-#include "kernels/constant_kernels.hpp"
-#include "kernels/distance_kernels.hpp"
 
 namespace ilosa::gp {
 
 // --- support of the kernel -------------------------------------------------------------------
 namespace {
-
-// What a kernel contributes between two distinct samples: nothing (white), a compact support
-// with per-dimension scales, or a global one (const, rbf, ...).
-struct Support {
-  enum Kind { diagonal, compact, global } kind = global;
-  Eigen::VectorXd scales;
-};
-
-Support support_of(const kernels::Kernel& kernel, int dimension) {
-  using namespace kernels;
-  if (auto* w = dynamic_cast<const WendlandKernel*>(&kernel)) {
-    const Eigen::VectorXd& l = w->length_scales();
-    return {Support::compact,
-            l.size() == dimension ? l : Eigen::VectorXd::Constant(dimension, l(0))};
-  }
-  if (dynamic_cast<const WhiteKernel*>(&kernel)) return {Support::diagonal, {}};
-  if (auto* p = dynamic_cast<const ProductKernel*>(&kernel)) {
-    const Support a = support_of(p->left(), dimension), b = support_of(p->right(), dimension);
-    if (a.kind == Support::diagonal || b.kind == Support::diagonal) return {Support::diagonal, {}};
-    if (a.kind == Support::compact && b.kind == Support::compact)
-      return {Support::compact, a.scales.cwiseMin(b.scales)};
-    if (a.kind == Support::compact) return a;
-    return b;  // compact or global
-  }
-  if (auto* s = dynamic_cast<const SumKernel*>(&kernel)) {
-    const Support a = support_of(s->left(), dimension), b = support_of(s->right(), dimension);
-    if (a.kind == Support::global || b.kind == Support::global) return {Support::global, {}};
-    if (a.kind == Support::compact && b.kind == Support::compact)
-      return {Support::compact, a.scales.cwiseMax(b.scales)};
-    return a.kind == Support::compact ? a : b;
-  }
-  return {Support::global, {}};
-}
 
 // Far outside any support: rows of the padded workspace that contribute k = 0.
 constexpr double kFarAway = 1e6;
@@ -61,11 +26,12 @@ constexpr double kFarAway = 1e6;
 }  // namespace
 
 Eigen::VectorXd compact_support_scales(const kernels::Kernel& kernel, int dimension) {
-  const Support s = support_of(kernel, dimension);
-  require(s.kind == Support::compact, "compact: the kernel '", kernel.to_string(),
+  const kernels::KernelSupport s = kernel.support(dimension);
+  require(s.kind == kernels::KernelSupport::Kind::kCompact, "compact: the kernel '",
+          kernel.to_string(),
           "' has no compact support; use a wendland kernel, e.g. "
           "'const*wendland(ard,length_scale=0.05)+white'");
-  return s.scales;
+  return s.radii;
 }
 
 // --- CHOLMOD state (kept out of the header) --------------------------------------------------
@@ -316,7 +282,7 @@ double CompactGp::log_marginal_likelihood() const {
   ILOSA_DEMAND(kernel_ != nullptr);
   const double p = static_cast<double>(Y_.cols()), n = static_cast<double>(X_.rows());
   return -0.5 * (Y_.array() * alpha_.array()).sum() - 0.5 * p * log_determinant_ -
-         0.5 * n * p * std::log(2.0 * M_PI);
+         0.5 * n * p * std::log(2.0 * kPi);
 }
 
 Eigen::VectorXd CompactGp::log_marginal_likelihood_gradient() const {

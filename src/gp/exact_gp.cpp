@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/errors.hpp"
+#include "common/math_constants.hpp"
 #include "gp/exact_lml.hpp"
 #include "gp/row_storage.hpp"
 
@@ -155,7 +156,7 @@ double ExactGp::log_marginal_likelihood() const {
   const double data_fit = (Y_.topRows(n_).array() * alpha_.topRows(n_).array()).sum();
   const auto p = static_cast<double>(Y_.cols());
   return -0.5 * data_fit - 0.5 * p * log_determinant_ -
-         0.5 * static_cast<double>(n_) * p * std::log(2.0 * M_PI);
+         0.5 * static_cast<double>(n_) * p * std::log(2.0 * kPi);
 }
 
 Eigen::VectorXd ExactGp::log_marginal_likelihood_gradient() const {
@@ -267,6 +268,17 @@ PointPrediction Regressor::make_point_prediction() const {
   p.mean.setZero(output_dimension());
   p.variance_gradient.setZero(input_dimension());
   return p;
+}
+
+// A regressor without point weights is never asked for them (has_point_weights() is false).
+Eigen::Ref<const Eigen::VectorXd> Regressor::last_point_weights() const {
+  detail::demand_failed("has_point_weights()", __FILE__, __LINE__);
+}
+
+void Regressor::add_solved_rank_one_to_targets(const Eigen::Ref<const Eigen::VectorXd>&,
+                                               const Eigen::Ref<const Eigen::VectorXd>&,
+                                               const Eigen::Ref<const Eigen::VectorXd>&) {
+  detail::demand_failed("has_point_weights()", __FILE__, __LINE__);
 }
 
 }  // namespace ilosa::gp

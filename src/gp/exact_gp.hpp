@@ -62,10 +62,11 @@ class ExactGp final : public Regressor {
   void add_rank_one_to_targets(const Eigen::Ref<const Eigen::VectorXd>& w,
                                const Eigen::Ref<const Eigen::VectorXd>& e) override;
   /// The same change when the caller already has K⁻¹w (e.g. w ∝ k* of the last step, whose
-  /// K⁻¹k* is last_weights()): O(N P), no matrix-vector product.
+  /// K⁻¹k* is last_point_weights()): O(N P), no matrix-vector product.
+  bool has_point_weights() const override { return true; }
   void add_solved_rank_one_to_targets(const Eigen::Ref<const Eigen::VectorXd>& w,
                                       const Eigen::Ref<const Eigen::VectorXd>& K_inverse_w,
-                                      const Eigen::Ref<const Eigen::VectorXd>& e);
+                                      const Eigen::Ref<const Eigen::VectorXd>& e) override;
   /// Y.row(i) += dy (P) in O(N P): α += K⁻¹[:, i] dy.
   void add_to_target_row(Eigen::Index i, const Eigen::Ref<const Eigen::VectorXd>& dy) override;
   /// (K + σ²I)⁻¹ k*: one symmetric matrix-vector product, O(N²).
@@ -75,7 +76,7 @@ class ExactGp final : public Regressor {
   /// or predicts again (they live in the prediction workspace). The pseudo-inverse update rule
   /// needs K⁻¹k*, which the step computed anyway.
   Eigen::Ref<const Eigen::VectorXd> last_cross_covariance() const { return k_.head(n_); }
-  Eigen::Ref<const Eigen::VectorXd> last_weights() const { return v_.head(n_); }
+  Eigen::Ref<const Eigen::VectorXd> last_point_weights() const override { return v_.head(n_); }
 
   /// What the jitter ladder did at the last (re)factorisation.
   const FactorizationReport& factorization_report() const { return report_; }

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "common/errors.hpp"
+#include "common/math_constants.hpp"
 #include "kernels/scaled_distance_form.hpp"
 
 namespace ilosa::gp {
@@ -15,7 +16,7 @@ double lml_value(const Eigen::Ref<const Eigen::MatrixXd>& Y, const Eigen::Matrix
                  const Eigen::MatrixXd& L) {
   const double n = static_cast<double>(Y.rows()), p = static_cast<double>(Y.cols());
   return -0.5 * (Y.array() * alpha.array()).sum() - 0.5 * p * log_determinant_from_cholesky(L) -
-         0.5 * n * p * std::log(2.0 * M_PI);
+         0.5 * n * p * std::log(2.0 * kPi);
 }
 
 // The lower triangle of K = c f(r²) + σ² I (the strict upper triangle is left as it is) and, if

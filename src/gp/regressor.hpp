@@ -86,6 +86,23 @@ class Regressor {
   /// The N × D inputs and N × P targets currently conditioned on.
   virtual Eigen::MatrixXd inputs() const = 0;
   virtual Eigen::MatrixXd targets() const = 0;
+
+  // Capabilities: what the learner asks of a regressor, instead of probing its type.
+  /// The M × D inducing inputs a sparse regressor conditions through (a model file stores
+  /// them); empty for a regressor without any.
+  virtual Eigen::MatrixXd inducing_inputs() const { return {}; }
+  /// Whether predict_point() leaves c(x) = mean_weights(x) behind as a by-product (the exact
+  /// GP's (K + σ²I)⁻¹k*) and add_solved_rank_one_to_targets() is available: the learner's
+  /// corrections then cost O(N P) instead of a solve.
+  virtual bool has_point_weights() const { return false; }
+  /// c(x) of the last predict_point(), valid until the GP changes or predicts again. Only when
+  /// has_point_weights().
+  virtual Eigen::Ref<const Eigen::VectorXd> last_point_weights() const;
+  /// Y += w eᵀ when the caller also has (K + σ²I)⁻¹w (e.g. w ∝ k*, whose solve is
+  /// last_point_weights()). Only when has_point_weights().
+  virtual void add_solved_rank_one_to_targets(const Eigen::Ref<const Eigen::VectorXd>& w,
+                                              const Eigen::Ref<const Eigen::VectorXd>& K_inverse_w,
+                                              const Eigen::Ref<const Eigen::VectorXd>& e);
 };
 
 }  // namespace ilosa::gp

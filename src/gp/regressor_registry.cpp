@@ -1,30 +1,23 @@
 #include "gp/regressor_registry.hpp"
 
-#include <algorithm>
-#include <functional>
-#include <map>
-
 #include "common/errors.hpp"
 #include "gp/sparse_fitc.hpp"
 
 namespace ilosa::gp {
-namespace {
 
-using Factory = std::function<std::unique_ptr<Regressor>(const RegressorOptions&)>;
-
-const std::map<std::string, Factory>& table() {
-  static const std::map<std::string, Factory> regressors = {
-      {"compact", [](const RegressorOptions& o) { return std::make_unique<CompactGp>(o.compact); }},
-      {"exact", [](const RegressorOptions& o) { return std::make_unique<ExactGp>(o.exact); }},
-      {"sparse-fitc",
-       [](const RegressorOptions& o) { return std::make_unique<SparseFitc>(o.sparse); }},
-      {"sparse-vfe",
-       [](const RegressorOptions& o) { return std::make_unique<SparseVfe>(o.sparse); }},
-  };
-  return regressors;
+RegressorRegistry& regressor_registry() {
+  static RegressorRegistry registry("regressor", [](RegressorRegistry& r) {
+    r.add("compact", "compact-support GP on a sparse Cholesky factor (needs a wendland kernel)",
+          [](const RegressorOptions& o) { return std::make_unique<CompactGp>(o.compact); });
+    r.add("exact", "the exact GP (dense Cholesky), O(N^3) to fit",
+          [](const RegressorOptions& o) { return std::make_unique<ExactGp>(o.exact); });
+    r.add("sparse-fitc", "inducing-point GP, FITC approximation (M inducing inputs)",
+          [](const RegressorOptions& o) { return std::make_unique<SparseFitc>(o.sparse); });
+    r.add("sparse-vfe", "inducing-point GP, Titsias' variational bound (M inducing inputs)",
+          [](const RegressorOptions& o) { return std::make_unique<SparseVfe>(o.sparse); });
+  });
+  return registry;
 }
-
-}  // namespace
 
 void RegressorOptions::validate() const {
   exact.validate();
@@ -34,19 +27,9 @@ void RegressorOptions::validate() const {
 
 std::unique_ptr<Regressor> make_regressor(const std::string& name,
                                           const RegressorOptions& options) {
-  const auto found = table().find(name);
-  if (found == table().end()) {
-    std::string known;
-    for (const auto& n : regressor_names()) known += (known.empty() ? "" : ", ") + n;
-    throw InvalidInput("regressor: unknown name '" + name + "'; known: " + known);
-  }
-  return found->second(options);
+  return regressor_registry().make(name, options);
 }
 
-std::vector<std::string> regressor_names() {
-  std::vector<std::string> names;
-  for (const auto& entry : table()) names.push_back(entry.first);
-  return names;
-}
+std::vector<std::string> regressor_names() { return regressor_registry().names(); }
 
 }  // namespace ilosa::gp

@@ -1,10 +1,11 @@
 #pragma once
 // Regressors by name, for configs and the CLI ("compact", "exact", "sparse-fitc", "sparse-vfe").
-// The table lives in regressor_registry.cpp (one line per regressor).
+// The built-in entries are added in regressor_registry.cpp (one line per regressor).
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "common/registry.hpp"
 #include "gp/compact_gp.hpp"
 #include "gp/exact_gp.hpp"
 #include "gp/regressor.hpp"
@@ -19,6 +20,10 @@ struct RegressorOptions {
   CompactGpOptions compact;
   void validate() const;
 };
+
+using RegressorRegistry = Registry<std::unique_ptr<Regressor>(const RegressorOptions&)>;
+/// The regressors by name, open to add() from a user's code.
+RegressorRegistry& regressor_registry();
 
 /// Builds the named regressor, unfitted. Throws InvalidInput listing the known names for an
 /// unknown one, and naming the field for invalid options.

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/errors.hpp"
+#include "common/math_constants.hpp"
 #include "gp/exact_gp.hpp"
 #include "gp/exact_lml.hpp"
 #include "gp/row_storage.hpp"
@@ -133,7 +134,7 @@ double SparseFitc::log_marginal_likelihood() const {
   const double n = static_cast<double>(n_), p = static_cast<double>(Y_.cols());
   const Eigen::MatrixXd Bw = post_.B_inverse.selfadjointView<Eigen::Lower>() * post_.w;
   const double explained = (post_.w.array() * Bw.array()).sum();
-  return -0.5 * n * p * std::log(2.0 * M_PI) - 0.5 * p * (post_.log_det_B + sum_log_lambda_) -
+  return -0.5 * n * p * std::log(2.0 * kPi) - 0.5 * p * (post_.log_det_B + sum_log_lambda_) -
          0.5 * (target_energy_ - explained);
 }
 

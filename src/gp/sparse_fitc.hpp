@@ -55,7 +55,8 @@ class SparseFitc final : public Regressor {
   Eigen::MatrixXd inputs() const override { return X_.topRows(n_); }
   Eigen::MatrixXd targets() const override { return Y_.topRows(n_); }
 
-  const Eigen::MatrixXd& inducing_inputs() const { return post_.Z; }
+  /// The M × D inducing inputs in use.
+  Eigen::MatrixXd inducing_inputs() const override { return post_.Z; }
   /// λ_f = k(x,x) − Q_ff + σ² of every sample.
   Eigen::VectorXd per_sample_variance() const { return lambda_.head(n_); }
   const FactorizationReport& factorization_report() const { return report_; }

@@ -11,6 +11,7 @@
 #include <Eigen/Cholesky>
 
 #include "common/errors.hpp"
+#include "common/math_constants.hpp"
 #include "gp/blas_lapack.hpp"
 #include "gp/exact_gp.hpp"
 #include "gp/exact_lml.hpp"
@@ -293,7 +294,7 @@ double SparseVfe::log_marginal_likelihood() const {
   const double n = static_cast<double>(n_), p = static_cast<double>(Y_.cols());
   const Eigen::MatrixXd Bw = B_inverse_.selfadjointView<Eigen::Lower>() * w_;
   const double explained = (w_.array() * Bw.array()).sum();
-  return -0.5 * n * p * std::log(2.0 * M_PI * noise_) - 0.5 * p * log_det_B_ -
+  return -0.5 * n * p * std::log(2.0 * kPi * noise_) - 0.5 * p * log_det_B_ -
          0.5 * y_squared_ / noise_ + 0.5 * explained -
          0.5 * p / noise_ * (n * kernel_->prior_variance() - noise_ * trace_AAt_);
 }

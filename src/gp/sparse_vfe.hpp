@@ -91,7 +91,7 @@ class SparseVfe final : public Regressor {
   Eigen::MatrixXd targets() const override { return Y_.topRows(n_); }
 
   /// The M × D inducing inputs in use.
-  const Eigen::MatrixXd& inducing_inputs() const { return Z_; }
+  Eigen::MatrixXd inducing_inputs() const override { return Z_; }
   /// What the jitter ladder did when factorising K_uu.
   const FactorizationReport& factorization_report() const { return report_; }
 

@@ -383,4 +383,27 @@ double ProductKernel::noise_variance() const {
   return (pa + na) * (pb + nb) - pa * pb;
 }
 
+void CompositeKernel::append_length_scales(std::vector<double>& out) const {
+  left_->append_length_scales(out);
+  right_->append_length_scales(out);
+}
+
+KernelSupport SumKernel::support(int dimension) const {
+  using Kind = KernelSupport::Kind;
+  const KernelSupport a = left_->support(dimension), b = right_->support(dimension);
+  if (a.kind == Kind::kGlobal || b.kind == Kind::kGlobal) return {Kind::kGlobal, {}};
+  if (a.kind == Kind::kCompact && b.kind == Kind::kCompact)
+    return {Kind::kCompact, a.radii.cwiseMax(b.radii)};
+  return a.kind == Kind::kCompact ? a : b;
+}
+
+KernelSupport ProductKernel::support(int dimension) const {
+  using Kind = KernelSupport::Kind;
+  const KernelSupport a = left_->support(dimension), b = right_->support(dimension);
+  if (a.kind == Kind::kDiagonal || b.kind == Kind::kDiagonal) return {Kind::kDiagonal, {}};
+  if (a.kind == Kind::kCompact && b.kind == Kind::kCompact)
+    return {Kind::kCompact, a.radii.cwiseMin(b.radii)};
+  return a.kind == Kind::kCompact ? a : b;
+}
+
 }  // namespace ilosa::kernels

@@ -17,6 +17,7 @@ class CompositeKernel : public Kernel {
   int num_hyperparameters() const override;
   std::vector<Hyperparameter> hyperparameters() const override;
   int set_bounds(const std::string& group, double lower, double upper) override;
+  void append_length_scales(std::vector<double>& out) const override;
   const Kernel& left() const { return *left_; }
   const Kernel& right() const { return *right_; }
 
@@ -57,6 +58,7 @@ class SumKernel final : public CompositeKernel {
                    Eigen::Ref<Eigen::MatrixXd>* dk_dx) const override;
   double prior_variance() const override;
   double noise_variance() const override;
+  KernelSupport support(int dimension) const override;
 };
 
 class ProductKernel final : public CompositeKernel {
@@ -81,6 +83,7 @@ class ProductKernel final : public CompositeKernel {
                    Eigen::Ref<Eigen::MatrixXd>* dk_dx) const override;
   double prior_variance() const override;
   double noise_variance() const override;
+  KernelSupport support(int dimension) const override;
 };
 
 }  // namespace ilosa::kernels

@@ -151,4 +151,8 @@ std::unique_ptr<Kernel> make_white(KernelArguments& args) {
   return std::make_unique<WhiteKernel>(noise, lower, upper);
 }
 
+KernelSupport WhiteKernel::support(int /*dimension*/) const {
+  return {KernelSupport::Kind::kDiagonal, {}};
+}
+
 }  // namespace ilosa::kernels

@@ -75,6 +75,7 @@ class WhiteKernel final : public ScalarKernel {
                                 Eigen::Ref<Eigen::VectorXd> out) const override;
   double prior_variance() const override { return 0.0; }
   double noise_variance() const override { return value_; }
+  KernelSupport support(int dimension) const override;
 };
 
 std::unique_ptr<Kernel> make_const(KernelArguments& args);

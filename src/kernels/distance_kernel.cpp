@@ -334,4 +334,8 @@ void DistanceKernel::cross_point(const Eigen::Ref<const Eigen::VectorXd>& x,
   }
 }
 
+void DistanceKernel::append_length_scales(std::vector<double>& out) const {
+  out.insert(out.end(), length_scale_.data(), length_scale_.data() + length_scale_.size());
+}
+
 }  // namespace ilosa::kernels

@@ -55,6 +55,7 @@ class DistanceKernel : public Kernel {
   int set_bounds(const std::string& group, double lower, double upper) override;
   double prior_variance() const override { return 1.0; }
   double noise_variance() const override { return 0.0; }
+  void append_length_scales(std::vector<double>& out) const override;
 
   bool ard() const { return ard_; }
   const Eigen::VectorXd& length_scales() const { return length_scale_; }

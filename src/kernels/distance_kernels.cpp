@@ -195,4 +195,11 @@ std::unique_ptr<Kernel> make_rq(KernelArguments& args) {
   return std::make_unique<RationalQuadraticKernel>(ard, length_scale, alpha);
 }
 
+KernelSupport WendlandKernel::support(int dimension) const {
+  // The profile is zero from a scaled distance of 1 on: the length scale is the support radius.
+  const Eigen::VectorXd& l = length_scales();
+  return {KernelSupport::Kind::kCompact,
+          l.size() == dimension ? l : Eigen::VectorXd::Constant(dimension, l(0))};
+}
+
 }  // namespace ilosa::kernels

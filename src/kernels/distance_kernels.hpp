@@ -70,6 +70,7 @@ class WendlandKernel final : public DistanceKernel {
  public:
   WendlandKernel(bool ard, const ParameterSetting& length_scale);
   std::unique_ptr<Kernel> clone() const override;
+  KernelSupport support(int dimension) const override;
 
  protected:
   void profile(const Eigen::Ref<const Eigen::ArrayXd>& r2, Eigen::Ref<Eigen::ArrayXd> k,

@@ -83,4 +83,8 @@ std::string format_number(double value) {
   return buffer;
 }
 
+KernelSupport Kernel::support(int /*dimension*/) const { return {}; }
+
+void Kernel::append_length_scales(std::vector<double>& /*out*/) const {}
+
 }  // namespace ilosa::kernels

@@ -35,6 +35,17 @@ struct Hyperparameter {
   double upper = 0;  ///< θ upper bound (> lower)
 };
 
+/// What a kernel contributes between two distinct samples, and how far (Kernel::support()).
+struct KernelSupport {
+  enum class Kind {
+    kDiagonal,  ///< nothing: a sample correlates with itself only (white noise)
+    kCompact,   ///< zero where some |a_d − b_d| ≥ radii(d) (wendland)
+    kGlobal,    ///< every pair (const, rbf, matern, rq)
+  };
+  Kind kind = Kind::kGlobal;
+  Eigen::VectorXd radii;  ///< support radius per input dimension (m), kCompact only
+};
+
 class Kernel {
  public:
   Kernel() = default;
@@ -108,6 +119,17 @@ class Kernel {
   virtual double prior_variance() const = 0;
   /// Variance a new *observation* adds on top of prior_variance() (the white-noise part).
   virtual double noise_variance() const = 0;
+
+  // Capabilities: what regressors and stabilisers ask of a kernel, instead of probing its type.
+  /// The support over `dimension` inputs (the compact GP's neighbour search); the default is
+  /// global. A sum reaches as far as its widest term, a product as its narrowest.
+  virtual KernelSupport support(int dimension) const;
+  /// Appends the length scales of every distance term, left to right (one per input of an ARD
+  /// term, one of an isotropic term); the default has none (the stabiliser's calibration).
+  virtual void append_length_scales(std::vector<double>& out) const;
+  /// Whether k(a, b) depends on a − b only: every kernel here is, and the regressors' ∇Σ and
+  /// prior_variance() assume it. A kernel that is not says so, and they refuse it.
+  virtual bool is_stationary() const { return true; }
 
  protected:
   /// Copying is for clone() only (polymorphic: copy through clone, never by value).

@@ -1,9 +1,5 @@
 #include "kernels/kernel_registry.hpp"
 
-#include <algorithm>
-#include <map>
-#include <mutex>
-
 #include "common/errors.hpp"
 #include "kernels/composite_kernels.hpp"
 #include "kernels/constant_kernels.hpp"
@@ -13,32 +9,28 @@
 namespace ilosa::kernels {
 namespace {
 
-struct Registry {
-  std::mutex mutex;
-  std::map<std::string, KernelFactory> factories{
-      {"rbf", make_rbf},     {"matern32", make_matern32}, {"matern52", make_matern52},
-      {"rq", make_rq},       {"wendland", make_wendland}, {"const", make_const},
-      {"white", make_white},
-  };
-  std::map<std::string, std::string> presets{
-      {"ilosa", kIlosaPresetSpec},
-      // The null-space GP of the reference code: the same form, ℓ ∈ [0.025, 0.1] m.
-      // The attractor kernel of the authors' later public code (ILoSA.py of the TERI project,
-      // 2022): the reference form with ℓ ∈ [0.025, 0.1] m instead of [0.025, 0.2] m. On the
-      // 25–30 cm paths of the paper's tasks every trained reference kernel sits on ℓ = 0.2 m,
-      // so the bound, not the data, sets how far a correction reaches (docs/experiments.md).
-      {"ilosa-2022",
-       "const(value=0.01,bounds=[0.0005,0.04])*rbf(ard,length_scale=0.1,bounds=[0.025,0.1])"
-       "+white(noise=0.00025,bounds=[0.0001,0.0005])"},
-      {"ilosa-nullspace",
-       "const(value=0.01,bounds=[0.0005,0.04])*rbf(ard,length_scale=0.05,bounds=[0.025,0.1])"
-       "+white(noise=0.00025,bounds=[0.0001,0.0005])"},
-  };
-};
-
-Registry& registry() {
-  static Registry instance;
-  return instance;
+// A preset's factory returns the spec it stands for.
+KernelPresetRegistry& preset_registry() {
+  static KernelPresetRegistry registry("kernel preset", [](KernelPresetRegistry& r) {
+    r.add("ilosa", "the reference attractor kernel: const*rbf(ard)+white, l in [0.025, 0.2] m",
+          [] { return std::string(kIlosaPresetSpec); });
+    // The attractor kernel of the authors' later public code (ILoSA.py of the TERI project,
+    // 2022): the reference form with ℓ ∈ [0.025, 0.1] m instead of [0.025, 0.2] m. On the
+    // 25–30 cm paths of the paper's tasks every trained reference kernel sits on ℓ = 0.2 m,
+    // so the bound, not the data, sets how far a correction reaches (docs/experiments.md).
+    r.add("ilosa-2022", "the authors' 2022 attractor kernel: the reference with l <= 0.1 m", [] {
+      return std::string(
+          "const(value=0.01,bounds=[0.0005,0.04])*rbf(ard,length_scale=0.1,bounds=[0.025,0.1])"
+          "+white(noise=0.00025,bounds=[0.0001,0.0005])");
+    });
+    // The null-space GP of the reference code: the same form, ℓ ∈ [0.025, 0.1] m.
+    r.add("ilosa-nullspace", "the reference null-space kernel: l = 0.05 m in [0.025, 0.1] m", [] {
+      return std::string(
+          "const(value=0.01,bounds=[0.0005,0.04])*rbf(ard,length_scale=0.05,bounds=[0.025,0.1])"
+          "+white(noise=0.00025,bounds=[0.0001,0.0005])");
+    });
+  });
+  return registry;
 }
 
 std::string known_names() {
@@ -114,25 +106,15 @@ class Parser {
     if (++terms_ > kMaxKernelSpecTerms) {
       fail(token, detail::concat("more kernels than the limit of ", kMaxKernelSpecTerms));
     }
-    KernelFactory factory;
-    std::string preset;
-    {
-      auto& reg = registry();
-      std::lock_guard<std::mutex> lock(reg.mutex);
-      if (auto it = reg.factories.find(token.text); it != reg.factories.end()) {
-        factory = it->second;
-      } else if (auto p = reg.presets.find(token.text); p != reg.presets.end()) {
-        preset = p->second;
-      }
-    }
-    if (!factory && preset.empty()) {
+    const bool is_kernel = kernel_registry().contains(token.text);
+    if (!is_kernel && !preset_registry().contains(token.text)) {
       fail(token, "unknown kernel '" + token.text + "'; known kernels: " + known_names());
     }
-    if (!preset.empty()) {
+    if (!is_kernel) {
       if (lexer_.peek().kind == TokenKind::kOpenParen) {
         fail(lexer_.peek(), "the preset '" + token.text + "' takes no arguments");
       }
-      return Parser(preset).parse_all();
+      return Parser(preset_registry().make(token.text)).parse_all();
     }
     KernelArguments args(token.text, token.position + 1);
     if (lexer_.peek().kind == TokenKind::kOpenParen) {
@@ -140,7 +122,7 @@ class Parser {
       parse_arguments(args);
     }
     try {
-      return factory(args);
+      return kernel_registry().make(token.text, args);
     } catch (const InvalidInput& e) {
       throw InvalidInput(detail::concat("kernel spec '", shown_spec(), "': ", e.what(),
                                         " (kernel at position ", token.position + 1, ")"));
@@ -201,36 +183,44 @@ class Parser {
 
 std::unique_ptr<Kernel> make_kernel(const std::string& spec) { return Parser(spec).parse_all(); }
 
-std::vector<std::string> kernel_names() {
-  auto& reg = registry();
-  std::lock_guard<std::mutex> lock(reg.mutex);
-  std::vector<std::string> names;
-  for (const auto& [name, factory] : reg.factories) names.push_back(name);
-  return names;
+KernelRegistry& kernel_registry() {
+  static KernelRegistry registry("kernel", [](KernelRegistry& r) {
+    r.add("const", "a constant c (scales a product: const*rbf)", make_const);
+    r.add("matern32", "Matern nu = 3/2 of the scaled distance (isotropic or ard)", make_matern32);
+    r.add("matern52", "Matern nu = 5/2 of the scaled distance (isotropic or ard)", make_matern52);
+    r.add("rbf", "squared exponential exp(-r^2/2) (isotropic or ard)", make_rbf);
+    r.add("rq", "rational quadratic (1 + r^2/(2 alpha))^-alpha", make_rq);
+    r.add("wendland", "Wendland's compactly supported C2 kernel; length_scale = support radius",
+          make_wendland);
+    r.add("white", "white noise on the diagonal, by sample index", make_white);
+  });
+  return registry;
 }
 
-std::vector<std::string> kernel_preset_names() {
-  auto& reg = registry();
-  std::lock_guard<std::mutex> lock(reg.mutex);
-  std::vector<std::string> names;
-  for (const auto& [name, spec] : reg.presets) names.push_back(name);
-  return names;
-}
+std::vector<std::string> kernel_names() { return kernel_registry().names(); }
+
+std::vector<std::string> kernel_preset_names() { return preset_registry().names(); }
 
 std::string kernel_preset_spec(const std::string& name) {
-  auto& reg = registry();
-  std::lock_guard<std::mutex> lock(reg.mutex);
-  const auto it = reg.presets.find(name);
-  require(it != reg.presets.end(), "unknown kernel preset '", name, "'");
-  return it->second;
+  require(preset_registry().contains(name), "unknown kernel preset '", name, "'");
+  return preset_registry().make(name);
 }
 
-void register_kernel(const std::string& name, KernelFactory factory) {
-  auto& reg = registry();
-  std::lock_guard<std::mutex> lock(reg.mutex);
-  require(reg.factories.count(name) == 0 && reg.presets.count(name) == 0, "kernel name '", name,
-          "' is already registered");
-  reg.factories[name] = std::move(factory);
+void register_kernel(const std::string& name, const std::string& description,
+                     KernelFactory factory) {
+  require(!preset_registry().contains(name), "kernel name '", name,
+          "' is already registered (as a preset)");
+  kernel_registry().add(name, description, std::move(factory));
+}
+
+std::string kernel_help() {
+  std::string out = "kernels:";
+  for (const auto& name : kernel_names())
+    out += "\n  " + name + ": " + kernel_registry().description(name);
+  out += "\npresets:";
+  for (const auto& name : kernel_preset_names())
+    out += "\n  " + name + ": " + preset_registry().description(name);
+  return out;
 }
 
 }  // namespace ilosa::kernels

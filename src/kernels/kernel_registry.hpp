@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "common/registry.hpp"
 #include "kernels/kernel.hpp"
 #include "kernels/kernel_arguments.hpp"
 
@@ -42,8 +43,18 @@ std::vector<std::string> kernel_preset_names();
 /// The spec a preset stands for; throws InvalidInput for an unknown preset.
 std::string kernel_preset_spec(const std::string& name);
 
-/// Adds a kernel kind (for extensions outside this library); an existing name is an error.
-void register_kernel(const std::string& name, KernelFactory factory);
+using KernelRegistry = Registry<std::unique_ptr<Kernel>(KernelArguments&)>;
+/// The kernel kinds of the spec grammar (the presets are kept apart: kernel_preset_names()).
+KernelRegistry& kernel_registry();
+using KernelPresetRegistry = Registry<std::string()>;
+
+/// Adds a kernel kind (for extensions outside this library, docs/extending.md); a name already
+/// taken by a kernel or a preset is an error.
+void register_kernel(const std::string& name, const std::string& description,
+                     KernelFactory factory);
+
+/// Every kernel and preset with its one-line description (the command line's help).
+std::string kernel_help();
 
 /// The ILoSA reference attractor kernel (the algorithm page, §2): C·RBF_ARD + White with
 /// C ∈ [5e-4, 0.04] (0.04 = Δ_lim), ℓ ∈ [0.025, 0.2] m, σn² ∈ [1e-4, 5e-4]; start C = 0.01,

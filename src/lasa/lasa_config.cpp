@@ -1,5 +1,6 @@
 #include "lasa/lasa_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <utility>
@@ -10,6 +11,11 @@
 
 #include "common/atomic_file.hpp"
 #include "common/errors.hpp"
+#include "common/registry.hpp"
+#include "gp/regressor_registry.hpp"
+#include "hyperopt/registry.hpp"
+#include "kernels/kernel_registry.hpp"
+#include "learners/stabilizer.hpp"
 
 namespace ilosa::lasa {
 namespace {
@@ -61,6 +67,12 @@ void positive(double value, const char* name) {
   require(std::isfinite(value) && value > 0, "lasa config: ", name, " must be > 0, got ", value);
 }
 
+void require_name(const std::string& value, const std::vector<std::string>& names,
+                  const char* field) {
+  require(std::find(names.begin(), names.end(), value) != names.end(), "lasa config: ", field,
+          " must be one of ", join_names(names), ", got '", value, "'");
+}
+
 }  // namespace
 
 void LasaConfig::validate() const {
@@ -68,6 +80,13 @@ void LasaConfig::validate() const {
   require(first_sample >= 0, "lasa config: first_sample must be >= 0, got ", first_sample);
   require(every >= 1, "lasa config: every must be >= 1, got ", every);
   require(!kernel.empty(), "lasa config: kernel must not be empty");
+  try {
+    kernels::make_kernel(kernel);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(std::string("lasa config: kernel is not a kernel spec: ") + e.what());
+  }
+  require_name(regressor, gp::regressor_names(), "regressor");
+  require_name(optimizer, hyperopt::optimizer_names(), "optimizer");
   require(inducing >= 1 && inducing <= kMaxInducing, "lasa config: inducing must be in [1, ",
           kMaxInducing, "], got ", inducing);
   require(restarts >= 0 && restarts <= kMaxRestarts, "lasa config: restarts must be in [0, ",
@@ -84,8 +103,7 @@ void LasaConfig::validate() const {
   require(optimizer_max_evaluations >= 1 && optimizer_max_evaluations <= kMaxEvaluations,
           "lasa config: optimizer_max_evaluations must be in [1, ", kMaxEvaluations, "], got ",
           optimizer_max_evaluations);
-  require(stabilizer == "none" || stabilizer == "variance-gradient", "lasa config: stabilizer '",
-          stabilizer, "' is unknown; known: none, variance-gradient");
+  require_name(stabilizer, learners::stabilizer_names(), "stabilizer");
   positive(stabilizer_max_speed_m_per_s, "stabilizer_max_speed_m_per_s");
   require(modulation_threshold >= 0 && modulation_threshold < 1,
           "lasa config: modulation_threshold must be in [0, 1), got ", modulation_threshold);

@@ -6,10 +6,9 @@
 #include <limits>
 
 #include "common/errors.hpp"
+#include "common/math_constants.hpp"
 #include "gp/regressor_registry.hpp"
 #include "gp/row_storage.hpp"
-#include "gp/sparse_fitc.hpp"
-#include "gp/sparse_vfe.hpp"
 #include "kernels/kernel_registry.hpp"
 #include "learners/orientation.hpp"
 
@@ -34,13 +33,6 @@ gp::RegressorOptions regressor_options(const LearnerConfig& config,
 std::unique_ptr<gp::Regressor> make_gp(const LearnerConfig& config,
                                        const Eigen::MatrixXd& inducing_inputs = {}) {
   return gp::make_regressor(config.regressor, regressor_options(config, inducing_inputs));
-}
-
-// The inducing inputs a fitted sparse regressor uses (empty for the others).
-Eigen::MatrixXd inducing_inputs_of(const gp::Regressor& gp) {
-  if (const auto* vfe = dynamic_cast<const gp::SparseVfe*>(&gp)) return vfe->inducing_inputs();
-  if (const auto* fitc = dynamic_cast<const gp::SparseFitc*>(&gp)) return fitc->inducing_inputs();
-  return {};
 }
 
 const LearnerConfig& validated(const LearnerConfig& config) {
@@ -136,7 +128,7 @@ void IlosaLearner::fit_policy(const kernels::Kernel& kernel,
                               const Eigen::MatrixXd& inducing_inputs) {
   policy_gp_ = make_gp(config_, inducing_inputs);
   policy_gp_->fit(kernel, positions_.topRows(n_), Y_.topRows(n_));
-  exact_policy_ = dynamic_cast<gp::ExactGp*>(policy_gp_.get());
+  point_weights_ = policy_gp_->has_point_weights();
   kernel_ = policy_gp_->kernel().clone();
   prediction_ = policy_gp_->make_point_prediction();
   resize_workspaces(std::max(positions_.rows(), n_));
@@ -149,7 +141,8 @@ void IlosaLearner::resize_workspaces(Eigen::Index capacity) {
   k_star_.resize(capacity);
   solved_w_.resize(capacity);
   w_.resize(capacity);
-  if (!exact_policy_) mean_weights_.setConstant(capacity, std::numeric_limits<double>::quiet_NaN());
+  if (!point_weights_)
+    mean_weights_.setConstant(capacity, std::numeric_limits<double>::quiet_NaN());
   dY_.resize(capacity, kOutputs);
   unclipped_.resize(capacity, kOutputs);
   clipped_rows_.reserve(static_cast<std::size_t>(capacity));
@@ -210,7 +203,7 @@ void IlosaLearner::command(const Eigen::Vector3d& x, const Eigen::Vector4d& curr
   out.attractor_position_m = x + out.attractor_distance_m;
   const Eigen::Vector4d goal = orientations_.row(nearest_).transpose();
   out.orientation =
-      saturated_slerp(current_orientation, goal, config_.max_orientation_step_fraction * M_PI / 2);
+      saturated_slerp(current_orientation, goal, config_.max_orientation_step_fraction * kPi / 2);
   out.gripper_width_m = gripper_(nearest_);
   if (nullspace_gp_) {
     // As the public code: the null-space reference is taken at the commanded attractor.
@@ -300,14 +293,15 @@ void IlosaLearner::add_point(const Eigen::Vector3d& x, const Eigen::Ref<const Ei
 
 void IlosaLearner::change_targets(const Eigen::Ref<const Eigen::VectorXd>& epsilon) {
   const double prior = policy_gp_->kernel().prior_variance() + policy_gp_->observation_noise();
-  // A(ξ, x)ᵀ = c(x) with μ(x) = c(x)ᵀY. The exact GP computed it, (K + σn² I)⁻¹k*, in the step
-  // at x (predict_at); the others compute it here (sparse: O(N M), compact: one sparse solve).
-  // A rule that does not read them gets NaNs (resize_workspaces), so that a misuse shows.
-  if (!exact_policy_ && rule_->uses_posterior_weights())
+  // A(ξ, x)ᵀ = c(x) with μ(x) = c(x)ᵀY. A regressor with point weights (the exact GP's
+  // (K + σn² I)⁻¹k*) computed it in the step at x (predict_at); the others compute it here
+  // (sparse: O(N M), compact: one sparse solve). A rule that does not read them gets NaNs
+  // (resize_workspaces), so that a misuse shows.
+  if (!point_weights_ && rule_->uses_posterior_weights())
     policy_gp_->mean_weights(last_x_, mean_weights_.head(n_));
   const CorrectionContext context{k_star_.head(n_),
-                                  exact_policy_
-                                      ? exact_policy_->last_weights()
+                                  point_weights_
+                                      ? policy_gp_->last_point_weights()
                                       : Eigen::Ref<const Eigen::VectorXd>(mean_weights_.head(n_)),
                                   prior};
   auto dY = dY_.topRows(n_);
@@ -366,10 +360,10 @@ void IlosaLearner::change_targets(const Eigen::Ref<const Eigen::VectorXd>& epsil
   dY -= Y;
   Y += dY;
   if (!rank_one_epsilon.isZero()) {
-    // A rule's solved direction K⁻¹w comes from the exact GP's K⁻¹k*: only the exact GP has it.
+    // A rule's solved direction K⁻¹w comes from the point weights K⁻¹k*.
     auto K_inverse_w = solved_w_.head(n_);
-    if (exact_policy_ && rule_->solved_direction(context, K_inverse_w)) {
-      exact_policy_->add_solved_rank_one_to_targets(w, K_inverse_w, rank_one_epsilon);
+    if (point_weights_ && rule_->solved_direction(context, K_inverse_w)) {
+      policy_gp_->add_solved_rank_one_to_targets(w, K_inverse_w, rank_one_epsilon);
     } else {
       policy_gp_->add_rank_one_to_targets(w, rank_one_epsilon);  // exact: α += K⁻¹w εᵀ
     }
@@ -403,7 +397,7 @@ LearnerState IlosaLearner::state() const {
   require(trained(), "state: the learner is not trained");
   LearnerState s;
   s.attractor_kernel_spec = policy_gp_->kernel().to_string();
-  s.inducing_inputs_m = inducing_inputs_of(*policy_gp_);
+  s.inducing_inputs_m = policy_gp_->inducing_inputs();
   s.positions_m = positions_.topRows(n_);
   s.attractor_targets_m = Y_.topRows(n_).leftCols(3);
   s.stiffness_targets = Y_.topRows(n_).rightCols(3);
@@ -414,7 +408,7 @@ LearnerState IlosaLearner::state() const {
     s.nullspace_kernel_spec = nullspace_gp_->kernel().to_string();
     s.nullspace_positions_m = nullspace_positions_;
     s.nullspace_joints_rad = nullspace_joints_;
-    s.nullspace_inducing_inputs_m = inducing_inputs_of(*nullspace_gp_);
+    s.nullspace_inducing_inputs_m = nullspace_gp_->inducing_inputs();
   }
   s.counters = counters_;
   return s;

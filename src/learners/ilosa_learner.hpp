@@ -164,7 +164,7 @@ class IlosaLearner {
   Eigen::MatrixXd positions_, Y_, orientations_;
   Eigen::VectorXd gripper_;
   std::unique_ptr<gp::Regressor> policy_gp_;
-  gp::ExactGp* exact_policy_ = nullptr;      // policy_gp_ if it is the exact GP (its K⁻¹k*)
+  bool point_weights_ = false;  // policy_gp_->has_point_weights(): its K⁻¹k* of each step
   std::unique_ptr<kernels::Kernel> kernel_;  // the policy kernel, for k* (own scratch)
 
   std::unique_ptr<gp::Regressor> nullspace_gp_;

@@ -7,11 +7,23 @@
 
 namespace ilosa::learners {
 
-ForceSplit force_split_from_string(const std::string& name) {
-  if (name == "symmetric") return ForceSplit::kSymmetric;
-  if (name == "one-sided") return ForceSplit::kOneSided;
-  throw InvalidInput("unknown force split '" + name + "'; known: one-sided, symmetric");
+ForceSplitRegistry& force_split_registry() {
+  static ForceSplitRegistry registry("force split", [](ForceSplitRegistry& r) {
+    r.add("one-sided",
+          "only a force beyond K Delta_lim moves the attractor onto its limit "
+          "(the public code)",
+          [] { return ForceSplit::kOneSided; });
+    r.add("symmetric", "|f| beyond K Delta_lim is spread, in either direction",
+          [] { return ForceSplit::kSymmetric; });
+  });
+  return registry;
 }
+
+ForceSplit force_split_from_string(const std::string& name) {
+  return force_split_registry().make(name);
+}
+
+std::vector<std::string> force_split_names() { return force_split_registry().names(); }
 
 void split_force(ForceSplit split, const Eigen::Vector3d& stabilizing_force_n,
                  double attractor_distance_limit_m, Eigen::Vector3d& attractor_distance_m,

@@ -9,15 +9,22 @@
 // Eq. 7: where r = Σ/Σ_max > θ_K, K ← K (1 − r)/(1 − θ_K); the same factor scales the
 // rotational stiffness. Returned as a factor so callers scale what they need.
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
+
+#include "common/registry.hpp"
 
 namespace ilosa::learners {
 
 enum class ForceSplit { kSymmetric, kOneSided };
 
 /// "symmetric" or "one-sided"; anything else is an InvalidInput error.
+using ForceSplitRegistry = Registry<ForceSplit()>;
+ForceSplitRegistry& force_split_registry();
+/// An unknown name is an InvalidInput error listing the known ones.
 ForceSplit force_split_from_string(const std::string& name);
+std::vector<std::string> force_split_names();
 
 /// Spreads f = K Δx + f_stable into `attractor_distance_m` and `stiffness_n_per_m` in place.
 void split_force(ForceSplit split, const Eigen::Vector3d& stabilizing_force_n,

@@ -7,8 +7,14 @@
 #include <vector>
 
 #include "common/errors.hpp"
+#include "common/registry.hpp"
 #include "gp/regressor_registry.hpp"
 #include "gp/sparse_inducing.hpp"
+#include "hyperopt/registry.hpp"
+#include "kernels/kernel_registry.hpp"
+#include "learners/impedance_shaping.hpp"
+#include "learners/stabilizer.hpp"
+#include "learners/update_rule.hpp"
 
 namespace ilosa::learners {
 namespace {
@@ -32,19 +38,30 @@ void require_open_unit(double value, const char* field) {
   require(value > 0 && value < 1, "learner config: ", field, " must be in (0, 1), got ", value);
 }
 
-std::string joined(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
-
 void require_one_of(const std::string& value, const std::vector<std::string>& names,
                     const char* field) {
   require(std::find(names.begin(), names.end(), value) != names.end(), "learner config: ", field,
-          " must be one of ", joined(names), ", got '", value, "'");
+          " must be one of ", join_names(names), ", got '", value, "'");
+}
+
+// A spec is checked by parsing it: the names in it, its arguments and its limits.
+void require_kernel_spec(const std::string& spec, const char* field) {
+  require(!spec.empty(), "learner config: ", field, " must not be empty");
+  try {
+    kernels::make_kernel(spec);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(
+        detail::concat("learner config: ", field, " is not a kernel spec: ", e.what()));
+  }
 }
 
 }  // namespace
+
+void require_optimizer_name(const std::string& name, const char* field) {
+  auto names = hyperopt::optimizer_names();
+  names.insert(names.begin(), kNoOptimizer);
+  require_one_of(name, names, field);
+}
 
 void LearnerConfig::validate() const {
   require_non_negative(min_stiffness_n_per_m, "min_stiffness_n_per_m");
@@ -86,41 +103,44 @@ void LearnerConfig::validate() const {
           "learner config: feedback_dead_band must be in [0, 1), got ", feedback_dead_band);
   require_non_negative(stiffness_comparison_tolerance_n_per_m,
                        "stiffness_comparison_tolerance_n_per_m");
-  require(!update_rule.empty(), "learner config: update_rule must not be empty");
-  require(!stabilizer.empty(), "learner config: stabilizer must not be empty");
+  require_one_of(update_rule, update_rule_names(), "update_rule");
+  require_one_of(stabilizer, stabilizer_names(), "stabilizer");
   require_positive(max_stabilizing_force_n, "max_stabilizing_force_n");
-  require(force_split == "symmetric" || force_split == "one-sided",
-          "learner config: force_split must be 'symmetric' or 'one-sided', got '", force_split,
-          "'");
-  require(!attractor_kernel.empty(), "learner config: attractor_kernel must not be empty");
-  require(!nullspace_kernel.empty(), "learner config: nullspace_kernel must not be empty");
+  require_one_of(force_split, force_split_names(), "force_split");
+  require_kernel_spec(attractor_kernel, "attractor_kernel");
+  require_kernel_spec(nullspace_kernel, "nullspace_kernel");
   require_one_of(regressor, gp::regressor_names(), "regressor");
   require(inducing >= 1, "learner config: inducing must be >= 1, got ", inducing);
   require_one_of(inducing_selection, gp::inducing_selection_names(), "inducing_selection");
   require_positive(gp_jitter, "gp_jitter");
-  require(!optimizer.empty(), "learner config: optimizer must not be empty");
+  require_optimizer_name(optimizer, "optimizer");
   require(optimizer_restarts >= 0, "learner config: optimizer_restarts must be >= 0, got ",
           optimizer_restarts);
   require_positive(recording_rate_hz, "recording_rate_hz");
   require_positive(control_rate_hz, "control_rate_hz");
 }
 
-LearnerConfig learner_preset(const std::string& name) {
-  LearnerConfig config;
-  if (name == "default") return config;
-  if (name == "reference") {
-    // The authors' public code (ILoSA.py, gaussian_process.py, utils.py) number for number.
-    config.update_rule = "kernel-scaled";
-    config.clip_pseudo_inverse = true;
-    config.force_split = "one-sided";
-    config.min_stiffness_target_n_per_m = config.min_stiffness_n_per_m;
-    config.max_stiffness_target_n_per_m = config.max_stiffness_n_per_m;
-    config.goal_labelling = false;
-    return config;
-  }
-  throw InvalidInput("unknown learner preset '" + name + "'; known: " + learner_preset_names());
+LearnerPresetRegistry& learner_preset_registry() {
+  static LearnerPresetRegistry registry("learner preset", [](LearnerPresetRegistry& r) {
+    r.add("default", "this project's defaults (LearnerConfig{})", [] { return LearnerConfig{}; });
+    r.add("reference", "the authors' public code (ILoSA.py) number for number", [] {
+      LearnerConfig config;
+      config.update_rule = "kernel-scaled";
+      config.clip_pseudo_inverse = true;
+      config.force_split = "one-sided";
+      config.min_stiffness_target_n_per_m = config.min_stiffness_n_per_m;
+      config.max_stiffness_target_n_per_m = config.max_stiffness_n_per_m;
+      config.goal_labelling = false;
+      return config;
+    });
+  });
+  return registry;
 }
 
-std::string learner_preset_names() { return "default, reference"; }
+LearnerConfig learner_preset(const std::string& name) {
+  return learner_preset_registry().make(name);
+}
+
+std::string learner_preset_names() { return join_names(learner_preset_registry().names()); }
 
 }  // namespace ilosa::learners

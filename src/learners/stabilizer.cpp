@@ -1,9 +1,7 @@
 #include "learners/stabilizer.hpp"
 
 #include <cmath>
-#include <functional>
 #include <limits>
-#include <map>
 
 #include "common/errors.hpp"
 
@@ -15,12 +13,9 @@ namespace {
 // sample (Σ flat at the prior, ∇Σ = 0 there for planar data), so a third of it is taken, which
 // keeps the point inside (√3/3 ≈ 0.58 of the support) where the variance rises.
 Eigen::VectorXd calibration_shift(const kernels::Kernel& kernel) {
-  Eigen::VectorXd shift = kernel_length_scales(kernel, 3);
-  for (const auto& h : kernel.hyperparameters())
-    if (h.name.find("length_scale") != std::string::npos &&
-        h.name.find("wendland") != std::string::npos)
-      return shift / 3;
-  return shift;
+  const Eigen::VectorXd shift = kernel_length_scales(kernel, 3);
+  const bool compact = kernel.support(3).kind == kernels::KernelSupport::Kind::kCompact;
+  return compact ? Eigen::VectorXd(shift / 3) : shift;
 }
 
 class VarianceGradientStabilizer final : public Stabilizer {
@@ -72,38 +67,26 @@ class NoStabilizer final : public Stabilizer {
   }
 };
 
-using Factory = std::function<std::unique_ptr<Stabilizer>()>;
-
-const std::map<std::string, Factory>& registry() {
-  static const std::map<std::string, Factory> factories{
-      {"variance-gradient", [] { return std::make_unique<VarianceGradientStabilizer>(); }},
-      {"none", [] { return std::make_unique<NoStabilizer>(); }},
-  };
-  return factories;
-}
-
 }  // namespace
 
-std::vector<std::string> stabilizer_names() {
-  std::vector<std::string> names;
-  for (const auto& [name, factory] : registry()) names.push_back(name);
-  return names;
+StabilizerRegistry& stabilizer_registry() {
+  static StabilizerRegistry registry("stabilizer", [](StabilizerRegistry& r) {
+    r.add("none", "no stabilising force", [] { return std::make_unique<NoStabilizer>(); });
+    r.add("variance-gradient", "-alpha grad Sigma(x) towards the data (Eq. 6)",
+          [] { return std::make_unique<VarianceGradientStabilizer>(); });
+  });
+  return registry;
 }
 
+std::vector<std::string> stabilizer_names() { return stabilizer_registry().names(); }
+
 std::unique_ptr<Stabilizer> make_stabilizer(const std::string& name) {
-  const auto it = registry().find(name);
-  if (it == registry().end()) {
-    std::string known;
-    for (const auto& n : stabilizer_names()) known += (known.empty() ? "" : ", ") + n;
-    throw InvalidInput("unknown stabilizer '" + name + "'; known: " + known);
-  }
-  return it->second();
+  return stabilizer_registry().make(name);
 }
 
 Eigen::VectorXd kernel_length_scales(const kernels::Kernel& kernel, int dimension) {
   std::vector<double> scales;
-  for (const auto& h : kernel.hyperparameters())
-    if (h.name.find("length_scale") != std::string::npos) scales.push_back(h.value);
+  kernel.append_length_scales(scales);
   if (scales.size() == 1) return Eigen::VectorXd::Constant(dimension, scales.front());
   require(static_cast<int>(scales.size()) == dimension, "kernel '", kernel.to_string(), "' has ",
           scales.size(), " length scales, expected 1 or ", dimension);

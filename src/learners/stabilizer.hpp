@@ -9,13 +9,15 @@
 //   a third of the length scale, inside the support.
 //   none:               f_stable = 0.
 //
-// Extension point: derive from Stabilizer, add a line to the registry in stabilizer.cpp.
+// Extension point: derive from Stabilizer, add it to stabilizer_registry() (a line in
+// stabilizer.cpp, or add() from a user's code; docs/extending.md).
 #include <memory>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "common/registry.hpp"
 #include "gp/regressor.hpp"
 
 namespace ilosa::learners {
@@ -37,7 +39,11 @@ class Stabilizer {
   virtual void set_gain(double gain) = 0;
 };
 
-/// "variance-gradient" or "none"; an unknown name lists the known ones.
+using StabilizerRegistry = Registry<std::unique_ptr<Stabilizer>()>;
+/// The stabilisers by name ("variance-gradient", "none", and any added with add()).
+StabilizerRegistry& stabilizer_registry();
+
+/// An unknown name is an InvalidInput error listing the known ones.
 std::unique_ptr<Stabilizer> make_stabilizer(const std::string& name);
 std::vector<std::string> stabilizer_names();
 

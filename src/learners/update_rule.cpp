@@ -1,8 +1,5 @@
 #include "learners/update_rule.hpp"
 
-#include <functional>
-#include <map>
-
 #include "common/errors.hpp"
 
 namespace ilosa::learners {
@@ -82,38 +79,27 @@ class AggregateRule final : public UpdateRule {
   }
 };
 
-using Factory = std::function<std::unique_ptr<UpdateRule>(const UpdateRuleOptions&)>;
-
-const std::map<std::string, Factory>& registry() {
-  static const std::map<std::string, Factory> factories{
-      {"pseudo-inverse",
-       [](const UpdateRuleOptions& o) {
-         return std::make_unique<PseudoInverseRule>(o.clip_pseudo_inverse);
-       }},
-      {"kernel-scaled",
-       [](const UpdateRuleOptions&) { return std::make_unique<KernelScaledRule>(); }},
-      {"aggregate", [](const UpdateRuleOptions&) { return std::make_unique<AggregateRule>(); }},
-  };
-  return factories;
-}
-
 }  // namespace
 
-std::vector<std::string> update_rule_names() {
-  std::vector<std::string> names;
-  for (const auto& [name, factory] : registry()) names.push_back(name);
-  return names;
+UpdateRuleRegistry& update_rule_registry() {
+  static UpdateRuleRegistry registry("update rule", [](UpdateRuleRegistry& r) {
+    r.add("aggregate", "every correction adds a point; targets never change (HG-DAgger baseline)",
+          [](const UpdateRuleOptions&) { return std::make_unique<AggregateRule>(); });
+    r.add("kernel-scaled", "Y += eps k*^T / Sigma_max (the public code's default)",
+          [](const UpdateRuleOptions&) { return std::make_unique<KernelScaledRule>(); });
+    r.add("pseudo-inverse", "Y += A^+ eps: the mean at x moves by exactly eps (Eq. 4)",
+          [](const UpdateRuleOptions& o) {
+            return std::make_unique<PseudoInverseRule>(o.clip_pseudo_inverse);
+          });
+  });
+  return registry;
 }
+
+std::vector<std::string> update_rule_names() { return update_rule_registry().names(); }
 
 std::unique_ptr<UpdateRule> make_update_rule(const std::string& name,
                                              const UpdateRuleOptions& options) {
-  const auto it = registry().find(name);
-  if (it == registry().end()) {
-    std::string known;
-    for (const auto& n : update_rule_names()) known += (known.empty() ? "" : ", ") + n;
-    throw InvalidInput("unknown update rule '" + name + "'; known: " + known);
-  }
-  return it->second(options);
+  return update_rule_registry().make(name, options);
 }
 
 }  // namespace ilosa::learners

@@ -3,13 +3,16 @@
 // certain changes the existing targets Y (N × P). Where the GP is uncertain the learner adds a
 // point instead, whatever the rule (and `aggregate` always adds one).
 //
-// Extension point: derive from UpdateRule, implement target_change(), add a line to the registry
-// in update_rule.cpp. Targets are clipped to the output limits by the learner afterwards.
+// Extension point: derive from UpdateRule, implement target_change(), add it to
+// update_rule_registry() (a line in update_rule.cpp, or add() from a user's code;
+// docs/extending.md). Targets are clipped to the output limits by the learner afterwards.
 #include <memory>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
+
+#include "common/registry.hpp"
 
 namespace ilosa::learners {
 
@@ -50,8 +53,9 @@ class UpdateRule {
   }
   /// For a rank-one rule whose K⁻¹w the context already determines (w a multiple of k*, whose
   /// (K + σn² I)⁻¹k* is the posterior weights): writes K⁻¹w (N) and returns true, so that the GP
-  /// update costs O(N P) instead of a matrix-vector product. Called only with the exact GP,
-  /// whose posterior weights are (K + σn² I)⁻¹k*.
+  /// update costs O(N P) instead of a matrix-vector product. Called only with a regressor that
+  /// has point weights (gp::Regressor::has_point_weights(): its posterior weights are
+  /// (K + σn² I)⁻¹k*, the exact GP).
   virtual bool solved_direction(const CorrectionContext& /*context*/,
                                 Eigen::Ref<Eigen::VectorXd> /*K_inverse_w*/) const {
     return false;
@@ -62,7 +66,12 @@ class UpdateRule {
                              Eigen::Ref<Eigen::MatrixXd> dY) const = 0;
 };
 
-/// "pseudo-inverse", "kernel-scaled" or "aggregate"; an unknown name lists the known ones.
+using UpdateRuleRegistry = Registry<std::unique_ptr<UpdateRule>(const UpdateRuleOptions&)>;
+/// The update rules by name ("pseudo-inverse", "kernel-scaled", "aggregate", and any added by a
+/// user's code with add()).
+UpdateRuleRegistry& update_rule_registry();
+
+/// An unknown name is an InvalidInput error listing the known ones.
 std::unique_ptr<UpdateRule> make_update_rule(const std::string& name,
                                              const UpdateRuleOptions& options = {});
 std::vector<std::string> update_rule_names();

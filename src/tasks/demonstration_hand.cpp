@@ -5,12 +5,12 @@
 #include <limits>
 
 #include "common/errors.hpp"
+#include "common/math_constants.hpp"
 #include "tasks/seeded_random.hpp"
 
 namespace ilosa::tasks {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 /// Below this TCP speed along a force region's direction the robot does not give (m/s).
 constexpr double kStallSpeedMps = 0.01;
 /// How long the demonstration goes on after the path's end, so the hand settles at the goal (s).

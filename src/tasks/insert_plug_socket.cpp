@@ -1,4 +1,5 @@
 #include "tasks/insert_plug_socket.hpp"
+#include "common/math_constants.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +7,7 @@
 namespace ilosa::tasks {
 namespace {
 
-constexpr double kTwoPi = 6.283185307179586;
+constexpr double kTwoPi = 2 * kPi;
 
 Eigen::Vector3d point_velocity(const control::BodyKinematics& tcp, const Eigen::Vector3d& p_W) {
   const Eigen::Vector3d v = tcp.V_WB.head<3>();

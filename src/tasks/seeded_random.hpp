@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "common/math_constants.hpp"
+
 namespace ilosa::tasks {
 
 class SeededRandom {
@@ -13,22 +15,17 @@ class SeededRandom {
   /// A generator for one purpose derived from a seed and up to two indices (a demonstration, a
   /// user), so that streams for different indices do not overlap.
   static SeededRandom derived(std::uint64_t seed, std::uint64_t a, std::uint64_t b = 0) {
-    SeededRandom mix(seed ^ (0x9E3779B97F4A7C15ULL * (a + 1)) ^ (0xBF58476D1CE4E5B9ULL * (b + 1)));
+    SeededRandom mix(seed ^ (kSplitMix64Increment * (a + 1)) ^ (0xBF58476D1CE4E5B9ULL * (b + 1)));
     return SeededRandom(mix.next());
   }
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  }
+  std::uint64_t next() { return splitmix64_next(state_); }
   /// Uniform in [0, 1).
   double uniform01() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
   double uniform(double low, double high) { return low + (high - low) * uniform01(); }
   double standard_normal() {
     const double u1 = 1.0 - uniform01();  // (0, 1]
     const double u2 = uniform01();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * kPi * u2);
   }
 
  private:

@@ -1,8 +1,5 @@
 #include "tasks/task_registry.hpp"
 
-#include <functional>
-#include <map>
-
 #include "common/errors.hpp"
 #include "tasks/insert_plug_task.hpp"
 #include "tasks/push_box_task.hpp"
@@ -10,44 +7,28 @@
 #include "tasks/wipe_board_task.hpp"
 
 namespace ilosa::tasks {
-namespace {
 
-using Factory = std::function<std::unique_ptr<Task>(const ParameterMap&)>;
-
-const std::map<std::string, Factory>& table() {
-  static const std::map<std::string, Factory> tasks = {
-      {"push-box", make_push_box_task},
-      {"unplug", make_unplug_task},
-      {"wipe-board", make_wipe_board_task},
-      {"insert-plug", make_insert_plug_task},
-  };
-  return tasks;
+TaskRegistry& task_registry() {
+  static TaskRegistry registry("task", [](TaskRegistry& r) {
+    r.add("insert-plug", "insert a plug into a socket with a tight clearance (experiment D)",
+          make_insert_plug_task);
+    r.add("push-box", "push a box to a goal; contact is lost half way (experiment B)",
+          make_push_box_task);
+    r.add("unplug", "pull a plug out of its socket (experiments A, A')", make_unplug_task);
+    r.add("wipe-board", "wipe a board in loops, pressing on it (experiment C)",
+          make_wipe_board_task);
+  });
+  return registry;
 }
-
-const Factory& factory(const std::string& name) {
-  const auto found = table().find(name);
-  if (found == table().end()) {
-    std::string known;
-    for (const std::string& n : task_names()) known += (known.empty() ? "" : ", ") + n;
-    throw InvalidInput("task: unknown name '" + name + "'; known: " + known);
-  }
-  return found->second;
-}
-
-}  // namespace
 
 std::unique_ptr<Task> make_task(const std::string& name, const ParameterMap& parameters) {
-  return factory(name)(parameters);
+  return task_registry().make(name, parameters);
 }
 
-std::vector<std::string> task_names() {
-  std::vector<std::string> names;
-  for (const auto& entry : table()) names.push_back(entry.first);
-  return names;
-}
+std::vector<std::string> task_names() { return task_registry().names(); }
 
 std::vector<ParameterSpec> task_parameter_specs(const std::string& name) {
-  return factory(name)({})->parameters().specs();
+  return task_registry().make(name, {})->parameters().specs();
 }
 
 }  // namespace ilosa::tasks

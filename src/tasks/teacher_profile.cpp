@@ -72,16 +72,21 @@ void TeacherProfile::validate() const {
   in("max_hand_force_n", max_hand_force_n, 1.0, 500.0);
 }
 
-TeacherProfile teacher_profile(const std::string& name) {
-  if (name == "expert") return expert();
-  if (name == "novice") return novice();
-  if (name == "average") return TeacherProfile{};  // the defaults are the average person
-  std::string known;
-  for (const std::string& n : teacher_profile_names()) known += (known.empty() ? "" : ", ") + n;
-  throw InvalidInput("teacher: unknown profile '" + name + "'; known: " + known);
+TeacherProfileRegistry& teacher_profile_registry() {
+  static TeacherProfileRegistry registry("teacher profile", [](TeacherProfileRegistry& r) {
+    // The defaults are the average person.
+    r.add("average", "the average user", [] { return TeacherProfile{}; });
+    r.add("expert", "quick, precise, calibrated to the interface", expert);
+    r.add("novice", "slow, noisy, over-correcting", novice);
+  });
+  return registry;
 }
 
-std::vector<std::string> teacher_profile_names() { return {"average", "expert", "novice"}; }
+TeacherProfile teacher_profile(const std::string& name) {
+  return teacher_profile_registry().make(name);
+}
+
+std::vector<std::string> teacher_profile_names() { return teacher_profile_registry().names(); }
 
 TeacherProfile sample_user(int index, std::uint64_t seed) {
   require(index >= 0 && index < 1000, "teacher: user index must be in [0, 1000), got ", index);

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "common/registry.hpp"
+
 namespace ilosa::tasks {
 
 struct TeacherProfile {
@@ -49,7 +51,11 @@ struct TeacherProfile {
   void validate() const;
 };
 
-/// `expert`, `average` or `novice`; throws ilosa::InvalidInput listing them otherwise.
+using TeacherProfileRegistry = Registry<TeacherProfile()>;
+/// The named profiles (`expert`, `average`, `novice`), open to add() from a user's code.
+TeacherProfileRegistry& teacher_profile_registry();
+
+/// A registered profile; throws ilosa::InvalidInput listing them otherwise.
 TeacherProfile teacher_profile(const std::string& name);
 std::vector<std::string> teacher_profile_names();
 

@@ -5,11 +5,12 @@
 #include <limits>
 
 #include "common/errors.hpp"
+#include "common/math_constants.hpp"
 
 namespace ilosa::tasks {
 namespace {
 
-constexpr double kTwoPi = 6.283185307179586;
+constexpr double kTwoPi = 2 * kPi;
 
 int cells_along(double half_size_m, double cell_size_m) {
   // A tiny tolerance so that 0.12 / 0.02 counts 6 cells, not 7.

@@ -5,13 +5,14 @@
 #include <string>
 
 #include "common/errors.hpp"
+#include "common/math_constants.hpp"
 #include "tasks/seeded_random.hpp"
 #include "tasks/start_pose.hpp"
 
 namespace ilosa::tasks {
 namespace {
 
-constexpr double kTwoPi = 6.283185307179586;
+constexpr double kTwoPi = 2 * kPi;
 constexpr int kWaypointsPerLoop = 36;
 /// The intent goes on 40° past its last turn (4 waypoints).
 constexpr int kOvershootWaypoints = 4;

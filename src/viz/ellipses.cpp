@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "common/errors.hpp"
+#include "common/math_constants.hpp"
 #include "viz/detail/canvas.hpp"
 
 namespace ilosa::viz {
@@ -66,7 +67,6 @@ void draw_stiffness_ellipses(Axes& axes, const Eigen::Ref<const Eigen::MatrixXd>
       // outline is drawn as a polygon through mapped points.
       std::vector<Eigen::Vector2d> outline;
       constexpr int kSegments = 48;
-      constexpr double kPi = 3.14159265358979323846;
       for (int k = 0; k <= kSegments; ++k) {
         const double a = 2 * kPi * k / kSegments;
         const Eigen::Vector2d p =

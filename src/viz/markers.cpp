@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/errors.hpp"
+#include "common/math_constants.hpp"
 #include "viz/detail/canvas.hpp"
 #include "viz/detail/markers.hpp"
 
@@ -35,7 +36,6 @@ void draw_marker(Canvas& canvas, const Eigen::Vector2d& c, const MarkerStyle& s)
       break;
     case MarkerShape::kStar: {
       // Five points, drawn as five triangles from the centre (each convex).
-      constexpr double kPi = 3.14159265358979323846;
       const double inner = 0.42 * r;
       for (int k = 0; k < 5; ++k) {
         const double a = -kPi / 2 + k * 2 * kPi / 5;

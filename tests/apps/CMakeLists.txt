@@ -6,3 +6,6 @@ add_test(NAME cli_crash_safety
 set_tests_properties(cli_crash_safety PROPERTIES TIMEOUT 900)
 add_test(NAME cli_hostile_input
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile_input_cli_test.sh $<TARGET_FILE:ilosa>)
+# Misspelt names in configs and options: exit 2 naming the field and the known names, nothing run.
+add_test(NAME cli_names_at_the_edge
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/names_cli_test.sh $<TARGET_FILE:ilosa>)

@@ -2,6 +2,9 @@ ilosa_add_test(experiments_test
   SOURCES atlas_plan_test.cpp config_test.cpp metrics_test.cpp plan_test.cpp reflex_record_test.cpp
     protocol_test.cpp episode_metrics_test.cpp
   DEPS ilosa::experiments)
+# Names checked against their registries where configs are read (learner, experiment, LASA).
+ilosa_add_test(names_at_the_edge_test SOURCES names_at_the_edge_test.cpp
+  DEPS ilosa::experiments ilosa::lasa)
 # Runs the `ilosa` program on the quick modes of the default configs (one run per task).
 ilosa_add_test(experiments_cli_test SOURCES cli_test.cpp
   DEPS ilosa::common nlohmann_json::nlohmann_json)

@@ -126,7 +126,7 @@ TEST(ExactGp, SolvedRankOneChangeWithTheStepsWeightsEqualsRefit) {
   changed.predict_point(all.X.row(20).transpose() + Eigen::Vector3d(0.005, 0, 0), p);
   const double scale = 1.0 / 0.3;
   const Eigen::VectorXd w = scale * changed.last_cross_covariance();
-  const Eigen::VectorXd K_inverse_w = scale * changed.last_weights();
+  const Eigen::VectorXd K_inverse_w = scale * changed.last_point_weights();
   const Eigen::Vector2d e(0.02, -0.01);
   changed.add_solved_rank_one_to_targets(w, K_inverse_w, e);
   const Eigen::MatrixXd Y = all.Y + w * e.transpose();
@@ -149,7 +149,7 @@ TEST(ExactGp, LastWeightsAreTheInverseTimesTheCrossCovariance) {
   K.diagonal().array() += gp.factorization_report().jitter;
   gp.kernel().cross(all.X, x.transpose(), k);
   EXPECT_TRUE(ilosa::testing::MatricesNear(gp.last_cross_covariance(), k, 1e-15));
-  EXPECT_TRUE(ilosa::testing::MatricesNear(gp.last_weights(), K.ldlt().solve(k), 1e-6, 1e-7));
+  EXPECT_TRUE(ilosa::testing::MatricesNear(gp.last_point_weights(), K.ldlt().solve(k), 1e-6, 1e-7));
 }
 
 TEST(ExactGp, JitterLadderIsReportedAndBounded) {

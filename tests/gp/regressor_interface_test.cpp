@@ -1,6 +1,8 @@
-// The parts of the Regressor interface the learner uses, for every registered regressor, each
-// against its definition: observation_noise(), add_rank_one_to_targets (Y += w εᵀ),
-// add_to_target_row, mean_weights (μ(x) = c(x)ᵀY, and c itself against its closed form).
+// The regressor conformance suite: every registered regressor (the names come from the
+// registry) against the definitions of the interface the learner uses: observation_noise(),
+// add_rank_one_to_targets (Y += w εᵀ), add_to_target_row, mean_weights (μ(x) = c(x)ᵀY, and c
+// itself against its closed form), the single-point path against the batch one, ∇Σ against
+// central differences, clone(), and the capabilities (inducing inputs, point weights).
 #include <gtest/gtest.h>
 #include <Eigen/Cholesky>
 
@@ -17,10 +19,36 @@ using testdata::Data;
 using testdata::expect_same;
 using testdata::helix;
 
+// The kernels a regressor is tried with, in order: the first one it accepts is used (the compact
+// GP needs a compactly supported one).
+const std::vector<std::string> kKernels = {
+    "const(value=0.5)*rbf(ard,length_scale=0.15)+white(noise=0.01)",
+    "const(value=0.5)*wendland(ard,length_scale=0.25)+white(noise=0.01)"};
+
 struct Case {
   std::string regressor;
   std::string kernel;
 };
+
+Case case_of(const std::string& regressor) {
+  const Data d = helix(12, 20);
+  for (const auto& spec : kKernels) {
+    auto kernel = kernels::make_kernel(spec);
+    try {
+      make_regressor(regressor)->fit(*kernel, d.X, d.Y);
+      return {regressor, spec};
+    } catch (const InvalidInput&) {
+    }
+  }
+  ADD_FAILURE() << regressor << " accepts none of the suite's kernels";
+  return {regressor, kKernels.front()};
+}
+
+std::vector<Case> all_registered() {
+  std::vector<Case> cases;
+  for (const auto& name : regressor_names()) cases.push_back(case_of(name));
+  return cases;
+}
 
 class RegressorInterface : public ::testing::TestWithParam<Case> {
  protected:
@@ -87,19 +115,82 @@ TEST_P(RegressorInterface, ObservationNoiseIsTheKernelsWhiteNoise) {
   EXPECT_NEAR(p.noisy_variance - p.latent_variance, gp->observation_noise(), 1e-15);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    All, RegressorInterface,
-    ::testing::Values(
-        Case{"exact", "const(value=0.5)*rbf(ard,length_scale=0.15)+white(noise=0.01)"},
-        Case{"sparse-vfe", "const(value=0.5)*rbf(ard,length_scale=0.15)+white(noise=0.01)"},
-        Case{"sparse-fitc", "const(value=0.5)*rbf(ard,length_scale=0.15)+white(noise=0.01)"},
-        Case{"compact", "const(value=0.5)*wendland(ard,length_scale=0.25)+white(noise=0.01)"}),
-    [](const auto& info) {
-      std::string name = info.param.regressor;
-      for (auto& c : name)
-        if (c == '-') c = '_';
-      return name;
-    });
+TEST_P(RegressorInterface, PointAndBatchPredictionsAgreeAndTheGradientIsTheDerivative) {
+  const Data d = helix(40, 24);
+  const auto k = kernel();
+  auto gp = make(d);
+  gp->fit(*k, d.X, d.Y);
+  const Eigen::MatrixXd X_star = d.X.topRows(5).array() + 0.01;
+  BatchPrediction batch;
+  gp->predict(X_star, batch, true);
+  auto p = gp->make_point_prediction();
+  constexpr double h = 1e-6;
+  for (Eigen::Index i = 0; i < X_star.rows(); ++i) {
+    const Eigen::VectorXd x = X_star.row(i).transpose();
+    gp->predict_point(x, p);
+    EXPECT_TRUE(ilosa::testing::MatricesNear(p.mean, batch.mean.row(i).transpose(), 1e-12, 1e-9));
+    EXPECT_NEAR(p.latent_variance, batch.latent_variance(i), 1e-12);
+    EXPECT_NEAR(p.noisy_variance, batch.noisy_variance(i), 1e-12);
+    EXPECT_TRUE(ilosa::testing::MatricesNear(
+        p.variance_gradient, batch.variance_gradient.row(i).transpose(), 1e-10, 1e-8));
+    const Eigen::VectorXd gradient = p.variance_gradient;
+    for (Eigen::Index dim = 0; dim < x.size(); ++dim) {
+      Eigen::VectorXd plus = x, minus = x;
+      plus(dim) += h;
+      minus(dim) -= h;
+      gp->predict_point(plus, p);
+      const double v_plus = p.latent_variance;
+      gp->predict_point(minus, p);
+      EXPECT_NEAR(gradient(dim), (v_plus - p.latent_variance) / (2 * h), 1e-6)
+          << "dimension " << dim;
+    }
+  }
+}
+
+TEST_P(RegressorInterface, CloneAndCapabilitiesKeepTheirPromises) {
+  const Data d = helix(40, 25);
+  const auto k = kernel();
+  auto gp = make(d);
+  gp->fit(*k, d.X, d.Y);
+  EXPECT_EQ(gp->name(), GetParam().regressor);
+  const auto copy = gp->clone();
+  const Eigen::Vector3d x(0.5, 0.05, 0.3);
+  auto p = gp->make_point_prediction(), q = copy->make_point_prediction();
+  gp->predict_point(x, p);
+  copy->predict_point(x, q);
+  EXPECT_EQ(p.mean, q.mean);
+  EXPECT_EQ(p.noisy_variance, q.noisy_variance);
+  const Eigen::MatrixXd Z = gp->inducing_inputs();
+  if (Z.size() > 0) {
+    EXPECT_EQ(Z.cols(), d.X.cols());
+    EXPECT_LE(Z.rows(), gp->size());
+  }
+  if (!gp->has_point_weights()) return;
+  // The point weights are c(x) of the last step, and the solved rank-one change is the plain one.
+  Eigen::VectorXd c(gp->size());
+  gp->mean_weights(x, c);
+  gp->predict_point(x, p);
+  const Eigen::VectorXd weights = gp->last_point_weights();
+  EXPECT_TRUE(ilosa::testing::MatricesNear(weights, c, 1e-12, 1e-10));
+  const Eigen::Vector2d e(0.02, -0.01);
+  const Eigen::VectorXd w = 3.0 * gp->last_point_weights();  // any w with a known solve
+  Eigen::MatrixXd K;
+  k->gram(d.X, K);
+  K.diagonal().array() += gp->observation_noise() - k->noise_variance();
+  const Eigen::VectorXd K_inverse_w = K.ldlt().solve(w);
+  auto plain = gp->clone();
+  gp->add_solved_rank_one_to_targets(w, K_inverse_w, e);
+  plain->add_rank_one_to_targets(w, e);
+  expect_same(*gp, *plain, 1e-9);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllRegistered, RegressorInterface, ::testing::ValuesIn(all_registered()),
+                         [](const auto& info) {
+                           std::string name = info.param.regressor;
+                           for (auto& c : name)
+                             if (c == '-') c = '_';
+                           return name;
+                         });
 
 // The closed forms: exact c = (K + σ²I)⁻¹ k*, sparse-vfe c = K_fu Σ⁻¹ k_u / σ² with
 // Σ = K_uu + K_uf K_fu/σ², sparse-fitc c = Λ⁻¹ K_fu Σ⁻¹ k_u with Σ = K_uu + K_uf Λ⁻¹ K_fu.

@@ -363,14 +363,13 @@ TEST(SparseVfeTraining, MaximisesTheBoundWithFixedInducingInputs) {
         << "parameter " << i;
   }
   options.regressor = "fitc";
-  EXPECT_THAT([&] { train_hyperparameters(*initial, d.X, d.Y, options); },
-              ::testing::ThrowsMessage<InvalidInput>(
-                  HasSubstr("known: compact, exact, sparse-fitc, sparse-vfe")));
+  EXPECT_THAT(
+      [&] { train_hyperparameters(*initial, d.X, d.Y, options); },
+      ::testing::ThrowsMessage<InvalidInput>(HasSubstr("known: " + join_names(regressor_names()))));
 }
 
 TEST(RegressorRegistry, BuildsByNameAndListsTheKnownNames) {
-  EXPECT_EQ(regressor_names(),
-            (std::vector<std::string>{"compact", "exact", "sparse-fitc", "sparse-vfe"}));
+  for (const auto& name : regressor_names()) EXPECT_EQ(make_regressor(name)->name(), name);
   RegressorOptions options;
   options.sparse.inducing = 7;
   auto sparse = make_regressor("sparse-vfe", options);
@@ -379,9 +378,9 @@ TEST(RegressorRegistry, BuildsByNameAndListsTheKnownNames) {
   sparse->fit(*kernels::make_kernel(kKernel), d.X, d.Y);
   EXPECT_EQ(dynamic_cast<SparseVfe&>(*sparse).inducing_inputs().rows(), 7);
   EXPECT_EQ(make_regressor("exact")->name(), "exact");
-  EXPECT_THAT([] { make_regressor("fitc"); },
-              ::testing::ThrowsMessage<InvalidInput>(
-                  HasSubstr("known: compact, exact, sparse-fitc, sparse-vfe")));
+  EXPECT_THAT(
+      [] { make_regressor("fitc"); },
+      ::testing::ThrowsMessage<InvalidInput>(HasSubstr("known: " + join_names(regressor_names()))));
 }
 
 }  // namespace

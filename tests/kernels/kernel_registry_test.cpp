@@ -1,4 +1,6 @@
 // The spec parser: round trips, presets, and errors that show the position and known names.
+#include <algorithm>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -132,9 +134,13 @@ TEST(KernelRegistry, SetBoundsChangesAGroupAndMovesValuesInside) {
   EXPECT_EQ(again->log_upper_bounds(), kernel->log_upper_bounds());
 }
 
-TEST(KernelRegistry, ListsItsNames) {
-  EXPECT_THAT(kernel_names(), ::testing::ElementsAre("const", "matern32", "matern52", "rbf", "rq",
-                                                     "wendland", "white"));
+TEST(KernelRegistry, ListsItsNamesSortedAndEachParses) {
+  const auto names = kernel_names();
+  EXPECT_FALSE(names.empty());
+  EXPECT_TRUE(std::is_sorted(names.begin(), names.end()));
+  for (const auto& name : names) EXPECT_NO_THROW(make_kernel(name)) << name;
+  for (const auto& name : kernel_preset_names())
+    EXPECT_EQ(make_kernel(name)->to_string(), make_kernel(kernel_preset_spec(name))->to_string());
   EXPECT_THAT(kernel_preset_names(), ::testing::Contains("ilosa"));
 }
 

@@ -1,5 +1,6 @@
 ilosa_add_test(learners_test
-  SOURCES config_test.cpp components_test.cpp demonstration_csv_test.cpp learner_test.cpp
+  SOURCES config_test.cpp components_test.cpp component_conformance_test.cpp
+    demonstration_csv_test.cpp learner_test.cpp
     model_file_test.cpp regressor_learner_test.cpp
   DEPS ilosa::learners)
 ilosa_add_test(learners_replay_test SOURCES reference_replay_test.cpp DEPS ilosa::learners)

@@ -109,13 +109,13 @@ TEST(UpdateRules, RegistryListsTheKnownNames) {
     make_update_rule("dagger");
     FAIL();
   } catch (const InvalidInput& e) {
-    EXPECT_THAT(e.what(), ::testing::HasSubstr("aggregate, kernel-scaled, pseudo-inverse"));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("known: " + join_names(update_rule_names())));
   }
   try {
     make_stabilizer("spring");
     FAIL();
   } catch (const InvalidInput& e) {
-    EXPECT_THAT(e.what(), ::testing::HasSubstr("none, variance-gradient"));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("known: " + join_names(stabilizer_names())));
   }
 }
 

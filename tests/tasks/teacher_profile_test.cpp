@@ -24,9 +24,10 @@ TEST(TeacherProfile, NamedProfilesAreValidAndTheExpertIsQuickerAndSteadier) {
 }
 
 TEST(TeacherProfile, AnUnknownNameListsTheKnownOnes) {
-  EXPECT_THAT([] { teacher_profile("guru"); },
-              ::testing::ThrowsMessage<InvalidInput>(
-                  ::testing::HasSubstr("unknown profile 'guru'; known: average, expert, novice")));
+  EXPECT_THAT(
+      [] { teacher_profile("guru"); },
+      ::testing::ThrowsMessage<InvalidInput>(::testing::HasSubstr(
+          "unknown teacher profile 'guru'; known: " + join_names(teacher_profile_names()))));
 }
 
 TEST(TeacherProfile, ValidationNamesTheField) {

@@ -137,7 +137,7 @@ TEST(UnplugTask, BadParametersAndNamesAreRejectedWithTheirValues) {
           ::testing::HasSubstr("unknown parameter 'release_N'; known: release_force_n")));
   EXPECT_THAT([] { make_task("unplugg"); },
               ::testing::ThrowsMessage<InvalidInput>(
-                  ::testing::HasSubstr("unknown name 'unplugg'; known: ")));
+                  ::testing::HasSubstr("unknown task 'unplugg'; known: ")));
 }
 
 TEST(UnplugTask, IntentStartsAtTheSeatAndVariesPerDemonstration) {
