@@ -47,14 +47,15 @@ TEST(TrainingSet, RejectsBadDemonstrations) {
   EXPECT_THROW(build_training_set({}, 2), InvalidInput);
 }
 
+// Refused when the learner is built from its config, before any training.
 TEST(Training, UnknownOptimizerIsAnErrorNamingIt) {
   LearnerConfig config;
   config.optimizer = "simplex-of-doom";
-  IlosaLearner learner(config);
   try {
-    learner.train(build_training_set({arc_demonstration()}, 2));
+    IlosaLearner learner(config);
     FAIL() << "no error";
   } catch (const InvalidInput& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("optimizer must be one of"));
     EXPECT_THAT(e.what(), ::testing::HasSubstr("simplex-of-doom"));
   }
 }
