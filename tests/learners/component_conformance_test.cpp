@@ -6,6 +6,7 @@
 #include <random>
 
 #include <gtest/gtest.h>
+#include <Eigen/Cholesky>
 
 #include "common/errors.hpp"
 #include "gp/regressor_registry.hpp"
@@ -103,8 +104,9 @@ TEST_P(UpdateRuleConformance, NameAndRankOneFormsAgreeWithTheTargetChange) {
         const Eigen::VectorXd weights = c.K.ldlt().solve(c.k_star);
         const CorrectionContext solvable{c.k_star, weights, c.prior};
         Eigen::VectorXd solved(n);
-        if (rule->solved_direction(solvable, solved))
+        if (rule->solved_direction(solvable, solved)) {
           EXPECT_TRUE(ilosa::testing::MatricesNear(solved, c.K.ldlt().solve(w), 1e-9, 1e-7));
+        }
       }
     }
   }
