@@ -9,3 +9,6 @@ add_test(NAME cli_hostile_input
 # run, sweep, merge, paper and lasa refused early leave no output folder behind.
 add_test(NAME cli_failed_commands
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/failed_commands_cli_test.sh $<TARGET_FILE:ilosa>)
+# Misspelt names in configs and options: exit 2 naming the field and the known names, nothing run.
+add_test(NAME cli_names_at_the_edge
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/names_cli_test.sh $<TARGET_FILE:ilosa>)
