@@ -22,4 +22,4 @@ ilosa_add_library(experiments
     yaml_json.cpp
   PUBLIC_DEPS ilosa::learners ilosa::tasks ilosa::control ilosa::common
     nlohmann_json::nlohmann_json
-  PRIVATE_DEPS yaml-cpp Threads::Threads)
+  PRIVATE_DEPS ilosa::session yaml-cpp Threads::Threads)

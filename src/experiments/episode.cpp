@@ -10,10 +10,11 @@
 #include "common/math_constants.hpp"
 #include "control/simbody_panda.hpp"
 #include "experiments/episode_metrics.hpp"
-#include "gp/dense_cholesky.hpp"
 #include "experiments/reflex_record.hpp"
 #include "experiments/teacher_selection.hpp"
+#include "gp/dense_cholesky.hpp"
 #include "learners/model_file.hpp"
+#include "session/impedance_conversion.hpp"
 #include "tasks/task_registry.hpp"
 #include "tasks/teacher.hpp"
 
@@ -33,24 +34,6 @@ learners::Demonstration to_demonstration(const tasks::DemonstrationRecording& r)
   d.gripper_width_m = r.gripper_width_m;
   d.joints_rad = r.joints_rad;
   return d;
-}
-
-control::ImpedanceCommand to_impedance(const learners::Command& c,
-                                       const control::ImpedanceCommand& previous) {
-  control::ImpedanceCommand out = previous;
-  out.p_WD = c.attractor_position_m;
-  out.Q_WD =
-      Eigen::Quaterniond(c.orientation(0), c.orientation(1), c.orientation(2), c.orientation(3))
-          .normalized();
-  out.stiffness.head<3>() = c.stiffness_n_per_m;
-  out.stiffness.tail<3>().setConstant(c.rotational_stiffness_nm_per_rad);
-  if (c.nullspace_configuration_rad.size() == control::kNumJoints) {
-    out.q_ns_rad = c.nullspace_configuration_rad;
-    out.k_ns_nm_per_rad = c.nullspace_stiffness_nm_per_rad;
-  } else {
-    out.k_ns_nm_per_rad = 0;
-  }
-  return out;
 }
 
 tasks::ParameterMap task_parameters(const nlohmann::json& object) {
@@ -200,7 +183,7 @@ class Episode {
         if (result.added_point || result.modified_existing)
           learner_->command(s.p_WE_m, q, command_);
       }
-      robot.set_command(to_impedance(command_, robot.command()));
+      robot.set_command(session::to_impedance_command(command_, robot.command()));
       // The external force the robot's collision reflex watches (at the policy rate here; the
       // reflex itself checks every control tick).
       double& peak = phase == Phase::kEvaluation ? peak_external_force_eval_n_
