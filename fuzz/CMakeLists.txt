@@ -24,8 +24,10 @@ ilosa_add_fuzzer(kernel_spec_fuzzer DEPS ilosa::kernels)
 ilosa_add_fuzzer(csv_table_fuzzer DEPS ilosa::common)
 ilosa_add_fuzzer(experiment_config_fuzzer DEPS ilosa::experiments)
 ilosa_add_fuzzer(learner_config_fuzzer DEPS ilosa::learners)
+# The LASA reader checks kernel, regressor, optimiser and stabiliser names against their
+# registries, which live in ilosa::learners and what it links (ilosa::hyperopt through ilosa::gp).
 ilosa_add_fuzzer(lasa_config_fuzzer SOURCES ${src}/lasa/lasa_config.cpp
-  DEPS ilosa::common nlohmann_json::nlohmann_json yaml-cpp)
+  DEPS ilosa::learners ilosa::common nlohmann_json::nlohmann_json yaml-cpp)
 ilosa_add_fuzzer(model_file_fuzzer DEPS ilosa::learners)
 ilosa_add_fuzzer(events_fuzzer DEPS ilosa::learners)
 target_compile_definitions(events_fuzzer PRIVATE

@@ -4,8 +4,10 @@
 # once failed, each must now pass). CI runs it with a short time per target (scripts/test.sh
 # fuzz); run it longer by hand.
 #
-# Usage: scripts/fuzz.sh [--seconds S] [--jobs J] [TARGET …]
+# Usage: scripts/fuzz.sh [--seconds S] [--jobs J] [--seed N] [TARGET …]
 #   S  seconds per target (default 60); J targets at a time (default: the cores);
+#   N  libFuzzer's random seed (default 1, so that a run mutates the same way each time and only
+#      its length depends on the machine's speed; vary it for longer runs by hand);
 #   TARGET  e.g. kernel_spec or kernel_spec_fuzzer (default: every target that was built).
 # A crash, a leak, undefined behaviour, a time-out (10 s per input) or memory above 2 GB fails
 # the run (exit 1); the input is left in build/fuzz/artifacts/ — add it to
@@ -15,18 +17,21 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds=60
 jobs="$(nproc)"
+seed=1
 targets=()
 while (($#)); do
   case "$1" in
     --seconds) seconds="$2"; shift 2 ;;
     --jobs) jobs="$2"; shift 2 ;;
-    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
+    --seed) seed="$2"; shift 2 ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     -*) echo "fuzz.sh: unknown option '$1'" >&2; exit 2 ;;
     *) targets+=("${1%_fuzzer}"); shift ;;
   esac
 done
 [[ "$seconds" =~ ^[0-9]+$ && "$seconds" -ge 1 ]] || { echo "fuzz.sh: --seconds '$seconds' is not a positive integer" >&2; exit 2; }
 [[ "$jobs" =~ ^[0-9]+$ && "$jobs" -ge 1 ]] || { echo "fuzz.sh: --jobs '$jobs' is not a positive integer" >&2; exit 2; }
+[[ "$seed" =~ ^[0-9]+$ && "$seed" -ge 1 ]] || { echo "fuzz.sh: --seed '$seed' is not a positive integer" >&2; exit 2; }
 
 bash "$root/scripts/setup.sh"
 cd "$root"
@@ -81,7 +86,7 @@ fuzz_one() {
   [[ -d "$seeds" ]] && dirs+=("$seeds")
   [[ -d "$regressions" ]] && dirs+=("$regressions")
   if TMPDIR="$tmp" "$binary" -max_total_time="$seconds" -max_len="$(max_len "$target")" \
-      -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+      -seed="$seed" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
       -artifact_prefix="$artifacts/${target}-" "${dirs[@]}" >"$log" 2>&1; then
     local runs rate
     runs="$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -oE '[0-9]+$' || echo '?')"

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "common/errors.hpp"
+#include "common/json_text.hpp"
 #include "experiments/json_reader.hpp"
 #include "experiments/teacher_selection.hpp"
 #include "experiments/yaml_json.hpp"
@@ -316,7 +317,8 @@ RunConfig parse_run_config(const nlohmann::json& run_part, const std::string& pa
 
 ExperimentDefinition parse_experiment(const nlohmann::json& original, const std::string& source,
                                       bool quick) {
-  require(original.is_object(), source, ": an experiment must be a mapping, got ", original.dump());
+  require(original.is_object(), source, ": an experiment must be a mapping, got ",
+          JsonText(original));
   nlohmann::json document = original;
   if (quick) {
     const auto it = original.find("quick");

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "common/errors.hpp"
+#include "common/json_text.hpp"
 
 namespace ilosa::experiments {
 
@@ -13,7 +14,7 @@ std::string join_path(const std::string& prefix, const std::string& key) {
 }
 
 void fail_field(const std::string& path, const std::string& what, const nlohmann::json& value) {
-  throw InvalidInput(path + ": " + what + ", got " + value.dump());
+  throw InvalidInput(path + ": " + what + ", got " + JsonText(value).str());
 }
 
 JsonReader::JsonReader(const nlohmann::json& object, std::string path)

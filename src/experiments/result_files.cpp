@@ -8,6 +8,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/errors.hpp"
+#include "common/json_text.hpp"
 #include "experiments/reflex_record.hpp"
 #include "experiments/runs_table.hpp"
 
@@ -36,7 +37,7 @@ nlohmann::json number_or_null(double x) {
 
 double number_from(const nlohmann::json& v, const std::string& source, const std::string& key) {
   if (v.is_null()) return std::numeric_limits<double>::quiet_NaN();
-  require(v.is_number(), source, ": ", key, " must be a number or null, got ", v.dump());
+  require(v.is_number(), source, ": ", key, " must be a number or null, got ", JsonText(v));
   return v.get<double>();
 }
 

@@ -9,6 +9,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "common/atomic_file.hpp"
+#include "common/config_text.hpp"
 #include "common/errors.hpp"
 
 namespace ilosa::experiments {
@@ -42,54 +43,6 @@ nlohmann::json plain_scalar(const std::string& text) {
   if (text == ".inf" || text == ".Inf" || text == "+.inf") return HUGE_VAL;
   if (text == "-.inf" || text == "-.Inf") return -HUGE_VAL;
   return text;
-}
-
-/// The length of the well-formed UTF-8 sequence at text[i], or 0 if it is malformed.
-std::size_t utf8_sequence_length(const std::string& text, std::size_t i) {
-  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
-  const unsigned char lead = byte(i);
-  if (lead < 0x80) return 1;
-  std::size_t length = 0;
-  unsigned char low = 0x80, high = 0xBF;  // the allowed range of the second byte
-  if (lead >= 0xC2 && lead <= 0xDF) {
-    length = 2;
-  } else if (lead >= 0xE0 && lead <= 0xEF) {
-    length = 3;
-    if (lead == 0xE0) low = 0xA0;   // no overlong forms
-    if (lead == 0xED) high = 0x9F;  // no surrogates
-  } else if (lead >= 0xF0 && lead <= 0xF4) {
-    length = 4;
-    if (lead == 0xF0) low = 0x90;
-    if (lead == 0xF4) high = 0x8F;  // nothing above U+10FFFF
-  } else {
-    return 0;
-  }
-  if (i + length > text.size()) return 0;
-  if (byte(i + 1) < low || byte(i + 1) > high) return 0;
-  for (std::size_t k = 2; k < length; ++k) {
-    if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return 0;
-  }
-  return length;
-}
-
-/// Configs are UTF-8 (YAML 1.2); other bytes would otherwise surface later as a JSON library
-/// error that names neither the file nor the place.
-void require_utf8(const std::string& text, const std::string& source) {
-  std::size_t line = 1, column = 1;
-  for (std::size_t i = 0; i < text.size();) {
-    const std::size_t length = utf8_sequence_length(text, i);
-    require(length > 0, source, ": line ", line, " column ", column, ": byte 0x",
-            "0123456789abcdef"[static_cast<unsigned char>(text[i]) >> 4],
-            "0123456789abcdef"[static_cast<unsigned char>(text[i]) & 0xF],
-            " is not UTF-8 (save the file as UTF-8)");
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-    i += length;
-  }
 }
 
 /// `values` counts the values converted so far: an alias (*name) is converted again at every
@@ -132,9 +85,7 @@ nlohmann::json convert(const YAML::Node& node, const std::string& source, std::s
 }  // namespace
 
 nlohmann::json parse_yaml(const std::string& text, const std::string& source) {
-  require(text.size() <= kMaxYamlBytes, source, ": ", text.size(),
-          " bytes is larger than the limit of ", kMaxYamlBytes, " bytes for a config");
-  require_utf8(text, source);
+  require_config_text(text, source);
   YAML::Node root;
   try {
     root = YAML::Load(text);

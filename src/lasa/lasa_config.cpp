@@ -10,6 +10,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "common/atomic_file.hpp"
+#include "common/config_text.hpp"
 #include "common/errors.hpp"
 #include "common/registry.hpp"
 #include "gp/regressor_registry.hpp"
@@ -129,6 +130,7 @@ LasaConfig read_lasa_config(const std::string& path, LasaConfig base) {
 }
 
 LasaConfig parse_lasa_config(const std::string& text, const std::string& path, LasaConfig base) {
+  require_config_text(text, "lasa config " + path);
   YAML::Node root;
   try {
     root = YAML::Load(text);

@@ -8,7 +8,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include "common/atomic_file.hpp"
+#include "common/config_text.hpp"
 #include "common/errors.hpp"
+#include "common/json_text.hpp"
 
 namespace ilosa::learners {
 namespace {
@@ -77,7 +79,7 @@ void assign_from_json(const Field& field, const nlohmann::json& value) {
   const std::string name = field.name;
   auto fail = [&](const char* expected) {
     throw InvalidInput("learner config: " + name + " must be " + expected + ", got " +
-                       value.dump());
+                       JsonText(value).str());
   };
   std::visit(
       [&](auto* target) {
@@ -132,7 +134,7 @@ nlohmann::json config_to_json(const LearnerConfig& config) {
 
 LearnerConfig config_from_json(const nlohmann::json& object, LearnerConfig base) {
   require(object.is_object(), "learner config: expected an object of field names, got ",
-          object.dump());
+          JsonText(object));
   auto all = fields(base);
   for (auto it = object.begin(); it != object.end(); ++it)
     assign_from_json(find_field(all, it.key()), it.value());
@@ -142,6 +144,7 @@ LearnerConfig config_from_json(const nlohmann::json& object, LearnerConfig base)
 
 LearnerConfig read_config_file(const std::string& path, LearnerConfig base) {
   const std::string text = read_file(path);
+  require_config_text(text, "learner config " + path);
   YAML::Node root;
   try {
     root = YAML::Load(text);

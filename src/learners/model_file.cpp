@@ -4,6 +4,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/errors.hpp"
+#include "common/json_text.hpp"
 #include "common/sha256.hpp"
 #include "kernels/kernel_registry.hpp"
 #include "learners/config_io.hpp"
@@ -37,7 +38,7 @@ const json& member(const json& object, const char* key, const std::string& where
 }
 
 double number(const json& value, const std::string& where) {
-  require(value.is_number(), "model: ", where, " must be a number, got ", value.dump());
+  require(value.is_number(), "model: ", where, " must be a number, got ", JsonText(value));
   const double x = value.get<double>();
   require(std::isfinite(x), "model: ", where, " must be finite");
   return x;
@@ -45,12 +46,12 @@ double number(const json& value, const std::string& where) {
 
 long count(const json& value, const std::string& where) {
   require(value.is_number_integer() && value.get<long>() >= 0, "model: ", where,
-          " must be a non-negative integer, got ", value.dump());
+          " must be a non-negative integer, got ", JsonText(value));
   return value.get<long>();
 }
 
 std::string text(const json& value, const std::string& where) {
-  require(value.is_string(), "model: ", where, " must be a string, got ", value.dump());
+  require(value.is_string(), "model: ", where, " must be a string, got ", JsonText(value));
   return value.get<std::string>();
 }
 

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "common/errors.hpp"
+#include "common/json_text.hpp"
 #include "experiments/metrics.hpp"
 
 namespace ilosa::report {
@@ -127,10 +128,10 @@ std::vector<std::string> atlas_heat_map_metrics(const experiments::ExperimentDef
   const auto list =
       atlas.value("heat_maps", nlohmann::json::array({"success_rate", "goal_error_m"}));
   require(list.is_array() && !list.empty(), e.source,
-          ": atlas.heat_maps: must be a non-empty list of metric names, got ", list.dump());
+          ": atlas.heat_maps: must be a non-empty list of metric names, got ", JsonText(list));
   for (std::size_t i = 0; i < list.size(); ++i) {
     require(list[i].is_string() && !list[i].get<std::string>().empty(), e.source,
-            ": atlas.heat_maps[", i, "]: must be a metric name, got ", list[i].dump());
+            ": atlas.heat_maps[", i, "]: must be a metric name, got ", JsonText(list[i]));
     metrics.push_back(list[i].get<std::string>());
   }
   return metrics;

@@ -4,6 +4,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/errors.hpp"
+#include "common/json_text.hpp"
 #include "control/simbody_panda.hpp"
 #include "learners/config_io.hpp"
 #include "learners/model_file.hpp"
@@ -45,9 +46,9 @@ nlohmann::json SessionSetup::to_json() const {
 SessionSetup SessionSetup::from_json(const nlohmann::json& d, const std::string& source) {
   require(d.is_object(), source, ": expected a JSON object");
   require(d.value("format", "") == kSetupFormat, source, ": format must be '", kSetupFormat,
-          "', got ", d.contains("format") ? d["format"].dump() : "nothing");
+          "', got ", d.contains("format") ? JsonText(d["format"]).str() : "nothing");
   require(d.value("version", 0) == kSetupVersion, source, ": version must be ", kSetupVersion,
-          ", got ", d.contains("version") ? d["version"].dump() : "nothing");
+          ", got ", d.contains("version") ? JsonText(d["version"]).str() : "nothing");
   SessionSetup s;
   require(d.contains("task") && d["task"].is_string(), source, ": task must be a string");
   s.task = d["task"].get<std::string>();
@@ -55,7 +56,7 @@ SessionSetup SessionSetup::from_json(const nlohmann::json& d, const std::string&
     require(d["task_parameters"].is_object(), source, ": task_parameters must be an object");
     for (auto it = d["task_parameters"].begin(); it != d["task_parameters"].end(); ++it) {
       require(it->is_number(), source, ": task_parameters.", it.key(), " must be a number, got ",
-              it->dump());
+              JsonText(*it));
       s.task_parameters[it.key()] = it->get<double>();
     }
   }

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/errors.hpp"
+#include "common/json_text.hpp"
 
 namespace ilosa::teach {
 namespace {
@@ -16,17 +17,17 @@ nlohmann::json parse_object(const std::string& body) {
   } catch (const nlohmann::json::exception& e) {
     throw InvalidInput(std::string("body: not valid JSON (") + e.what() + ")");
   }
-  require(document.is_object(), "body: expected a JSON object, got ", document.dump());
+  require(document.is_object(), "body: expected a JSON object, got ", JsonText(document));
   return document;
 }
 
 Eigen::Vector3d vector3(const nlohmann::json& value, const std::string& key) {
   require(value.is_array() && value.size() == 3, key, ": expected an array of 3 numbers, got ",
-          value.dump());
+          JsonText(value));
   Eigen::Vector3d out;
   for (int i = 0; i < 3; ++i) {
     require(value[static_cast<std::size_t>(i)].is_number(), key, "[", i,
-            "]: expected a number, got ", value[static_cast<std::size_t>(i)].dump());
+            "]: expected a number, got ", JsonText(value[static_cast<std::size_t>(i)]));
     out(i) = value[static_cast<std::size_t>(i)].get<double>();
   }
   return out;
@@ -42,7 +43,7 @@ session::SessionInput parse_command_request(const std::string& body) {
     require(it.key() == "command" || it.key() == "path", "body: unknown key '", it.key(),
             "' (known: command, path)");
   require(d.contains("command") && d["command"].is_string(), "command: expected a string, got ",
-          d.contains("command") ? d["command"].dump() : "nothing");
+          d.contains("command") ? JsonText(d["command"]).str() : "nothing");
   const std::string name = d["command"].get<std::string>();
   session::SessionInput in;
   if (name == "goal") {
@@ -51,7 +52,7 @@ session::SessionInput parse_command_request(const std::string& body) {
     const session::SessionCommand command = session::parse_command(name, "command");
     std::string path;
     if (d.contains("path")) {
-      require(d["path"].is_string(), "path: expected a string, got ", d["path"].dump());
+      require(d["path"].is_string(), "path: expected a string, got ", JsonText(d["path"]));
       path = d["path"].get<std::string>();
     }
     require(command == session::SessionCommand::kSave || !d.contains("path"),
@@ -73,7 +74,7 @@ std::vector<session::SessionInput> parse_input_request(const std::string& body) 
     } else if (key == "teleop") {
       out.push_back(session::SessionInput::teleop(vector3(*it, key)));
     } else if (key == "gripper") {
-      require(it->is_number(), "gripper: expected a number (m), got ", it->dump());
+      require(it->is_number(), "gripper: expected a number (m), got ", JsonText(*it));
       out.push_back(session::SessionInput::gripper(it->get<double>()));
     } else {
       throw InvalidInput("body: unknown key '" + key + "' (known: hand_force, teleop, gripper)");

@@ -8,6 +8,7 @@
 
 #include "common/csv_table.hpp"
 #include "common/errors.hpp"
+#include "common/json_text.hpp"
 #include "control/simbody_panda.hpp"
 #include "learners/model_file.hpp"
 #include "session/recording.hpp"
@@ -88,7 +89,7 @@ RunPlayback::RunPlayback(const std::string& run_dir) : impl_(std::make_unique<Im
     require(parameters.is_object(), metrics_path, ": config.task.parameters must be an object");
     for (auto it = parameters.begin(); it != parameters.end(); ++it) {
       require(it->is_number(), metrics_path, ": config.task.parameters.", it.key(),
-              " must be a number, got ", it->dump());
+              " must be a number, got ", JsonText(*it));
       setup.task_parameters[it.key()] = it->get<double>();
     }
   }

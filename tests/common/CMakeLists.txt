@@ -1,1 +1,2 @@
-ilosa_add_test(common_test SOURCES csv_table_test.cpp sha256_test.cpp atomic_file_test.cpp DEPS ilosa::common)
+ilosa_add_test(common_test SOURCES csv_table_test.cpp sha256_test.cpp atomic_file_test.cpp
+  config_text_test.cpp DEPS ilosa::common)

@@ -1,5 +1,6 @@
 // Experiment configs: YAML typing, defaults, every kind of validation error naming the field path
 // and the value, quick mode, variants and sweeps.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -221,6 +222,9 @@ TEST(ExperimentsYaml, RefusesBytesThatAreNotUtf8AndDocumentsTooDeepOrTooLarge) {
                  "bad.yaml: line 2 column 18: byte 0xff is not UTF-8 (save the file as UTF-8)");
   }
   EXPECT_NO_THROW(parse_yaml("name: \xc3\xa9t\xc3\xa9\n", "utf8.yaml"));  // "été"
+  EXPECT_THAT([] { parse_yaml(std::string("a: {max_\x01\0_rounds: 1}\n", 22), "nul.yaml"); },
+              ::testing::ThrowsMessage<InvalidInput>(
+                  "nul.yaml: line 1 column 9: control character 0x01 is not allowed in a config"));
   const std::string deep =
       std::string(kMaxYamlNesting + 1, '[') + std::string(kMaxYamlNesting + 1, ']');
   try {

@@ -115,6 +115,8 @@ TEST(NamesAtTheEdge, LasaConfigChecksItsNames) {
               HasSubstr("stabilizer must be one of " + join_names(learners::stabilizer_names())));
   EXPECT_THAT(parse("kernel: const*matern33+white\n"), HasSubstr("kernel is not a kernel spec"));
   EXPECT_EQ(parse("regressor: sparse-vfe\noptimizer: ceres-lbfgs\n"), "");
+  EXPECT_EQ(parse("kernel: \xff\n"),
+            "lasa config l.yaml: line 1 column 9: byte 0xff is not UTF-8 (save the file as UTF-8)");
 }
 
 }  // namespace

@@ -135,6 +135,12 @@ TEST(ConfigIo, ReadsYamlOverAPreset) {
   EXPECT_THROW(read_config_file(path), InvalidInput);
   std::ofstream(path) << "mean_stiffness_n_per_m: -1\n";
   EXPECT_THROW(read_config_file(path), InvalidInput);
+  // Checked as text before yaml-cpp reads it (common/config_text.hpp).
+  std::ofstream(path) << std::string("theta_\0: 1\n", 11);
+  EXPECT_THAT([&] { read_config_file(path); },
+              ::testing::ThrowsMessage<InvalidInput>("learner config " + path +
+                                                     ": line 1 column 7: control character "
+                                                     "0x00 is not allowed in a config"));
 }
 
 TEST(ConfigIo, AKeyThatIsAListOrMappingIsAnError) {
