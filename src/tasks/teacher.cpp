@@ -119,7 +119,7 @@ void ScriptedTeacher::begin_episode() {
   path_time_s_ = 0.0;
   stall_since_s_ = -1.0;
   light_since_s_ = -1.0;
-  goal_was_in_reach_ = false;
+  goal_labelled_on_this_arrival_ = false;
   tap_u_.setZero();
   tap_until_s_ = -1.0;
   watch_until_s_ = -1.0;
@@ -236,12 +236,15 @@ TeleopInput ScriptedTeacher::perceive(const control::RobotState& state,
     }
   }
 
-  // The goal button: once, when the robot comes to rest at the end of the path. Not on a
+  // The goal button: once per arrival, when the robot comes to rest at the end of the path.
+  // A robot settling there crosses the "at rest" speed a few times; a person who has labelled
+  // the goal does not label it again until the robot has left the goal and come back. Not on a
   // periodic task: its skill is the cycle, and a goal label (zero attractor distance at maximum
   // stiffness) on the loop is a rest point the next loop stops at.
-  const bool in_reach = intent_.loops == 1 && at_end && speed < 2.0 * kStallSpeedMps;
-  in.goal_pressed = in_reach && !goal_was_in_reach_;
-  goal_was_in_reach_ = in_reach;
+  const bool at_rest_at_end = intent_.loops == 1 && at_end && speed < 2.0 * kStallSpeedMps;
+  in.goal_pressed = at_rest_at_end && !goal_labelled_on_this_arrival_;
+  if (in.goal_pressed) goal_labelled_on_this_arrival_ = true;
+  if (!at_end) goal_labelled_on_this_arrival_ = false;
   return in;
 }
 

@@ -85,7 +85,8 @@ class ScriptedTeacher {
   /// force across the motion (pressing on a board) and the robot applies less than half of it
   /// (from progress.contact_force_W_n) for longer than patience_s, the person presses along it,
   /// building up likewise; noise is added while acting, then the dead-band. The goal button is
-  /// pressed once when the robot arrives at rest within half the goal tolerance.
+  /// pressed once when the robot arrives at rest within half the goal tolerance, and again only
+  /// after the robot has left that region and arrived again.
   TeleopInput feedback(const control::RobotState& state, const TaskProgress& progress);
 
   const TeacherProfile& profile() const { return profile_; }
@@ -108,7 +109,7 @@ class ScriptedTeacher {
   double path_time_s_ = 0.0;
   double stall_since_s_ = -1.0;
   double light_since_s_ = -1.0;
-  bool goal_was_in_reach_ = false;
+  bool goal_labelled_on_this_arrival_ = false;       // until the robot leaves the goal region
   Eigen::Vector3d tap_u_ = Eigen::Vector3d::Zero();  // the deviation tap being given
   double tap_until_s_ = -1.0;                        // the tap is held until then
   double watch_until_s_ = -1.0;                      // no new tap before then

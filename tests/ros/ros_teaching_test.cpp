@@ -101,13 +101,13 @@ TEST(RosTeaching, TaughtOverTopicsUnplugsAndAgreesWithTheInProcessTeacher) {
   runtime.start_spinning();
   ASSERT_TRUE(teacher.wait_ready(30.0)) << sim.log();
 
-  // Demonstrate: the node makes the controller passive, the teacher's hand drags the arm.
-  ASSERT_EQ(ros_ctl(master, {"demonstrate"}), 0) << node.log();
+  // Demonstrate: the node makes the controller passive, the teacher's hand drags the arm. The
+  // teacher starts and stops the recording itself on the command topic (as a person does next to
+  // the robot), so that the demonstration holds the same samples as in-process.
   ASSERT_TRUE(teacher.demonstrate(0, kDemonstrationWallLimitS))
       << "the demonstration did not finish within " << kDemonstrationWallLimitS
       << " s of wall-clock time\n"
       << sim.log() << node.log();
-  ASSERT_EQ(ros_ctl(master, {"stop"}), 0) << node.log();
   EXPECT_EQ(teacher.progress().metrics["released"], 1.0) << "the demonstration unplugged";
   ASSERT_EQ(ros_ctl(master, {"train"}), 0) << node.log();
   EXPECT_EQ(phase_of(teacher.status()), "trained");
@@ -149,14 +149,24 @@ TEST(RosTeaching, TaughtOverTopicsUnplugsAndAgreesWithTheInProcessTeacher) {
             << " m, released " << result.metrics.at("released") << "\n";
   EXPECT_TRUE(result.success) << "the taught model unplugs and reaches the goal";
   EXPECT_EQ(result.success, reference.success);
-  // The same teacher in-process ends within 5 mm of this only in about half the runs: after
-  // the goal label the arm dithers about the teacher's "at rest" speed, and over real-time
-  // topics the teacher labels the goal 1-4 times where in-process it labels it once. That
-  // agreement is measured and reported here (and in docs/ros.md), not asserted, so that a
-  // timing-dependent number cannot make the suite fail at random; success is asserted above.
+  // The same teacher in-process ends within 5 mm (the agreement). The arm settling at
+  // the goal crosses the teacher's "at rest" speed a few times; the teacher labels the goal once
+  // per arrival (ScriptedTeacher.LabelsTheGoalOncePerArrivalWhileTheArmSettles), so real-time
+  // jitter in when it crosses does not add labels.
   std::cout << "agreement with the in-process teacher: goal error " << result.goal_error_m
             << " m over ROS vs " << reference.goal_error_m << " m in-process ("
             << std::abs(result.goal_error_m - reference.goal_error_m) * 1e3 << " mm apart)\n";
+  const Eigen::Vector3d goal = task->intent(0).path.back().p_WE_m;
+  auto print_labels = [&](const char* where, const std::vector<Eigen::Vector3d>& labels) {
+    std::cout << "goal labels " << where << ": " << labels.size();
+    for (const Eigen::Vector3d& p : labels)
+      std::cout << " [" << p.transpose() << "] (" << (p - goal).norm() * 1e3
+                << " mm from the goal)";
+    std::cout << "\n";
+  };
+  print_labels("in-process", reference.goal_labels_m);
+  print_labels("over ROS", teacher.goal_labels());
+  EXPECT_NEAR(result.goal_error_m, reference.goal_error_m, 0.005);
 
   const int node_status = node.stop(SIGTERM, 20.0);
   EXPECT_TRUE(WIFEXITED(node_status) && WEXITSTATUS(node_status) == 0) << node.log();

@@ -49,6 +49,13 @@ TeacherOverTopics::TeacherOverTopics(ros::NodeHandle& node, const tasks::Task& t
   hand_pub_ = node.advertise<geometry_msgs::WrenchStamped>(topics::kHandWrench, 1);
   offset_pub_ = node.advertise<geometry_msgs::Vector3>(topics::kSpacenavOffset, 1);
   joy_pub_ = node.advertise<sensor_msgs::Joy>(topics::kSpacenavJoy, 10);
+  command_pub_ = node.advertise<std_msgs::String>(topics::kCommand, 10);
+}
+
+void TeacherOverTopics::send_command(const std::string& command) {
+  std_msgs::String msg;
+  msg.data = command;
+  command_pub_.publish(msg);
 }
 
 void TeacherOverTopics::on_pose(const geometry_msgs::PoseStamped& msg) {
@@ -68,7 +75,7 @@ void TeacherOverTopics::on_pose(const geometry_msgs::PoseStamped& msg) {
   if (mode_ == Mode::kIdle || t < next_period_s_ - 1e-9) return;
   // One period per pose at most; a gap in the poses is not made up with a burst of decisions.
   while (next_period_s_ <= t + 1e-9) next_period_s_ += kPolicyPeriodS;
-  if (mode_ == Mode::kDemonstrate) hand_period();
+  if (mode_ == Mode::kDemonstrate && hand_) hand_period();
   if (mode_ == Mode::kRun && run_started_) run_period();
 }
 
@@ -76,7 +83,11 @@ void TeacherOverTopics::hand_period() {
   // As teach_in_process does per session tick: done?, plan, then the hand's force, held until
   // the next period (the session's hand input is a force on the TCP).
   if (hand_->finished(state_.time_s)) {
+    // The person lets go and ends the recording at once, as teach_in_process does in the same
+    // tick: a `ros-ctl stop` would add the wall-clock time of starting a process (about a
+    // second of samples at rest at the goal, which change the model).
     let_go();
+    send_command("stop");
     demonstration_done_ = true;
     mode_ = Mode::kIdle;
     return;
@@ -115,6 +126,7 @@ void TeacherOverTopics::run_period() {
     joy.buttons = {in.goal_pressed ? 1 : 0, 0};
     joy_pub_.publish(joy);
     button_down_ = in.goal_pressed;
+    if (in.goal_pressed) goal_labels_m_.push_back(state_.p_WE_m);
   }
 }
 
@@ -151,6 +163,13 @@ void TeacherOverTopics::on_status(const std_msgs::String& msg) {
   const std::string phase = nlohmann::json::parse(msg.data).value("phase", std::string());
   std::lock_guard<std::mutex> lock(mutex_);
   status_ = msg.data;
+  if (phase == "demonstrate" && phase_ != "demonstrate" && mode_ == Mode::kDemonstrate && !hand_ &&
+      have_state_) {
+    // The node records from its next pose on: the hand takes the arm from the state now.
+    hand_ = std::make_unique<tasks::DemonstrationHand>(task_, profile_, seed_, demonstration_index_,
+                                                       state_);
+    next_period_s_ = state_.time_s;
+  }
   if (phase == "run" && phase_ != "run" && mode_ == Mode::kRun && !run_started_ && have_state_) {
     // The node took the command and steps the policy from the next pose on: the run's clock
     // starts at the robot's time now.
@@ -163,7 +182,10 @@ void TeacherOverTopics::on_status(const std_msgs::String& msg) {
 }
 
 bool TeacherOverTopics::wait_ready(double timeout_s) {
-  return wait_until(mutex_, timeout_s, [this] { return have_state_ && progress_.has_value(); });
+  // A message published before the node's subscriber has connected is lost: wait for it too.
+  return wait_until(mutex_, timeout_s, [this] {
+    return have_state_ && progress_.has_value() && command_pub_.getNumSubscribers() > 0;
+  });
 }
 
 control::RobotState TeacherOverTopics::state() {
@@ -181,15 +203,25 @@ std::optional<std::string> TeacherOverTopics::status() {
   return status_;
 }
 
+std::vector<Eigen::Vector3d> TeacherOverTopics::goal_labels() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return goal_labels_m_;
+}
+
 bool TeacherOverTopics::demonstrate(int index, double wall_limit_s) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    hand_ = std::make_unique<tasks::DemonstrationHand>(task_, profile_, seed_, index, state_);
+    hand_.reset();
+    demonstration_index_ = index;
     demonstration_done_ = false;
     next_period_s_ = state_.time_s;
+    // A latched status from before the command does not start the hand: the phase must change.
+    if (phase_ == "demonstrate") phase_.clear();
     mode_ = Mode::kDemonstrate;
   }
-  const bool done = wait_until(mutex_, wall_limit_s, [this] { return demonstration_done_; });
+  send_command("demonstrate");
+  const bool done = wait_until(mutex_, wall_limit_s,
+                               [this] { return demonstration_done_ && phase_ != "demonstrate"; });
   std::lock_guard<std::mutex> lock(mutex_);
   if (!done) let_go();
   mode_ = Mode::kIdle;

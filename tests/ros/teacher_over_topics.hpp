@@ -14,6 +14,8 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include <geometry_msgs/PoseStamped.h>
 #include <ros/ros.h>
@@ -33,7 +35,10 @@ class TeacherOverTopics {
 
   /// Waits for the first pose (and progress) or `timeout_s`; true when both came.
   bool wait_ready(double timeout_s);
-  /// Drags demonstration `index` until the hand is finished; false if that took more than
+  /// Starts a demonstration (the command `demonstrate` on the node's command topic), drags
+  /// demonstration `index` from the moment the node's status says "demonstrate" until the hand is
+  /// finished, then lets go and sends `stop` in the same period, as the person with the robot and
+  /// the in-process protocol do. False if the node was not out of "demonstrate" again within
   /// `wall_limit_s` of wall-clock time (the hand then lets go).
   bool demonstrate(int index, double wall_limit_s);
   /// Arms the teacher for the next run: it starts when the node's status turns to "run" and
@@ -45,6 +50,8 @@ class TeacherOverTopics {
   control::RobotState state();
   tasks::TaskProgress progress();
   std::optional<std::string> status();
+  /// Where the teacher pressed the goal button (the TCP it saw at each press), over all runs.
+  std::vector<Eigen::Vector3d> goal_labels();
 
  private:
   enum class Mode { kIdle, kDemonstrate, kRun };
@@ -55,13 +62,14 @@ class TeacherOverTopics {
   void hand_period();
   void run_period();
   void let_go();
+  void send_command(const std::string& command);
 
   const tasks::Task& task_;
   tasks::TeacherProfile profile_;
   std::uint64_t seed_;
   tasks::ScriptedTeacher teacher_;
   ros::Subscriber pose_sub_, progress_sub_, status_sub_;
-  ros::Publisher hand_pub_, offset_pub_, joy_pub_;
+  ros::Publisher hand_pub_, offset_pub_, joy_pub_, command_pub_;
   std::mutex mutex_;
   control::RobotState state_;  // time_s: the pose's stamp (the robot's clock)
   bool have_state_ = false;
@@ -71,8 +79,9 @@ class TeacherOverTopics {
   std::string phase_;
 
   Mode mode_ = Mode::kIdle;
-  double next_period_s_ = 0.0;  // robot time of the next policy period
-  std::unique_ptr<tasks::DemonstrationHand> hand_;
+  double next_period_s_ = 0.0;                      // robot time of the next policy period
+  std::unique_ptr<tasks::DemonstrationHand> hand_;  // from the status "demonstrate" on
+  int demonstration_index_ = 0;
   bool demonstration_done_ = false;
   // The armed run.
   double run_duration_s_ = 0.0;
@@ -82,6 +91,7 @@ class TeacherOverTopics {
   bool run_done_ = false;
   Eigen::Vector3d u_sent_ = Eigen::Vector3d::Zero();
   bool button_down_ = false;
+  std::vector<Eigen::Vector3d> goal_labels_m_;
 };
 
 }  // namespace ilosa::test

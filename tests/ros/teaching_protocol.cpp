@@ -45,6 +45,7 @@ InProcessResult teach_in_process(const TeachingProtocol& protocol) {
   s->input(SessionInput::make_command(SessionCommand::kStop));
   s->input(SessionInput::make_command(SessionCommand::kTrain));
 
+  InProcessResult result;
   const long run_ticks = std::lround(protocol.run_s / dt);
   auto run = [&](bool correct) {
     s->input(SessionInput::make_command(SessionCommand::kReset));
@@ -56,7 +57,10 @@ InProcessResult teach_in_process(const TeachingProtocol& protocol) {
         const tasks::TeleopInput in = teacher.feedback(s->robot()->state(), task.progress());
         if (in.u != u_sent) s->input(SessionInput::teleop(in.u));
         u_sent = in.u;
-        if (in.goal_pressed) s->input(SessionInput::goal());
+        if (in.goal_pressed) {
+          s->input(SessionInput::goal());
+          result.goal_labels_m.push_back(s->robot()->state().p_WE_m);
+        }
       }
       s->advance();
     }
@@ -68,7 +72,6 @@ InProcessResult teach_in_process(const TeachingProtocol& protocol) {
   }
   run(false);
   const tasks::TaskProgress progress = task.progress();
-  InProcessResult result;
   result.success = progress.success;
   result.goal_error_m = progress.goal_error_m;
   const auto released = progress.metrics.find("released");

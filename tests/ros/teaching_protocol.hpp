@@ -5,6 +5,9 @@
 // corrections is evaluated by the task.
 #include <cstdint>
 #include <string>
+#include <vector>
+
+#include <Eigen/Core>
 
 #include <nlohmann/json.hpp>
 
@@ -25,6 +28,8 @@ struct InProcessResult {
   double goal_error_m = 0.0;
   double released = 0.0;
   nlohmann::json model;  ///< the taught model (learners::model_to_json)
+  /// Where the teacher labelled the goal (the TCP at each press), over all correction rounds.
+  std::vector<Eigen::Vector3d> goal_labels_m;
 };
 
 /// The protocol on a simulated session (make_simulated_session), the teacher acting at the

@@ -244,6 +244,32 @@ TEST(ScriptedTeacher, ADeviationIsPushedBackAndTheGoalButtonPressedOnceAtTheGoal
   EXPECT_EQ(presses, 1);
 }
 
+// An arm settling at the goal crosses the "at rest" speed (2 cm/s) several times; over real-time
+// topics it did so often enough that the teacher labelled the goal up to four times where it
+// labelled it once in-process (tests/ros/ros_teaching_test.cpp). One press per arrival: again
+// only after the robot has left the goal region (half the goal tolerance) and come back.
+TEST(ScriptedTeacher, LabelsTheGoalOncePerArrivalWhileTheArmSettles) {
+  CalmExpert calm("unplug");
+  ScriptedTeacher& teacher = calm.teacher;
+  const Eigen::Vector3d goal = calm.intent.path.back().p_WE_m;
+  const double radius_m = 0.5 * calm.intent.goal_tolerance_m;
+  int presses = 0;
+  int k = 0;
+  // One policy tick (100 Hz) at p with speed v along x.
+  auto feed = [&](const Eigen::Vector3d& p, double v) {
+    presses +=
+        teacher.feedback(at(0.01 * k++, p, Eigen::Vector3d(v, 0, 0)), TaskProgress{}).goal_pressed;
+  };
+  // 3 s 2 mm from the goal, alternating 0.1 s below and 0.1 s above the rest speed.
+  for (int i = 0; i < 300; ++i)
+    feed(goal + Eigen::Vector3d(0.002, 0, 0), (i / 10) % 2 ? 0.03 : 0.005);
+  EXPECT_EQ(presses, 1) << "a settling arm is labelled once";
+  // Away from the goal (beyond the region) for 0.5 s, then back and at rest: a second arrival.
+  for (int i = 0; i < 50; ++i) feed(goal + Eigen::Vector3d(2.0 * radius_m, 0, 0), 0.0);
+  for (int i = 0; i < 100; ++i) feed(goal, 0.0);
+  EXPECT_EQ(presses, 2) << "a new arrival is labelled again";
+}
+
 TEST(ScriptedTeacher, ADeviationIsCorrectedByATapThenWatched) {
   // Move and wait: once the deviation has lasted the patience (0.5 s), a 50 ms tap reaches the
   // device one delay (0.15 s) later; no new tap until its effect was seen (tap + 2 delays).
