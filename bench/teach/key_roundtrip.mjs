@@ -29,10 +29,17 @@ try {
     await pressKey(page, i % 2 ? 'a' : 'd', 80);
     await sleep(220);
   }
-  const ms = (await page.evaluate(() => window.__ilosa.keyLatenciesMs)).sort((a, b) => a - b);
-  const q = (p) => ms[Math.min(ms.length - 1, Math.floor(p * ms.length))];
+  const probe = await page.evaluate(() => ({ key: window.__ilosa.keyLatenciesMs,
+    render: window.__ilosa.renderMs, frame: window.__ilosa.frameMs }));
+  const sorted = (list) => [...list].sort((a, b) => a - b);
+  const quantile = (list, p) => list[Math.min(list.length - 1, Math.floor(p * list.length))];
+  const ms = sorted(probe.key), render = sorted(probe.render), frame = sorted(probe.frame);
+  const q = (p) => quantile(ms, p);
+  // What holds the page's thread, which the keydown and the stream event wait behind.
   result = { presses, measured: ms.length, median_ms: q(0.5), p90_ms: q(0.9), max_ms: ms[ms.length - 1],
-             min_ms: ms[0], within_30ms: ms.filter((x) => x <= 30).length };
+             min_ms: ms[0], within_30ms: ms.filter((x) => x <= 30).length,
+             render_median_ms: quantile(render, 0.5), render_p90_ms: quantile(render, 0.9),
+             stream_frame_median_ms: quantile(frame, 0.5), stream_frame_p90_ms: quantile(frame, 0.9) };
 } finally {
   await close();
   server.child.kill('SIGINT');

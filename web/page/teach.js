@@ -15,13 +15,29 @@ const token = new URLSearchParams(location.search).get('token');
 const withToken = (url) => token ? url + (url.includes('?') ? '&' : '?') + 'token=' + encodeURIComponent(token) : url;
 
 // What an end-to-end test or a benchmark reads.
+// renderMs and frameMs: how long the last draws and stream frames held the page's one thread (a
+// key press or a stream event waits behind them), for the key round-trip benchmark.
 const probe = window.__ilosa = { state: null, frames: 0, keyLatenciesMs: [], pendingKey: null,
-                                 errors: [], fieldUpdates: 0 };
+                                 errors: [], fieldUpdates: 0, renderMs: [], frameMs: [] };
+const keepLast = (list, x) => { list.push(x); if (list.length > 500) list.shift(); };
 
 // ---------- scene ----------
 const container = document.getElementById('view');
 const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
-renderer.setPixelRatio(1);
+// A browser without a GPU (software WebGL: SwiftShader, llvmpipe) rasterises every frame on the
+// CPU that the simulation, the server and the page's inputs also need: at 1280 × 800 on 2 cores
+// that alone made a key press take 60 ms to reach the robot. There the page draws "light" (half
+// resolution, at most 20 frames/s); `?draw=full` or `?draw=light` overrides the choice.
+function rendererName() {
+  const gl = renderer.getContext(), info = gl.getExtension('WEBGL_debug_renderer_info');
+  return String(info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER));
+}
+const drawParam = new URLSearchParams(location.search).get('draw');
+const softwareRenderer = /swiftshader|llvmpipe|softpipe|software/i.test(rendererName());
+const lightDrawing = drawParam === 'light' || (drawParam !== 'full' && softwareRenderer);
+const minFrameIntervalMs = lightDrawing ? 50 : 30;
+renderer.setPixelRatio(lightDrawing ? 0.5 : 1);
+probe.drawing = { renderer: rendererName(), light: lightDrawing };
 container.appendChild(renderer.domElement);
 const scene = new THREE.Scene();
 scene.background = new THREE.Color(0x1e2229);
@@ -250,6 +266,7 @@ function showPanel(s) {
     ['K (N/m)', fmt(s.stiffness, 0)], ['variance', s.has_learner ? (s.variance / s.prior_variance * 100).toFixed(0) + ' % of prior' : '–'],
     ['stabilising f', fmt(s.stabilizing_force, 2) + ' N'], ['hand force', fmt(s.hand_force, 1) + ' N'],
     ['teleop u', fmt(s.teleop, 2) + (s.feedback ? ' (feedback)' : '')], ['last input', s.last_input || '–'],
+    ['drawing', lightDrawing ? 'light (software renderer; ?draw=full)' : 'full'],
   ];
   $('numbers').innerHTML = rows.map(([k, v]) => `<tr><td>${k}</td><td>${v}</td></tr>`).join('');
   $('variance-bar').style.width = (s.has_learner ? Math.min(100, 100 * s.variance / s.prior_variance) : 0) + '%';
@@ -330,7 +347,11 @@ function applyFrame(s) {
 }
 function connect() {
   const source = new EventSource(withToken('/api/stream'));
-  source.onmessage = (e) => applyFrame(JSON.parse(e.data));
+  source.onmessage = (e) => {
+    const t0 = performance.now();
+    applyFrame(JSON.parse(e.data));
+    keepLast(probe.frameMs, performance.now() - t0);
+  };
   source.onerror = () => { $('phase').textContent = 'disconnected'; };
 }
 
@@ -435,11 +456,13 @@ orbit.addEventListener('change', () => { needsRender = true; });
 let lastRender = 0;
 function animate(now) {
   requestAnimationFrame(animate);
-  if ((!needsRender && !dragging) || now - lastRender < 30) return;  // at most ~30 frames/s
+  if ((!needsRender && !dragging) || now - lastRender < minFrameIntervalMs) return;
   lastRender = now;
   needsRender = false;
   if (dragging && probe.state) springGeometry.setFromPoints([handle.position.clone(), v3(probe.state.tcp)]);
+  const t0 = performance.now();
   renderer.render(scene, camera);
+  keepLast(probe.renderMs, performance.now() - t0);
 }
 
 fetch(withToken('/api/scene')).then((r) => r.json()).then((s) => {

@@ -43,6 +43,10 @@ export async function launchBrowser() {
   return { browser, close };
 }
 
+// `url` with one more query parameter (`draw=full`: the page at full resolution on a software
+// renderer too, for the screenshots of the README).
+export const withQuery = (url, parameter) => url + (url.includes('?') ? '&' : '?') + parameter;
+
 // Opens the page and waits for `minFrames` drawn states (a playback draws one until it moves).
 export async function openPage(browser, url, minFrames = 6) {
   const page = await browser.newPage();

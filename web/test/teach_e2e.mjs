@@ -8,7 +8,7 @@
 import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
-import { dragHandle, launchBrowser, openPage, pixel, pressKey, project, sleep, startServer, state, waitFor } from './session_driver.mjs';
+import { dragHandle, launchBrowser, openPage, pixel, pressKey, project, sleep, startServer, state, waitFor, withQuery } from './session_driver.mjs';
 
 const [ilosa, outDir, screenshotPath] = process.argv.slice(2);
 if (!ilosa || !outDir) { console.error('usage: teach_e2e.mjs ILOSA_EXE OUT_DIR [SCREENSHOT.png]'); process.exit(2); }
@@ -24,7 +24,7 @@ const server = await startServer(ilosa, ['--task', 'unplug', '--record', record]
 const { browser, close } = await launchBrowser();
 let failed = null;
 try {
-  const { page, errors } = await openPage(browser, server.url);
+  const { page, errors } = await openPage(browser, withQuery(server.url, 'draw=full'));
   let s = await state(page);
   check(s.phase === 'idle' && s.links.length === 8, 'page connected, state streamed (phase idle, 8 link poses)');
 
@@ -100,6 +100,10 @@ try {
   check((await state(page)).phase === 'trained', 'the second tab could not start a run');
   const readOnly = await second.page.$eval('#readonly', (e) => !e.hidden && e.textContent);
   check(readOnly && readOnly.includes('read-only'), 'the second tab shows that it watches read-only');
+  // Without ?draw=, headless chromium's software WebGL is detected and drawn light.
+  const drawing = await second.page.evaluate(() => window.__ilosa.drawing);
+  check(/swiftshader/i.test(drawing.renderer) === drawing.light && drawing.light,
+        `software renderer (${drawing.renderer}) drawn light; the first tab drew full (?draw=full)`);
   check(errors.length === 0, 'no errors in the page: ' + errors.join('; '));
 } catch (e) {
   failed = e;

@@ -6,7 +6,7 @@
 //
 //   node web/test/view_e2e.mjs ILOSA_EXE RUN_DIR [SCREENSHOT.png]
 import { spawnSync } from 'node:child_process';
-import { launchBrowser, openPage, pixel, project, sleep, startServer, state, waitFor } from './session_driver.mjs';
+import { launchBrowser, openPage, pixel, project, sleep, startServer, state, waitFor, withQuery } from './session_driver.mjs';
 
 const [ilosa, runDir, screenshotPath] = process.argv.slice(2);
 if (!ilosa || !runDir) { console.error('usage: view_e2e.mjs ILOSA_EXE RUN_DIR [SCREENSHOT.png]'); process.exit(2); }
@@ -26,7 +26,7 @@ const server = await startServer(ilosa, ['--run', runDir], 'view');
 const { browser, close } = await launchBrowser();
 let failed = null;
 try {
-  const { page, errors } = await openPage(browser, server.url, 1);
+  const { page, errors } = await openPage(browser, withQuery(server.url, 'draw=full'), 1);
   const view = await page.evaluate(() => window.__ilosa.view);
   check(view && view.rows > 100, `view mode with the run's ${view && view.rows} rows`);
   check(await page.$eval('#buttons', (e) => e.hidden) && !(await page.$eval('#playback', (e) => e.hidden)),
