@@ -5,7 +5,8 @@ target_link_libraries(ilosa_test_support INTERFACE Eigen3::Eigen GTest::gtest)
 target_compile_definitions(ilosa_test_support INTERFACE
   ILOSA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-foreach(folder common kernels hyperopt gp learners control tasks session viz experiments lasa report teach apps install python)
+foreach(folder common kernels hyperopt gp learners control tasks session viz experiments lasa report teach apps install python
+    docs)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt")
     add_subdirectory(${folder})
   endif()

@@ -2,6 +2,7 @@
 // What a policy sends to the robot: the attractor pose, the diagonal Cartesian stiffness in the
 // base frame and the null-space joint reference with its stiffness (as the TU Delft variable
 // impedance controller takes /equilibrium_pose, /stiffness and /equilibrium_configuration).
+// Names (p_WD, Q_WD), frames and units: docs/notation.md.
 #include "control/types.hpp"
 
 namespace ilosa::control {

@@ -8,9 +8,9 @@
 // commanded torque and torque rate, the TCP's translational and rotational speed, and the
 // collision reflexes (the external joint torques or the external wrench at the TCP above the
 // collision thresholds that `setCollisionBehavior` configures on the robot). The
-// acceleration and jerk limits of docs/panda.md bind the robot's motion generators (commanded
-// trajectories); under torque control, which is what the impedance controller is, the arm may
-// accelerate as far as its torques allow, so they are not watched here.
+// acceleration and jerk limits of docs/reference/panda.md bind the robot's motion generators
+// (commanded trajectories); under torque control, which is what the impedance controller is, the
+// arm may accelerate as far as its torques allow, so they are not watched here.
 #include <optional>
 #include <string>
 
@@ -41,7 +41,7 @@ struct Reflex {
   double value = 0.0;        ///< what was measured (signed for joints)
 };
 
-/// The Cartesian speed limits of the TCP (docs/panda.md).
+/// The Cartesian speed limits of the TCP (docs/reference/panda.md).
 struct CartesianLimits {
   double translation_m_per_s = 1.7;
   double rotation_rad_per_s = 2.5;

@@ -2,6 +2,7 @@
 // The boundary every robot sits behind: the simulated Panda now (SimbodyPanda), a real arm later.
 // State comes out, impedance commands go in; time advances through run(), which calls a policy
 // at the policy rate (100 Hz) while the controller runs at the control rate (1 kHz).
+// Names (p_WE_m, Q_WE, V_WE, F_ext_hat_WE), frames and units: docs/notation.md.
 #include <functional>
 
 #include "control/impedance_command.hpp"

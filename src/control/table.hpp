@@ -11,7 +11,7 @@
 namespace ilosa::control {
 
 /// A sphere fixed on a link: `link` 1..7 (7 is link 7 with the hand), centre in that link's
-/// joint frame (the frames of docs/panda.md).
+/// joint frame (the frames of docs/reference/panda.md).
 struct CollisionSphere {
   int link = 7;
   Eigen::Vector3d p_L_m = Eigen::Vector3d::Zero();

@@ -315,7 +315,7 @@ control::SimbodyPandaOptions robot_options_for_run(control::SimbodyPandaOptions 
                                                    const RobotConfig& robot) {
   task_options.controller.max_position_error_m = robot.max_position_error_m;
   // Off by default, as the tasks' own options have it; a config may give the plant the real
-  // arm's joint friction (Gaz et al., docs/panda.md).
+  // arm's joint friction (Gaz et al., docs/reference/panda.md).
   task_options.joint_friction = task_options.joint_friction || robot.joint_friction;
   task_options.reflexes = robot.reflexes;
   task_options.collision_thresholds = robot.collision_thresholds;

@@ -69,7 +69,8 @@ struct RobotConfig {
   /// The controller's attractor-error clip per axis (m; TU Delft controller: 0.05). Experiment
   /// B's attractor-only baseline ("unbounded distance") raises it.
   double max_position_error_m = 0.05;
-  /// The Gaz et al. joint friction of the real arm (docs/panda.md) in the simulated plant.
+  /// The Gaz et al. joint friction of the real arm (docs/reference/panda.md) in the simulated
+  /// plant.
   bool joint_friction = false;
   /// The robot's reflexes (`franka`: a broken Panda limit ends the roll-out as a failure).
   control::ReflexMode reflexes = control::ReflexMode::kFranka;

@@ -1,7 +1,7 @@
 #pragma once
-// The ILoSA learner (Franzese et al., IROS 2021; docs/ilosa-algorithm.md): GP policies of the
-// attractor distance Δx(x) and the stiffness increment ΔK(x) over the end-effector position,
-// an optional null-space GP, and the interactive corrections.
+// The ILoSA learner (Franzese et al., IROS 2021; docs/reference/ilosa-algorithm.md): GP policies of
+// the attractor distance Δx(x) and the stiffness increment ΔK(x) over the end-effector position, an
+// optional null-space GP, and the interactive corrections.
 //
 //   IlosaLearner learner(learner_preset("reference"));
 //   learner.train(build_training_set({read_demonstration_csv("demo.csv")}, 2));

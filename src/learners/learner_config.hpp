@@ -1,6 +1,6 @@
 #pragma once
-// Every parameter of the ILoSA learner (docs/ilosa-algorithm.md §9), in SI units, with the
-// defaults of this project and the `reference` preset that reproduces the authors' public code.
+// Every parameter of the ILoSA learner (docs/reference/ilosa-algorithm.md §9), in SI units, with
+// the defaults of this project and the `reference` preset that reproduces the authors' public code.
 //
 // Differences of the defaults from the public code (docs/learners.md lists them with reasons):
 //  * force_split "symmetric": the public code spreads only a positive total force (§8);
