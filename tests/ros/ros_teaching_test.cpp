@@ -1,9 +1,10 @@
 // The whole loop over ROS: its own roscore, `ilosa sim-ros` (the unplug task), `ilosa ros-node`
 // and the scripted teacher as a node of this test (hand on /ilosa/hand_wrench for the
-// demonstration, /spacenav/offset and the goal button for corrections), commands through
-// `ilosa ros-ctl`. The taught model must unplug and reach the goal, and agree with the same
-// teacher and protocol run in-process on the session core (same success, goal error within
-// 5 mm). Everything started here is stopped by destructors, also when an assertion fails.
+// demonstration, /spacenav/offset and the goal button for corrections; the demonstration's start
+// and stop on /ilosa/command), the other commands through `ilosa ros-ctl`. The taught model must
+// unplug and reach the goal, and agree with the same teacher and protocol run in-process on the
+// session core (same success, goal error within 5 mm). Everything started here is stopped by
+// destructors, also when an assertion fails.
 #include <signal.h>
 #include <sys/wait.h>
 
