@@ -33,11 +33,12 @@ function rendererName() {
   return String(info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER));
 }
 const drawParam = new URLSearchParams(location.search).get('draw');
-const softwareRenderer = /swiftshader|llvmpipe|softpipe|software/i.test(rendererName());
-const lightDrawing = drawParam === 'light' || (drawParam !== 'full' && softwareRenderer);
+const webglRenderer = rendererName();
+const lightDrawing = drawParam === 'light' ||
+  (drawParam !== 'full' && /swiftshader|llvmpipe|softpipe|software/i.test(webglRenderer));
 const minFrameIntervalMs = lightDrawing ? 50 : 30;
 renderer.setPixelRatio(lightDrawing ? 0.5 : 1);
-probe.drawing = { renderer: rendererName(), light: lightDrawing };
+probe.drawing = { renderer: webglRenderer, light: lightDrawing };
 container.appendChild(renderer.domElement);
 const scene = new THREE.Scene();
 scene.background = new THREE.Color(0x1e2229);
