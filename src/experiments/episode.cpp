@@ -163,13 +163,15 @@ class Episode {
   }
 
   // One roll-out from the task's start; `teach` lets the teacher correct. Returns whether the
-  // teacher gave any feedback.
+  // teacher corrected the policy: feedback other than goal labels. A goal press confirms where the
+  // task ends (the teacher presses it on every arrival), so a round with only a goal label is a
+  // round the teacher left the policy alone.
   bool rollout(Phase phase, int episode, double duration_s, bool teach,
                RecordedDisturbance* disturbance) {
     task_->reset(*robot_);
     if (teach) teacher_->begin_episode();
     const double t0 = robot_->state().time_s;
-    bool any_feedback = false;
+    const long corrections_before = learner_->counters().corrections();
     tasks::TeleopInput input;
     const auto policy = [&](const control::RobotState& s, control::Robot& robot) {
       task_->observe(s, *robot_);
@@ -179,7 +181,6 @@ class Episode {
       input = teach ? teacher_->feedback(s, progress) : tasks::TeleopInput{};
       if (input.active()) {
         const auto result = learner_->correct(s.p_WE_m, input.u, input.goal_pressed);
-        if (result.feedback) any_feedback = true;
         if (result.added_point || result.modified_existing)
           learner_->command(s.p_WE_m, q, command_);
       }
@@ -237,20 +238,21 @@ class Episode {
           " at " + std::to_string(r.at_s) + " s (" + std::to_string(r.value) + ", limit " +
           std::to_string(r.limit_value) + ")");
     }
+    const bool corrected = learner_->counters().corrections() > corrections_before;
     metrics_.add_rollout(phase, episode, progress, robot_->state().time_s - t0, diverged,
-                         any_feedback);
-    return any_feedback;
+                         corrected);
+    return corrected;
   }
 
   void interact() {
     const auto& ic = config_.interaction;
     for (int round = 0; round < ic.max_correction_rounds; ++round) {
       const long before = learner_->counters().feedback_steps;
-      const bool feedback = rollout(Phase::kInteraction, round, ic.duration_s, true, nullptr);
+      const bool corrected = rollout(Phase::kInteraction, round, ic.duration_s, true, nullptr);
       say("round " + std::to_string(round + 1) + ": " +
           std::to_string(learner_->counters().feedback_steps - before) + " feedback steps, " +
           (task_->progress().success ? "success" : "no success"));
-      if (!feedback && task_->progress().success && !last_reflex_) break;
+      if (!corrected && task_->progress().success && !last_reflex_) break;
     }
   }
 

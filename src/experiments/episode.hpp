@@ -8,8 +8,8 @@
 //      interaction's scene is built afterwards (the obstacle placed after demonstrating);
 //   3. up to max_correction_rounds rounds of interaction at the policy rate (100 Hz): the
 //      learner commands the impedance controller, the teacher's teleoperation input and goal
-//      button go to learner.correct(); the phase ends after a round without feedback that
-//      succeeded;
+//      button go to learner.correct(); the phase ends after a round without correction (goal
+//      labels aside) that succeeded;
 //   4. evaluation roll-outs without feedback, with the configured random disturbance and the
 //      configured stabiliser (policy_sha256 fingerprints the policy they execute);
 //   5. the metrics, the time series of phases 3–4 and the trained model.

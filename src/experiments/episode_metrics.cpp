@@ -28,8 +28,8 @@ void EpisodeMetrics::add_demonstration(const tasks::DemonstrationRecording& reco
 }
 
 void EpisodeMetrics::add_rollout(Phase phase, int episode, const tasks::TaskProgress& progress,
-                                 double duration_s, bool diverged, bool feedback) {
-  rollouts_.push_back({phase, episode, progress, duration_s, diverged, feedback});
+                                 double duration_s, bool diverged, bool corrected) {
+  rollouts_.push_back({phase, episode, progress, duration_s, diverged, corrected});
 }
 
 std::map<std::string, double> EpisodeMetrics::finish(const learners::IlosaLearner& learner,
@@ -53,14 +53,14 @@ std::map<std::string, double> EpisodeMetrics::finish(const learners::IlosaLearne
 
   double interaction_s = 0;
   int rounds = 0, correction_rounds = 0;
-  bool last_round_had_feedback = false;
+  bool last_round_corrected_or_failed = false;
   std::vector<const Rollout*> evaluation;
   for (const auto& r : rollouts_) {
     if (r.phase == Phase::kInteraction) {
       interaction_s += r.duration_s;
       ++rounds;
-      if (r.feedback) ++correction_rounds;
-      last_round_had_feedback = r.feedback || !r.progress.success;
+      if (r.corrected) ++correction_rounds;
+      last_round_corrected_or_failed = r.corrected || !r.progress.success;
     } else {
       evaluation.push_back(&r);
     }
@@ -68,9 +68,9 @@ std::map<std::string, double> EpisodeMetrics::finish(const learners::IlosaLearne
   m["interaction_rounds"] = rounds;
   m["correction_rounds"] = correction_rounds;
   // The teaching stopped because the cap was reached, not because a round went without
-  // feedback and succeeded: the rounds and the teaching time are censored at the cap.
+  // correction and succeeded: the rounds and the teaching time are censored at the cap.
   m["rounds_at_cap"] =
-      rounds >= config.interaction.max_correction_rounds && last_round_had_feedback ? 1 : 0;
+      rounds >= config.interaction.max_correction_rounds && last_round_corrected_or_failed ? 1 : 0;
   m["interaction_time_s"] = interaction_s;
   m["total_teaching_time_s"] = demo_time_s_ + interaction_s;
 

@@ -12,8 +12,9 @@
 //   feedback_time_s       learner: feedback steps / control rate (100 Hz)
 //   demo_time_s           total duration of the kinesthetic demonstrations
 //   total_teaching_time_s demo_time_s + the simulated time of the interaction rounds
-//   correction_rounds     interaction rounds in which the teacher gave feedback, with
-//                         rounds_at_cap (1 when the round cap ended the teaching: censored)
+//   correction_rounds     interaction rounds in which the teacher corrected the policy (goal
+//                         labels aside), with rounds_at_cap (1 when the round cap ended the
+//                         teaching: censored)
 //   diverged_rollouts     evaluation roll-outs stopped by the simulator's divergence guard
 //   demo_peak_speed_mps, demo_mean_speed_mps, eval_peak_speed_mps, eval_mean_speed_mps
 //                         how fast the demonstrations and the evaluation moved (SpeedSummary),
@@ -44,7 +45,7 @@ class EpisodeMetrics {
   double demo_time_s() const { return demo_time_s_; }
   void set_training_s(double seconds) { training_s_ = seconds; }
   void add_rollout(Phase phase, int episode, const tasks::TaskProgress& progress, double duration_s,
-                   bool diverged, bool feedback);
+                   bool diverged, bool corrected);
   /// The metrics of the run; `periodic` adds consistency_m and consistency_loops.
   std::map<std::string, double> finish(const learners::IlosaLearner& learner,
                                        const TimeseriesRecorder& series, const RunConfig& config,
@@ -60,7 +61,7 @@ class EpisodeMetrics {
     tasks::TaskProgress progress;
     double duration_s;
     bool diverged;
-    bool feedback;
+    bool corrected;  ///< the teacher corrected the policy (goal labels aside)
   };
   double demo_time_s_ = 0;
   double training_s_ = 0;

@@ -73,10 +73,13 @@ struct LearnerCounters {
   long additions = 0;           ///< … of which added a point
   long goal_labels = 0;         ///< … of which were goal labels
   long goal_modifications = 0;  ///< … goal labels that changed existing targets
-  /// The paper's ratio over the person's corrections alone (goal presses set apart): (
-  /// modifications − goal_modifications) / (feedback_steps − goal_labels); 1 before any.
+  /// Feedback steps that were corrections: the teleoperation input above the dead-band, goal
+  /// labels set apart.
+  long corrections() const { return feedback_steps - goal_labels; }
   /// modifications / feedback_steps (1 before any feedback).
   double data_efficiency() const;
+  /// The paper's ratio over the person's corrections alone (goal presses set apart):
+  /// (modifications − goal_modifications) / corrections(); 1 before any.
   double correction_data_efficiency() const;
   /// feedback_steps / control_rate_hz.
   double feedback_time_s(double control_rate_hz) const;

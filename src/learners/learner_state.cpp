@@ -21,9 +21,8 @@ double LearnerCounters::data_efficiency() const {
 }
 
 double LearnerCounters::correction_data_efficiency() const {
-  const long corrections = feedback_steps - goal_labels;
-  return corrections > 0 ? static_cast<double>(modifications - goal_modifications) / corrections
-                         : 1.0;
+  return corrections() > 0 ? static_cast<double>(modifications - goal_modifications) / corrections()
+                           : 1.0;
 }
 
 double LearnerCounters::feedback_time_s(double control_rate_hz) const {

@@ -1,10 +1,12 @@
-// The shipped experiments run the paper's protocols: A′ teaches one policy per seed and varies
-// only what the evaluation executes; B takes the box away by progress, not by the clock; C's
-// obstacle variant demonstrates the free loop and places the shelf afterwards.
+// The shipped experiments run the paper's protocols: A's teaching ends when a round needs no
+// correction (a goal label is not one); A′ teaches one policy per seed and varies only what the
+// evaluation executes; B takes the box away by progress, not by the clock; C's obstacle variant
+// demonstrates the free loop and places the shelf afterwards.
 #include <gtest/gtest.h>
 
 #include <map>
 
+#include "experiments/episode.hpp"
 #include "experiments/experiment_config.hpp"
 #include "experiments/run_plan.hpp"
 #include "tasks/task_registry.hpp"
@@ -25,6 +27,23 @@ std::unique_ptr<tasks::Task> task_from(const std::string& name, const nlohmann::
   for (auto it = parameters.begin(); it != parameters.end(); ++it)
     map[it.key()] = it->get<double>();
   return tasks::make_task(name, map);
+}
+
+// The teacher presses the goal button on every arrival. Counted as feedback, that press kept the
+// teaching going to the round cap in every A run, and flagged every run's rounds as censored.
+TEST(ExperimentProtocols, ATeachingEndsOnASuccessfulRoundWithOnlyAGoalLabel) {
+  PlannedRun run;
+  run.group = run.variant = "one-demo";
+  run.seed = 1;
+  run.config = variants_of("A-unplug.yaml").at("one-demo");
+  const int cap = run.config.interaction.max_correction_rounds;
+  ASSERT_GE(cap, 3);
+  const auto m = run_episode(run).record.metrics;
+  EXPECT_GE(m.at("goal_labels"), 1.0);
+  EXPECT_LT(m.at("interaction_rounds"), cap);
+  EXPECT_EQ(m.at("rounds_at_cap"), 0.0);
+  // Every round but the last, the quiet one, corrected the policy.
+  EXPECT_EQ(m.at("correction_rounds"), m.at("interaction_rounds") - 1);
 }
 
 TEST(ExperimentProtocols, APrimeTeachesBothVariantsAlikeAndVariesOnlyTheEvaluatedPrior) {
