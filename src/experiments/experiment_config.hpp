@@ -82,7 +82,8 @@ struct RobotConfig {
 
 struct InteractionConfig {
   /// Most rounds of correction; a round is one roll-out from the task's start in which the
-  /// teacher may correct. The phase ends early after a round without feedback that succeeded.
+  /// teacher may correct. The phase ends early after a successful round without correction
+  /// (goal labels aside).
   int max_correction_rounds = 3;
   /// Simulated length of one round (s).
   double duration_s = 10.0;

@@ -8,6 +8,7 @@
 #include "experiments/experiment_config.hpp"
 #include "experiments/reflex_record.hpp"
 #include "experiments/result_files.hpp"
+#include "experiments/run_plan.hpp"
 
 namespace ilosa::experiments {
 namespace {
@@ -139,6 +140,31 @@ TEST(ReflexRecord, AReflexDuringADemonstrationIsRecordedWithItsPhase) {
             25.0);
   // The recording stopped with the arm: far shorter than the 7 s demonstration.
   EXPECT_LT(out.record.metrics.at("demo_time_s"), 6.0);
+}
+
+// A′'s prior-off arm, pushed (seed 2): the Panda's reflex stops it at 2.5 rad/s, and the roll-out
+// is a failure that the record names. Without the reflexes the same policy drives the TCP far
+// past the 1.7 m/s a Panda allows, which is why they are on by default.
+TEST(ReflexRecord, AnEvaluationEndedByAReflexIsAFailedRollOutNamedInTheRecord) {
+  const auto e =
+      read_experiment(std::string(ILOSA_SOURCE_DIR) + "/experiments/A2-unplug-disturbance.yaml");
+  PlannedRun run;
+  for (const auto& r : plan_runs(e))
+    if (r.variant == "prior-off" && r.seed == 2) run = r;
+  ASSERT_EQ(run.variant, "prior-off");
+  ASSERT_EQ(run.config.robot.reflexes, control::ReflexMode::kFranka);
+  const EpisodeOutput with = run_episode(run);
+  EXPECT_EQ(with.record.metrics.at("reflex"), 1.0);
+  EXPECT_EQ(with.record.metrics.at("success_rate"), 0.0);
+  ASSERT_EQ(with.record.reflexes.size(), 1u);
+  EXPECT_EQ(with.record.reflexes[0]["phase"], "evaluation");
+  EXPECT_LE(with.record.metrics.at("eval_peak_speed_mps"), 1.7);
+
+  run.config.robot.reflexes = control::ReflexMode::kOff;
+  const EpisodeOutput without = run_episode(run);
+  EXPECT_EQ(without.record.metrics.at("reflex"), 0.0);
+  EXPECT_GT(without.record.metrics.at("eval_peak_speed_mps"), 1.7);
+  EXPECT_EQ(without.record.metrics.at("success_rate"), 0.0);
 }
 
 }  // namespace
