@@ -51,6 +51,13 @@ struct CompactGp::Cholmod {
   }
   Cholmod(const Cholmod&) = delete;
   Cholmod& operator=(const Cholmod&) = delete;
+  /// A deep copy in a workspace of its own (what a copied CompactGp holds).
+  std::unique_ptr<Cholmod> clone() const {
+    auto copy = std::make_unique<Cholmod>();
+    copy->K = cholmod_copy_sparse(K, &copy->common);
+    copy->L = cholmod_copy_factor(L, &copy->common);
+    return copy;
+  }
 };
 
 void CompactGpOptions::validate() const {
@@ -62,23 +69,7 @@ void CompactGpOptions::validate() const {
 CompactGp::CompactGp(CompactGpOptions options) : options_(options) { options_.validate(); }
 CompactGp::~CompactGp() = default;
 
-CompactGp::CompactGp(const CompactGp& other)
-    : Regressor(),
-      options_(other.options_),
-      kernel_(other.kernel_ ? other.kernel_->clone() : nullptr),
-      support_scale_(other.support_scale_),
-      X_(other.X_),
-      Y_(other.Y_),
-      alpha_(other.alpha_),
-      grid_(other.grid_),
-      log_determinant_(other.log_determinant_),
-      kernel_nonzeros_(other.kernel_nonzeros_) {
-  if (other.cholmod_) {
-    cholmod_ = std::make_unique<Cholmod>();
-    cholmod_->K = cholmod_copy_sparse(other.cholmod_->K, &cholmod_->common);
-    cholmod_->L = cholmod_copy_factor(other.cholmod_->L, &cholmod_->common);
-  }
-}
+CompactGp::CompactGp(const CompactGp&) = default;
 
 std::unique_ptr<Regressor> CompactGp::clone() const {
   return std::unique_ptr<Regressor>(new CompactGp(*this));

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "common/copyable_unique_ptr.hpp"
 #include "gp/neighbour_grid.hpp"
 #include "gp/regressor.hpp"
 
@@ -74,17 +75,17 @@ class CompactGp final : public Regressor {
 
  private:
   struct Cholmod;
-  CompactGp(const CompactGp& other);
+  CompactGp(const CompactGp&);  // for clone(): every member copies itself
   void factorise();
   /// K⁻¹ B for an N × P right-hand side.
   Eigen::MatrixXd solve(const Eigen::Ref<const Eigen::MatrixXd>& B) const;
 
   CompactGpOptions options_;
-  std::unique_ptr<kernels::Kernel> kernel_;
+  copyable_unique_ptr<kernels::Kernel> kernel_;
   Eigen::VectorXd support_scale_;
   Eigen::MatrixXd X_, Y_, alpha_;
   NeighbourGrid grid_;
-  std::unique_ptr<Cholmod> cholmod_;
+  copyable_unique_ptr<Cholmod> cholmod_;
   double log_determinant_ = 0;
   long kernel_nonzeros_ = 0;
   // Workspace of predict_point (grown, never shrunk).

@@ -32,22 +32,7 @@ void validate_training_data(const Eigen::Ref<const Eigen::MatrixXd>& X,
 
 ExactGp::ExactGp(ExactGpOptions options) : options_(options) { options_.validate(); }
 
-ExactGp::ExactGp(const ExactGp& other)
-    : Regressor(),
-      options_(other.options_),
-      kernel_(other.kernel_ ? other.kernel_->clone() : nullptr),
-      report_(other.report_),
-      refactorizations_on_append_(other.refactorizations_on_append_),
-      n_(other.n_),
-      X_(other.X_),
-      Y_(other.Y_),
-      alpha_(other.alpha_),
-      K_inverse_(other.K_inverse_),
-      log_determinant_(other.log_determinant_),
-      k_(other.k_),
-      v_(other.v_),
-      z_(other.z_),
-      dk_dx_(other.dk_dx_) {}
+ExactGp::ExactGp(const ExactGp&) = default;
 
 std::unique_ptr<Regressor> ExactGp::clone() const {
   return std::unique_ptr<Regressor>(new ExactGp(*this));

@@ -17,6 +17,7 @@
 //   gp.predict_point(x, p);            // allocation-free, p.mean, p.noisy_variance, ...
 #include <memory>
 
+#include "common/copyable_unique_ptr.hpp"
 #include "gp/dense_cholesky.hpp"
 #include "gp/regressor.hpp"
 
@@ -86,12 +87,12 @@ class ExactGp final : public Regressor {
   double observation_noise() const override { return kernel_->noise_variance() + report_.jitter; }
 
  private:
-  ExactGp(const ExactGp& other);
+  ExactGp(const ExactGp&);  // for clone(): every member copies itself
   void ensure_capacity(Eigen::Index n);
   void refit_from_stored_data();
 
   ExactGpOptions options_;
-  std::unique_ptr<kernels::Kernel> kernel_;
+  copyable_unique_ptr<kernels::Kernel> kernel_;
   FactorizationReport report_;
   int refactorizations_on_append_ = 0;
   Eigen::Index n_ = 0;

@@ -37,7 +37,6 @@ class Regressor {
  public:
   Regressor() = default;
   virtual ~Regressor() = default;
-  Regressor(const Regressor&) = delete;
   Regressor& operator=(const Regressor&) = delete;
 
   virtual std::string name() const = 0;
@@ -103,6 +102,10 @@ class Regressor {
   virtual void add_solved_rank_one_to_targets(const Eigen::Ref<const Eigen::VectorXd>& w,
                                               const Eigen::Ref<const Eigen::VectorXd>& K_inverse_w,
                                               const Eigen::Ref<const Eigen::VectorXd>& e);
+
+ protected:
+  /// Copying is for clone() only (polymorphic: copy through clone, never by value).
+  Regressor(const Regressor&) = default;
 };
 
 }  // namespace ilosa::gp

@@ -16,19 +16,7 @@ SparseFitc::SparseFitc(SparseFitcOptions options) : options_(std::move(options))
   options_.validate();
 }
 
-SparseFitc::SparseFitc(const SparseFitc& other)
-    : Regressor(),
-      options_(other.options_),
-      kernel_(other.kernel_ ? other.kernel_->clone() : nullptr),
-      report_(other.report_),
-      n_(other.n_),
-      X_(other.X_),
-      Y_(other.Y_),
-      lambda_(other.lambda_),
-      noise_(other.noise_),
-      sum_log_lambda_(other.sum_log_lambda_),
-      target_energy_(other.target_energy_),
-      post_(other.post_) {}
+SparseFitc::SparseFitc(const SparseFitc&) = default;
 
 std::unique_ptr<Regressor> SparseFitc::clone() const {
   return std::unique_ptr<Regressor>(new SparseFitc(*this));

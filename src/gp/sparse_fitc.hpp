@@ -13,6 +13,7 @@
 #include <memory>
 #include <string>
 
+#include "common/copyable_unique_ptr.hpp"
 #include "gp/dense_cholesky.hpp"
 #include "gp/inducing_posterior.hpp"
 #include "gp/regressor.hpp"
@@ -62,7 +63,7 @@ class SparseFitc final : public Regressor {
   const FactorizationReport& factorization_report() const { return report_; }
 
  private:
-  SparseFitc(const SparseFitc& other);
+  SparseFitc(const SparseFitc&);  // for clone(): every member copies itself
   void ensure_capacity(Eigen::Index n);
   /// Whitened V = L⁻¹ K_uf for rows [start, start + rows) of X (M × rows).
   void whitened_cross(Eigen::Index start, Eigen::Index rows, Eigen::MatrixXd& Kfu,
@@ -71,7 +72,7 @@ class SparseFitc final : public Regressor {
   void recompute_target_energy();
 
   SparseFitcOptions options_;
-  std::unique_ptr<kernels::Kernel> kernel_;
+  copyable_unique_ptr<kernels::Kernel> kernel_;
   FactorizationReport report_;
   Eigen::Index n_ = 0;
   Eigen::MatrixXd X_, Y_;   // data with spare rows for appends

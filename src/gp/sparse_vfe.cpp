@@ -86,32 +86,7 @@ SparseVfe::SparseVfe(SparseVfeOptions options) : options_(std::move(options)) {
   options_.validate();
 }
 
-SparseVfe::SparseVfe(const SparseVfe& other)
-    : Regressor(),
-      options_(other.options_),
-      kernel_(other.kernel_ ? other.kernel_->clone() : nullptr),
-      report_(other.report_),
-      n_(other.n_),
-      X_(other.X_),
-      Y_(other.Y_),
-      Z_(other.Z_),
-      L_(other.L_),
-      noise_(other.noise_),
-      AAt_(other.AAt_),
-      pending_(other.pending_),
-      pending_count_(other.pending_count_),
-      B_inverse_(other.B_inverse_),
-      log_det_B_(other.log_det_B_),
-      w_(other.w_),
-      y_squared_(other.y_squared_),
-      trace_AAt_(other.trace_AAt_),
-      beta_(other.beta_),
-      C_(other.C_),
-      k_(other.k_),
-      v_(other.v_),
-      u_(other.u_),
-      beta_step_(other.beta_step_),
-      dk_dx_(other.dk_dx_) {}
+SparseVfe::SparseVfe(const SparseVfe&) = default;
 
 std::unique_ptr<Regressor> SparseVfe::clone() const {
   return std::unique_ptr<Regressor>(new SparseVfe(*this));

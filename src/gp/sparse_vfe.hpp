@@ -26,6 +26,7 @@
 #include <memory>
 #include <string>
 
+#include "common/copyable_unique_ptr.hpp"
 #include "gp/dense_cholesky.hpp"
 #include "gp/regressor.hpp"
 
@@ -96,7 +97,7 @@ class SparseVfe final : public Regressor {
   const FactorizationReport& factorization_report() const { return report_; }
 
  private:
-  SparseVfe(const SparseVfe& other);
+  SparseVfe(const SparseVfe&);  // for clone(): every member copies itself
   void ensure_capacity(Eigen::Index n);
   /// K_uf · M_ (M × P) for an N × P right-hand side, in chunks.
   Eigen::MatrixXd cross_times(const Eigen::Ref<const Eigen::MatrixXd>& R) const;
@@ -118,7 +119,7 @@ class SparseVfe final : public Regressor {
                      Eigen::MatrixXd& W_uf) const;
 
   SparseVfeOptions options_;
-  std::unique_ptr<kernels::Kernel> kernel_;
+  copyable_unique_ptr<kernels::Kernel> kernel_;
   FactorizationReport report_;
   Eigen::Index n_ = 0;
   Eigen::MatrixXd X_, Y_;  // data with spare rows for appends

@@ -138,9 +138,6 @@ CompositeKernel::CompositeKernel(std::unique_ptr<Kernel> left, std::unique_ptr<K
   ILOSA_DEMAND(left_ && right_);
 }
 
-CompositeKernel::CompositeKernel(const CompositeKernel& other)
-    : Kernel(other), left_(other.left_->clone()), right_(other.right_->clone()) {}
-
 void CompositeKernel::bind_input_dimension(int dimension) {
   left_->bind_input_dimension(dimension);
   right_->bind_input_dimension(dimension);

@@ -6,6 +6,7 @@
 // exactly the element-wise product of the operands' grams (δ_ij² = δ_ij).
 #include <memory>
 
+#include "common/copyable_unique_ptr.hpp"
 #include "kernels/kernel.hpp"
 
 namespace ilosa::kernels {
@@ -23,10 +24,10 @@ class CompositeKernel : public Kernel {
 
  protected:
   CompositeKernel(std::unique_ptr<Kernel> left, std::unique_ptr<Kernel> right);
-  CompositeKernel(const CompositeKernel& other);
+  CompositeKernel(const CompositeKernel&) = default;  // for clone(): the operands are cloned
   std::string operand_string(const Kernel& operand, bool is_product) const;
 
-  std::unique_ptr<Kernel> left_, right_;
+  copyable_unique_ptr<Kernel> left_, right_;
   // Scratch of the single-point path (sized once per N).
   mutable Eigen::VectorXd scratch_left_k_, scratch_right_k_;
   mutable Eigen::MatrixXd scratch_left_dk_, scratch_right_dk_;

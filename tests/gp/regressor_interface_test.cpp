@@ -184,6 +184,36 @@ TEST_P(RegressorInterface, CloneAndCapabilitiesKeepTheirPromises) {
   expect_same(*gp, *plain, 1e-9);
 }
 
+// A clone owns everything it conditions on (kernel, factors, data): changing, refitting or
+// destroying the original leaves it predicting as before. A copy sharing the kernel or the
+// factorisation with its original fails here (or under ASan, reading freed memory).
+TEST_P(RegressorInterface, ACloneIsDeepAndIndependentOfItsOriginal) {
+  const Data d = helix(40, 26);
+  const auto k = kernel();
+  auto gp = make(d);
+  gp->fit(*k, d.X, d.Y);
+  const auto copy = gp->clone();
+  EXPECT_NE(&copy->kernel(), &gp->kernel());
+  const Eigen::Vector3d x(0.45, 0.02, 0.33);
+  auto before = copy->make_point_prediction(), after = copy->make_point_prediction();
+  copy->predict_point(x, before);
+  const Eigen::VectorXd theta = copy->kernel().log_hyperparameters();
+
+  gp->add_to_targets(Eigen::MatrixXd::Constant(d.Y.rows(), d.Y.cols(), 0.25));
+  gp->append(Eigen::Vector3d(0.5, 0.0, 0.3), Eigen::Vector2d(1.0, -1.0));
+  auto other = k->clone();
+  other->set_log_hyperparameters(other->log_hyperparameters().array() + 0.1);
+  gp->fit(*other, d.X, d.Y);
+  gp.reset();
+
+  copy->predict_point(x, after);
+  EXPECT_EQ(after.mean, before.mean);
+  EXPECT_EQ(after.noisy_variance, before.noisy_variance);
+  EXPECT_EQ(after.variance_gradient, before.variance_gradient);
+  EXPECT_EQ(copy->kernel().log_hyperparameters(), theta);
+  EXPECT_EQ(copy->size(), d.X.rows());
+}
+
 INSTANTIATE_TEST_SUITE_P(AllRegistered, RegressorInterface, ::testing::ValuesIn(all_registered()),
                          [](const auto& info) {
                            std::string name = info.param.regressor;

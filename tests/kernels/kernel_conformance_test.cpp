@@ -13,6 +13,7 @@
 #include "../install/consumer/cauchy_kernel.hpp"
 #include "common/errors.hpp"
 #include "kernel_checker.hpp"
+#include "kernels/composite_kernels.hpp"
 #include "kernels/kernel_registry.hpp"
 
 namespace ilosa::kernels {
@@ -105,6 +106,35 @@ TEST(KernelConformance, EveryPresetMeetsTheContract) {
     ilosa::testing::check_kernel_contract(*kernel, 3, kSeed);
     std::mt19937_64 rng(kSeed);
     check_capabilities(*kernel, 3, rng);
+  }
+}
+
+// A clone of a composite owns its operands: changing or destroying the original leaves the
+// clone's θ and values as they were (a copy sharing an operand fails here, or under ASan).
+TEST(KernelConformance, ACloneOfACompositeIsDeepAndIndependent) {
+  register_user_kernel_once();
+  for (const std::string& name : kernel_names()) {
+    SCOPED_TRACE(name);
+    auto original = make_kernel("const*" + name + "+white");
+    original->bind_input_dimension(2);
+    const auto copy = original->clone();
+    const auto* original_sum = dynamic_cast<const CompositeKernel*>(original.get());
+    const auto* copy_sum = dynamic_cast<const CompositeKernel*>(copy.get());
+    ASSERT_NE(original_sum, nullptr);
+    ASSERT_NE(copy_sum, nullptr);
+    EXPECT_NE(&copy_sum->left(), &original_sum->left());
+    EXPECT_NE(&copy_sum->right(), &original_sum->right());
+    const Eigen::VectorXd theta = copy->log_hyperparameters();
+    const Eigen::Vector2d a(0.1, -0.2), b(0.3, 0.05);
+    const double value = copy->value(a, b);
+
+    const Eigen::VectorXd lowered = (original->log_hyperparameters().array() - 0.5)
+                                        .matrix()
+                                        .cwiseMax(original->log_lower_bounds());
+    original->set_log_hyperparameters(lowered);
+    original.reset();
+    EXPECT_EQ(copy->log_hyperparameters(), theta);
+    EXPECT_EQ(copy->value(a, b), value);
   }
 }
 
