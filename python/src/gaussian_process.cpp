@@ -46,8 +46,8 @@ void GaussianProcessModel::fit(const Eigen::Ref<const Eigen::MatrixXd>& X,
     training.threads = options.threads;
     training.jitter.initial_jitter = alpha_;
     // The compact GP's LML is the exact one as a function of θ (learners/hyperparameter_training).
-    training.regressor =
-        learners::is_inducing_regressor(regressor_name_) ? regressor_name_ : "exact";
+    if (gp::regressor_capabilities(regressor_name_).uses_inducing_inputs)
+      training.regressor = regressor_name_;
     training.sparse.inducing = inducing_;
     result = gp::train_hyperparameters(*kernel, X, Y, training);
     if (!result.usable()) {

@@ -65,6 +65,7 @@ class ExactGp final : public Regressor {
   /// The same change when the caller already has K⁻¹w (e.g. w ∝ k* of the last step, whose
   /// K⁻¹k* is last_point_weights()): O(N P), no matrix-vector product.
   bool has_point_weights() const override { return true; }
+  bool has_dense_exact_likelihood() const override { return true; }
   void add_solved_rank_one_to_targets(const Eigen::Ref<const Eigen::VectorXd>& w,
                                       const Eigen::Ref<const Eigen::VectorXd>& K_inverse_w,
                                       const Eigen::Ref<const Eigen::VectorXd>& e) override;

@@ -90,6 +90,13 @@ class Regressor {
   /// The M × D inducing inputs a sparse regressor conditions through (a model file stores
   /// them); empty for a regressor without any.
   virtual Eigen::MatrixXd inducing_inputs() const { return {}; }
+  /// Whether the regressor conditions through inducing inputs given before fit()
+  /// (SparseVfeOptions::inducing_inputs): training chooses them once from the initial kernel and
+  /// holds them fixed while it searches θ, and the learner fits with the same ones.
+  virtual bool uses_inducing_inputs() const { return false; }
+  /// Whether log_marginal_likelihood() is the exact GP's dense one, so that training evaluates
+  /// it with the fused objective (gp/exact_lml.hpp) instead of fitting the regressor at each θ.
+  virtual bool has_dense_exact_likelihood() const { return false; }
   /// Whether predict_point() leaves c(x) = mean_weights(x) behind as a by-product (the exact
   /// GP's (K + σ²I)⁻¹k*) and add_solved_rank_one_to_targets() is available: the learner's
   /// corrections then cost O(N P) instead of a solve.

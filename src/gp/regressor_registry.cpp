@@ -30,6 +30,11 @@ std::unique_ptr<Regressor> make_regressor(const std::string& name,
   return regressor_registry().make(name, options);
 }
 
+RegressorCapabilities regressor_capabilities(const std::string& name) {
+  const auto regressor = make_regressor(name);
+  return {regressor->uses_inducing_inputs(), regressor->has_dense_exact_likelihood()};
+}
+
 std::vector<std::string> regressor_names() { return regressor_registry().names(); }
 
 }  // namespace ilosa::gp

@@ -30,6 +30,15 @@ RegressorRegistry& regressor_registry();
 std::unique_ptr<Regressor> make_regressor(const std::string& name,
                                           const RegressorOptions& options = {});
 
+/// What training asks of a regressor before it builds one: the capabilities of the named
+/// regressor (Regressor::uses_inducing_inputs, has_dense_exact_likelihood), asked through the
+/// interface of one made by the registry. Throws InvalidInput listing the known names.
+struct RegressorCapabilities {
+  bool uses_inducing_inputs = false;
+  bool has_dense_exact_likelihood = false;
+};
+RegressorCapabilities regressor_capabilities(const std::string& name);
+
 /// The known names, sorted.
 std::vector<std::string> regressor_names();
 

@@ -58,6 +58,7 @@ class SparseFitc final : public Regressor {
 
   /// The M × D inducing inputs in use.
   Eigen::MatrixXd inducing_inputs() const override { return post_.Z; }
+  bool uses_inducing_inputs() const override { return true; }
   /// λ_f = k(x,x) − Q_ff + σ² of every sample.
   Eigen::VectorXd per_sample_variance() const { return lambda_.head(n_); }
   const FactorizationReport& factorization_report() const { return report_; }

@@ -93,6 +93,7 @@ class SparseVfe final : public Regressor {
 
   /// The M × D inducing inputs in use.
   Eigen::MatrixXd inducing_inputs() const override { return Z_; }
+  bool uses_inducing_inputs() const override { return true; }
   /// What the jitter ladder did when factorising K_uu.
   const FactorizationReport& factorization_report() const { return report_; }
 

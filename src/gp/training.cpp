@@ -80,17 +80,6 @@ class NegativeRegressorObjective final : public hyperopt::Objective {
   std::unique_ptr<Regressor> gp_;
 };
 
-bool is_inducing_regressor(const std::string& name) {
-  return name == "sparse-vfe" || name == "sparse-fitc";
-}
-
-/// Regressors trained on their own objective through the Regressor interface: the inducing-point
-/// bounds, and the compact GP's likelihood (log det from the sparse factor, θ-gradient with the
-/// seeded trace estimate, docs/sparse-gp.md).
-bool trains_on_own_objective(const std::string& name) {
-  return is_inducing_regressor(name) || name == "compact";
-}
-
 /// Refuses an exact-GP training whose N × N matrices cannot fit in this machine's memory, before
 /// any is allocated: without it a large N ends minutes later in std::bad_alloc, or in swapping.
 /// Each objective (one per thread) holds about three N × N doubles: K, its Cholesky factor, and
@@ -115,10 +104,8 @@ void TrainingOptions::validate() const {
   require(restarts >= 0 && restarts <= 10000, "training: restarts must be in [0, 10000], got ",
           restarts);
   require(threads >= 1 && threads <= 256, "training: threads must be in [1, 256], got ", threads);
-  require(regressor == "exact" || trains_on_own_objective(regressor),
-          "training: unknown regressor '", regressor,
-          "'; known: compact, exact, sparse-fitc, sparse-vfe");
-  if (is_inducing_regressor(regressor)) sparse.validate();
+  regressor_registry().require_known(regressor, "training");
+  if (regressor_capabilities(regressor).uses_inducing_inputs) sparse.validate();
 }
 
 TrainingResult train_hyperparameters(const kernels::Kernel& initial,
@@ -127,9 +114,12 @@ TrainingResult train_hyperparameters(const kernels::Kernel& initial,
                                      const TrainingOptions& options) {
   options.validate();
   validate_training_data(X, Y);
-  if (!trains_on_own_objective(options.regressor)) {
-    require_exact_fits_in_memory(X.rows(), options.threads);
-  }
+  // The exact GP's likelihood is evaluated densely by the fused objective; every other regressor
+  // (the inducing-point bounds, the compact GP's likelihood with its seeded trace estimate,
+  // docs/sparse-gp.md) is fitted at each θ and asked for its own objective.
+  const RegressorCapabilities capabilities = regressor_capabilities(options.regressor);
+  const bool own_objective = !capabilities.has_dense_exact_likelihood;
+  if (!own_objective) require_exact_fits_in_memory(X.rows(), options.threads);
   retain_large_buffers();
   const auto start_time = std::chrono::steady_clock::now();
   auto kernel = initial.clone();
@@ -147,14 +137,14 @@ TrainingResult train_hyperparameters(const kernels::Kernel& initial,
   SparseVfeOptions& sparse = regressor_options.sparse;
   sparse = options.sparse;
   sparse.jitter = options.jitter;
-  const bool inducing = is_inducing_regressor(options.regressor);
+  const bool inducing = capabilities.uses_inducing_inputs;
   if (inducing && sparse.inducing_inputs.size() == 0) {
     sparse.inducing_inputs =
         gather_rows(X, select_inducing_indices(sparse.selection, *kernel, X, sparse.inducing));
   }
   auto summary = hyperopt::minimize_multistart(
       [&]() -> std::unique_ptr<hyperopt::Objective> {
-        if (trains_on_own_objective(options.regressor))
+        if (own_objective)
           return std::make_unique<NegativeRegressorObjective>(prototype, X, Y, options.regressor,
                                                               regressor_options);
         return std::make_unique<NegativeLogMarginalLikelihood>(prototype, X, Y, options.jitter);

@@ -2,6 +2,7 @@
 
 #include "common/errors.hpp"
 #include "gp/exact_lml.hpp"
+#include "gp/regressor_registry.hpp"
 #include "gp/sparse_inducing.hpp"
 #include "gp/training.hpp"
 
@@ -20,18 +21,15 @@ Eigen::MatrixXd inducing_inputs_for(const HyperparameterTrainingOptions& options
 
 }  // namespace
 
-bool is_inducing_regressor(const std::string& name) {
-  return name == "sparse-vfe" || name == "sparse-fitc";
-}
-
 HyperparameterTrainingSummary train_hyperparameters(kernels::Kernel& kernel,
                                                     const Eigen::Ref<const Eigen::MatrixXd>& X,
                                                     const Eigen::Ref<const Eigen::MatrixXd>& Y,
                                                     const HyperparameterTrainingOptions& options) {
   HyperparameterTrainingSummary summary;
   summary.optimizer = options.optimizer;
-  const bool inducing = is_inducing_regressor(options.regressor);
-  if (options.optimizer == "none" && options.regressor != "exact") {
+  const gp::RegressorCapabilities capabilities = gp::regressor_capabilities(options.regressor);
+  const bool inducing = capabilities.uses_inducing_inputs;
+  if (options.optimizer == "none" && !capabilities.has_dense_exact_likelihood) {
     // The regressor's own objective at the spec's θ (sparse: with the inducing inputs it picks).
     gp::RegressorOptions regressor_options = options.regressor_options;
     if (inducing)

@@ -47,9 +47,6 @@ struct HyperparameterTrainingSummary {
   Eigen::MatrixXd inducing_inputs;
 };
 
-/// Whether the regressor works with inducing inputs (sparse-vfe, sparse-fitc).
-bool is_inducing_regressor(const std::string& name);
-
 /// Trains `kernel` in place on (X, Y) and reports what happened.
 HyperparameterTrainingSummary train_hyperparameters(kernels::Kernel& kernel,
                                                     const Eigen::Ref<const Eigen::MatrixXd>& X,

@@ -3,10 +3,13 @@
 // add_rank_one_to_targets (Y += w εᵀ), add_to_target_row, mean_weights (μ(x) = c(x)ᵀY, and c
 // itself against its closed form), the single-point path against the batch one, ∇Σ against
 // central differences, clone(), and the capabilities (inducing inputs, point weights).
+#include <cmath>
+
 #include <gtest/gtest.h>
 #include <Eigen/Cholesky>
 
 #include "common/errors.hpp"
+#include "gp/exact_lml.hpp"
 #include "gp/regressor_registry.hpp"
 #include "gp/sparse_inducing.hpp"
 #include "kernels/kernel_registry.hpp"
@@ -182,6 +185,24 @@ TEST_P(RegressorInterface, CloneAndCapabilitiesKeepTheirPromises) {
   gp->add_solved_rank_one_to_targets(w, K_inverse_w, e);
   plain->add_rank_one_to_targets(w, e);
   expect_same(*gp, *plain, 1e-9);
+}
+
+// The capabilities training asks for by name are the instance's, and true: a regressor that
+// uses inducing inputs has them after fit(), one that claims the exact GP's dense likelihood
+// has it (training then evaluates the fused objective in its place).
+TEST_P(RegressorInterface, CapabilitiesByNameAreTheInstancesAndHold) {
+  const Data d = helix(40, 27);
+  const auto k = kernel();
+  auto gp = make(d);
+  gp->fit(*k, d.X, d.Y);
+  const RegressorCapabilities by_name = regressor_capabilities(GetParam().regressor);
+  EXPECT_EQ(by_name.uses_inducing_inputs, gp->uses_inducing_inputs());
+  EXPECT_EQ(by_name.has_dense_exact_likelihood, gp->has_dense_exact_likelihood());
+  EXPECT_EQ(gp->uses_inducing_inputs(), gp->inducing_inputs().size() > 0);
+  if (gp->has_dense_exact_likelihood()) {
+    const double dense = exact_log_marginal_likelihood(*k, d.X, d.Y, JitterOptions{}, nullptr);
+    EXPECT_NEAR(gp->log_marginal_likelihood(), dense, 1e-9 * std::abs(dense));
+  }
 }
 
 // A clone owns everything it conditions on (kernel, factors, data): changing, refitting or
