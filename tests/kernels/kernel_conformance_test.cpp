@@ -86,9 +86,40 @@ TEST(KernelConformance, EveryRegisteredKernelMeetsTheContract) {
   ASSERT_FALSE(kernel_names().empty());
   for (const std::string& name : kernel_names()) {
     for (const std::string& spec : specs_of(name)) {
-      for (const int dimension : {1, 3}) {
+      for (const int dimension : {1, 2, 3}) {
         SCOPED_TRACE(spec + " in " + std::to_string(dimension) + "-D");
         auto kernel = make_kernel(spec);
+        narrow_bounds(*kernel);
+        ilosa::testing::check_kernel_contract(*kernel, dimension, kSeed);
+        std::mt19937_64 rng(kSeed);
+        check_capabilities(*kernel, dimension, rng);
+        EXPECT_EQ(make_kernel(kernel->to_string())->to_string(), kernel->to_string());
+      }
+    }
+  }
+}
+
+// Sums, products and parentheses over the registered kernels: each kernel is the left and the
+// right operand of a sum and of a product, inside and outside parentheses (a*b+c, (a+b)*c,
+// a*b*c over consecutive names), so that a new kernel is composed with the others too.
+TEST(KernelConformance, EveryRegisteredKernelMeetsTheContractInCompositions) {
+  register_user_kernel_once();
+  const std::vector<std::string> names = kernel_names();
+  ASSERT_GE(names.size(), 3u);
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string& a = names[i];
+    const std::string& b = names[(i + 1) % names.size()];
+    const std::string& c = names[(i + 2) % names.size()];
+    for (const std::string& spec :
+         {a + "*" + b + "+" + c, "(" + a + "+" + b + ")*" + c, a + "(ard)*" + b + "*" + c}) {
+      for (const int dimension : {2, 3}) {
+        SCOPED_TRACE(spec + " in " + std::to_string(dimension) + "-D");
+        std::unique_ptr<Kernel> kernel;
+        try {
+          kernel = make_kernel(spec);
+        } catch (const InvalidInput&) {
+          kernel = make_kernel(a + "*" + b + "*" + c);  // `a` takes no ard flag
+        }
         narrow_bounds(*kernel);
         ilosa::testing::check_kernel_contract(*kernel, dimension, kSeed);
         std::mt19937_64 rng(kSeed);
