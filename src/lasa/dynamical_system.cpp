@@ -24,21 +24,13 @@ GpDynamicalSystem::GpDynamicalSystem(std::unique_ptr<gp::Regressor> fitted)
   prediction_ = gp_->make_point_prediction();
 }
 
-void GpDynamicalSystem::calibrate_stabilizer(double max_speed_m_per_s) {
+void GpDynamicalSystem::calibrate_stabilizer(const std::string& name, double max_speed_m_per_s) {
   require(std::isfinite(max_speed_m_per_s) && max_speed_m_per_s > 0,
           "lasa: stabilizer_max_speed_m_per_s must be > 0, got ", max_speed_m_per_s);
-  const Eigen::MatrixXd X = gp_->inputs();
-  const Eigen::Vector2d shift = learners::kernel_length_scales(gp_->kernel(), 2);
-  double alpha = std::numeric_limits<double>::infinity();
-  for (Eigen::Index j = 0; j < X.rows(); ++j) {
-    gp_->predict_point(X.row(j).transpose() + shift, prediction_);
-    const double norm = prediction_.variance_gradient.norm();
-    if (norm > 0) alpha = std::min(alpha, max_speed_m_per_s / norm);
-  }
-  require(std::isfinite(alpha),
-          "lasa: the variance gradient is zero at every shifted training input, no stabiliser "
-          "gain can be chosen");
-  alpha_ = alpha;
+  learners::stabilizer_registry().require_known(name, "lasa: stabilizer");
+  auto stabilizer = learners::make_stabilizer(name);
+  stabilizer->calibrate(*gp_, max_speed_m_per_s);
+  stabilizer_ = std::move(stabilizer);
 }
 
 Eigen::Vector2d GpDynamicalSystem::velocity(const Eigen::Vector2d& x,
@@ -48,13 +40,17 @@ Eigen::Vector2d GpDynamicalSystem::velocity(const Eigen::Vector2d& x,
   if (terms.modulation)
     v *= learners::uncertainty_stiffness_factor(prediction_.latent_variance, prior_variance(),
                                                 terms.modulation_threshold);
-  if (terms.stabilizer) v -= alpha_ * prediction_.variance_gradient.head<2>();
+  if (terms.stabilizer && stabilizer_) stabilizer_->add_pull(prediction_, v);
   return v;
 }
 
 Eigen::Vector2d GpDynamicalSystem::stabilizing_velocity(const Eigen::Vector2d& x) const {
+  // From −0, the exact additive identity, so that this is the pull itself (learners::Stabilizer).
+  Eigen::Vector2d pull = Eigen::Vector2d::Constant(-0.0);
+  if (!stabilizer_) return Eigen::Vector2d::Zero();
   gp_->predict_point(x, prediction_);
-  return -alpha_ * prediction_.variance_gradient.head<2>();
+  stabilizer_->add_pull(prediction_, pull);
+  return pull;
 }
 
 double GpDynamicalSystem::variance(const Eigen::Vector2d& x) const {

@@ -5,13 +5,14 @@
 //
 //   f(x) = m(x) μ(x) − α ∇Σ(x)
 //   m(x) = (1 − r)/(1 − θ) where r = Σ(x)/Σ_max > θ, else 1   (Eq. 7, on the learned velocity)
-//   −α∇Σ(x): the stabilising prior (Eq. 6), which pulls back towards the data where μ fades.
+//   −α∇Σ(x): the stabilising prior (Eq. 6), which pulls back towards the data where μ fades;
+//            a stabiliser of learners::stabilizer_registry(), calibrated by its own recipe.
 //
 // The modulation scales μ only: scaling the prior too would switch off the pull exactly where
 // it is needed (far from the data, where r → 1).
 //
 //   auto learned = lasa::learn_dynamical_system(set, config);
-//   learned.system.calibrate_stabilizer(0.01);
+//   learned.system.calibrate_stabilizer("variance-gradient", 0.01);
 //   Eigen::Vector2d v = learned.system.velocity(x, {true, false, 0.5});
 #include <memory>
 #include <string>
@@ -22,6 +23,7 @@
 #include "gp/training.hpp"
 #include "lasa/lasa_config.hpp"
 #include "lasa/shape_data.hpp"
+#include "learners/stabilizer.hpp"
 
 namespace ilosa::lasa {
 
@@ -39,16 +41,17 @@ class GpDynamicalSystem {
   GpDynamicalSystem(GpDynamicalSystem&&) = default;
   GpDynamicalSystem& operator=(GpDynamicalSystem&&) = default;
 
-  /// α = min_j max_speed / |∇Σ(ξ_j + ℓ)| over the training inputs shifted by one length scale
-  /// per axis (the learner's recipe, learners/stabilizer.hpp, with a speed for the force limit),
-  /// so that the prior's speed is at most max_speed at those points.
-  void calibrate_stabilizer(double max_speed_m_per_s);
-  double stabilizer_gain() const { return alpha_; }
-  void set_stabilizer_gain(double alpha) { alpha_ = alpha; }
+  /// Makes the named stabiliser (learners::stabilizer_registry()) and calibrates it on the
+  /// training inputs with a speed as its limit: for "variance-gradient", α = min_j max_speed /
+  /// |∇Σ(ξ_j + ℓ)| (the learner's recipe, learners/stabilizer.hpp), so that the prior's speed is
+  /// at most max_speed at those points. InvalidInput for an unknown name or a speed ≤ 0.
+  void calibrate_stabilizer(const std::string& name, double max_speed_m_per_s);
+  /// The calibrated stabiliser's gain (α); 0 before calibrate_stabilizer().
+  double stabilizer_gain() const { return stabilizer_ ? stabilizer_->gain() : 0; }
 
   /// f(x) with the chosen terms (m/s). Not thread-safe: one prediction workspace per system.
   Eigen::Vector2d velocity(const Eigen::Vector2d& x, const FieldTerms& terms) const;
-  /// The stabilising prior alone, −α∇Σ(x).
+  /// The stabilising prior alone, −α∇Σ(x) (zero before calibrate_stabilizer()).
   Eigen::Vector2d stabilizing_velocity(const Eigen::Vector2d& x) const;
   /// Σ(x), the latent variance, and the prior variance Σ_max = k(x, x).
   double variance(const Eigen::Vector2d& x) const;
@@ -59,7 +62,7 @@ class GpDynamicalSystem {
  private:
   std::unique_ptr<gp::Regressor> gp_;
   mutable gp::PointPrediction prediction_;
-  double alpha_ = 0;
+  std::unique_ptr<learners::Stabilizer> stabilizer_;
 };
 
 struct LearnedSystem {

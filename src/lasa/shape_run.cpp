@@ -17,6 +17,16 @@ namespace {
 
 constexpr double kMillimetre = 1e-3;
 
+// The convergence maps compare the field without and with a stabilising prior. A recipe whose
+// field has none (the registry's "none") still gets both maps, the second with ILoSA's prior
+// (Eq. 6), to show what a prior would add; any other stabiliser is its own prior.
+const char* const kNoStabilizer = "none";
+const char* const kPriorOfTheMaps = "variance-gradient";
+
+std::string map_prior(const LasaConfig& config) {
+  return config.stabilizer == kNoStabilizer ? kPriorOfTheMaps : config.stabilizer;
+}
+
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -86,14 +96,14 @@ ShapeRun run_shape(const std::string& csv_path, const LasaConfig& config) {
   ShapeRun run;
   run.config = config;
   run.shape = load_shape(csv_path, config.unit_m);
-  run.terms = FieldTerms{config.stabilizer == "variance-gradient", config.uncertainty_modulation,
+  run.terms = FieldTerms{config.stabilizer != kNoStabilizer, config.uncertainty_modulation,
                          config.modulation_threshold};
   const TrainingSet set = subsample(run.shape, config.first_sample, config.every);
   run.training_samples = set.X.rows();
   run.learned.emplace(learn_dynamical_system(set, config));
   auto& system = run.learned->system;
   // Always calibrated: the convergence map compares the field with and without the prior.
-  system.calibrate_stabilizer(config.stabilizer_max_speed_m_per_s);
+  system.calibrate_stabilizer(map_prior(config), config.stabilizer_max_speed_m_per_s);
 
   const auto field = field_of(system, run.terms);
   const Eigen::Vector2d goal = Eigen::Vector2d::Zero();

@@ -12,9 +12,9 @@ namespace {
 // scale is the support radius: one per axis puts the shifted point outside the support of its
 // sample (Σ flat at the prior, ∇Σ = 0 there for planar data), so a third of it is taken, which
 // keeps the point inside (√3/3 ≈ 0.58 of the support) where the variance rises.
-Eigen::VectorXd calibration_shift(const kernels::Kernel& kernel) {
-  const Eigen::VectorXd shift = kernel_length_scales(kernel, 3);
-  const bool compact = kernel.support(3).kind == kernels::KernelSupport::Kind::kCompact;
+Eigen::VectorXd calibration_shift(const kernels::Kernel& kernel, int dimension) {
+  const Eigen::VectorXd shift = kernel_length_scales(kernel, dimension);
+  const bool compact = kernel.support(dimension).kind == kernels::KernelSupport::Kind::kCompact;
   return compact ? Eigen::VectorXd(shift / 3) : shift;
 }
 
@@ -22,17 +22,17 @@ class VarianceGradientStabilizer final : public Stabilizer {
  public:
   std::string name() const override { return "variance-gradient"; }
 
-  void calibrate(const gp::Regressor& gp, double max_force_n) override {
-    require(max_force_n > 0, "variance-gradient stabiliser: F_max must be > 0, got ", max_force_n);
+  void calibrate(const gp::Regressor& gp, double max_magnitude) override {
+    require(max_magnitude > 0, "variance-gradient stabiliser: the limit (F_max) must be > 0, got ",
+            max_magnitude);
     const Eigen::MatrixXd X = gp.inputs();
-    require(X.cols() == 3, "variance-gradient stabiliser: needs 3-D inputs, the GP has ", X.cols());
-    const Eigen::VectorXd shift = calibration_shift(gp.kernel());
+    const Eigen::VectorXd shift = calibration_shift(gp.kernel(), static_cast<int>(X.cols()));
     auto prediction = gp.make_point_prediction();
     double alpha = std::numeric_limits<double>::infinity();
     for (Eigen::Index j = 0; j < X.rows(); ++j) {
       gp.predict_point(X.row(j).transpose() + shift, prediction);
       const double norm = prediction.variance_gradient.norm();
-      if (norm > 0) alpha = std::min(alpha, max_force_n / norm);
+      if (norm > 0) alpha = std::min(alpha, max_magnitude / norm);
     }
     require(std::isfinite(alpha),
             "variance-gradient stabiliser: the variance gradient is zero at every shifted "
@@ -40,8 +40,9 @@ class VarianceGradientStabilizer final : public Stabilizer {
     alpha_ = alpha;
   }
 
-  Eigen::Vector3d force(const gp::PointPrediction& prediction) const override {
-    return -alpha_ * prediction.variance_gradient.head<3>();
+  void add_pull(const gp::PointPrediction& prediction,
+                Eigen::Ref<Eigen::VectorXd> v) const override {
+    v -= alpha_ * prediction.variance_gradient.head(v.size());
   }
   double gain() const override { return alpha_; }
   void set_gain(double gain) override {
@@ -58,8 +59,9 @@ class NoStabilizer final : public Stabilizer {
  public:
   std::string name() const override { return "none"; }
   void calibrate(const gp::Regressor&, double) override {}
-  Eigen::Vector3d force(const gp::PointPrediction&) const override {
-    return Eigen::Vector3d::Zero();
+  // Adds +0: the force() of no stabiliser is +0, not the −0 it starts from.
+  void add_pull(const gp::PointPrediction&, Eigen::Ref<Eigen::VectorXd> v) const override {
+    v.array() += 0.0;
   }
   double gain() const override { return 0; }
   void set_gain(double gain) override {

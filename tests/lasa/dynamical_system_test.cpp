@@ -1,12 +1,16 @@
 // The GP dynamical system's field: the stabilising prior −α∇Σ against finite differences of Σ,
 // the gain's calibration, the uncertainty modulation, and learning from a real shape.
 #include <cmath>
+#include <memory>
+#include <string>
 
 #include <gtest/gtest.h>
 
+#include "common/errors.hpp"
 #include "gp/exact_gp.hpp"
 #include "kernels/kernel_registry.hpp"
 #include "lasa/dynamical_system.hpp"
+#include "learners/stabilizer.hpp"
 
 namespace {
 
@@ -32,7 +36,7 @@ GpDynamicalSystem arc_system() {
 
 TEST(LasaDynamicalSystem, StabilizingPriorIsMinusAlphaTimesTheVarianceGradient) {
   auto system = arc_system();
-  system.calibrate_stabilizer(0.01);
+  system.calibrate_stabilizer("variance-gradient", 0.01);
   const double alpha = system.stabilizer_gain();
   ASSERT_GT(alpha, 0);
   // Central differences of Σ with h = 1e-7 m (the length scales are ~1e-2 m; Matérn 3/2 is C¹,
@@ -57,7 +61,7 @@ TEST(LasaDynamicalSystem, StabilizingPriorIsMinusAlphaTimesTheVarianceGradient) 
 
 TEST(LasaDynamicalSystem, GainCapsThePriorsSpeedAtTheShiftedSamples) {
   auto system = arc_system();
-  system.calibrate_stabilizer(0.01);
+  system.calibrate_stabilizer("variance-gradient", 0.01);
   const Eigen::MatrixXd X = system.regressor().inputs();
   const Eigen::Vector2d shift(0.012, 0.008);
   double largest = 0;
@@ -66,9 +70,43 @@ TEST(LasaDynamicalSystem, GainCapsThePriorsSpeedAtTheShiftedSamples) {
   EXPECT_NEAR(largest, 0.01, 1e-12);
 }
 
+// A stabiliser added to the registry from outside is the field's prior like the library's: the
+// system makes it by name, calibrates it with the speed limit, and adds its pull.
+class ConstantPull final : public ilosa::learners::Stabilizer {
+ public:
+  std::string name() const override { return "test-constant-pull"; }
+  void calibrate(const ilosa::gp::Regressor&, double max_magnitude) override {
+    gain_ = max_magnitude;
+  }
+  void add_pull(const ilosa::gp::PointPrediction&, Eigen::Ref<Eigen::VectorXd> v) const override {
+    for (Eigen::Index i = 0; i < v.size(); ++i) v(i) += gain_ * static_cast<double>(i + 1);
+  }
+  double gain() const override { return gain_; }
+  void set_gain(double gain) override { gain_ = gain; }
+
+ private:
+  double gain_ = 0;
+};
+
+TEST(LasaDynamicalSystem, TheStabilizerComesFromTheRegistryByName) {
+  ilosa::learners::stabilizer_registry().add("test-constant-pull", "a constant pull, for this test",
+                                             [] { return std::make_unique<ConstantPull>(); });
+  auto system = arc_system();
+  EXPECT_EQ(system.stabilizer_gain(), 0);
+  EXPECT_THROW(system.calibrate_stabilizer("variance-gradients", 0.01), ilosa::InvalidInput);
+  EXPECT_THROW(system.calibrate_stabilizer("test-constant-pull", 0), ilosa::InvalidInput);
+  system.calibrate_stabilizer("test-constant-pull", 0.01);
+  EXPECT_EQ(system.stabilizer_gain(), 0.01);
+  const Eigen::Vector2d x(0.01, 0.02);
+  const Eigen::Vector2d with = system.velocity(x, {true, false, 0.5});
+  const Eigen::Vector2d without = system.velocity(x, {false, false, 0.5});
+  EXPECT_NEAR((with - without - Eigen::Vector2d(0.01, 0.02)).norm(), 0, 1e-15);
+  EXPECT_EQ(system.stabilizing_velocity(x), Eigen::Vector2d(0.01, 0.02));
+}
+
 TEST(LasaDynamicalSystem, ModulationFadesTheLearnedVelocityAwayFromTheData) {
   auto system = arc_system();
-  system.calibrate_stabilizer(0.01);
+  system.calibrate_stabilizer("variance-gradient", 0.01);
   const FieldTerms plain{false, false, 0.5}, modulated{false, true, 0.5};
   // On the data Σ ≪ Σ_max: unchanged.
   const Eigen::Vector2d on(0.04, 0.0);
