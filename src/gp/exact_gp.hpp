@@ -17,6 +17,7 @@
 //   gp.predict_point(x, p);            // allocation-free, p.mean, p.noisy_variance, ...
 #include <memory>
 
+#include "common/copyable_unique_ptr.hpp"
 #include "gp/dense_cholesky.hpp"
 #include "gp/regressor.hpp"
 
@@ -64,6 +65,7 @@ class ExactGp final : public Regressor {
   /// The same change when the caller already has K⁻¹w (e.g. w ∝ k* of the last step, whose
   /// K⁻¹k* is last_point_weights()): O(N P), no matrix-vector product.
   bool has_point_weights() const override { return true; }
+  bool has_dense_exact_likelihood() const override { return true; }
   void add_solved_rank_one_to_targets(const Eigen::Ref<const Eigen::VectorXd>& w,
                                       const Eigen::Ref<const Eigen::VectorXd>& K_inverse_w,
                                       const Eigen::Ref<const Eigen::VectorXd>& e) override;
@@ -86,12 +88,12 @@ class ExactGp final : public Regressor {
   double observation_noise() const override { return kernel_->noise_variance() + report_.jitter; }
 
  private:
-  ExactGp(const ExactGp& other);
+  ExactGp(const ExactGp&);  // for clone(): every member copies itself
   void ensure_capacity(Eigen::Index n);
   void refit_from_stored_data();
 
   ExactGpOptions options_;
-  std::unique_ptr<kernels::Kernel> kernel_;
+  copyable_unique_ptr<kernels::Kernel> kernel_;
   FactorizationReport report_;
   int refactorizations_on_append_ = 0;
   Eigen::Index n_ = 0;

@@ -3,10 +3,13 @@
 // add_rank_one_to_targets (Y += w εᵀ), add_to_target_row, mean_weights (μ(x) = c(x)ᵀY, and c
 // itself against its closed form), the single-point path against the batch one, ∇Σ against
 // central differences, clone(), and the capabilities (inducing inputs, point weights).
+#include <cmath>
+
 #include <gtest/gtest.h>
 #include <Eigen/Cholesky>
 
 #include "common/errors.hpp"
+#include "gp/exact_lml.hpp"
 #include "gp/regressor_registry.hpp"
 #include "gp/sparse_inducing.hpp"
 #include "kernels/kernel_registry.hpp"
@@ -182,6 +185,54 @@ TEST_P(RegressorInterface, CloneAndCapabilitiesKeepTheirPromises) {
   gp->add_solved_rank_one_to_targets(w, K_inverse_w, e);
   plain->add_rank_one_to_targets(w, e);
   expect_same(*gp, *plain, 1e-9);
+}
+
+// The capabilities training asks for by name are the instance's, and true: a regressor that
+// uses inducing inputs has them after fit(), one that claims the exact GP's dense likelihood
+// has it (training then evaluates the fused objective in its place).
+TEST_P(RegressorInterface, CapabilitiesByNameAreTheInstancesAndHold) {
+  const Data d = helix(40, 27);
+  const auto k = kernel();
+  auto gp = make(d);
+  gp->fit(*k, d.X, d.Y);
+  const RegressorCapabilities by_name = regressor_capabilities(GetParam().regressor);
+  EXPECT_EQ(by_name.uses_inducing_inputs, gp->uses_inducing_inputs());
+  EXPECT_EQ(by_name.has_dense_exact_likelihood, gp->has_dense_exact_likelihood());
+  EXPECT_EQ(gp->uses_inducing_inputs(), gp->inducing_inputs().size() > 0);
+  if (gp->has_dense_exact_likelihood()) {
+    const double dense = exact_log_marginal_likelihood(*k, d.X, d.Y, JitterOptions{}, nullptr);
+    EXPECT_NEAR(gp->log_marginal_likelihood(), dense, 1e-9 * std::abs(dense));
+  }
+}
+
+// A clone owns everything it conditions on (kernel, factors, data): changing, refitting or
+// destroying the original leaves it predicting as before. A copy sharing the kernel or the
+// factorisation with its original fails here (or under ASan, reading freed memory).
+TEST_P(RegressorInterface, ACloneIsDeepAndIndependentOfItsOriginal) {
+  const Data d = helix(40, 26);
+  const auto k = kernel();
+  auto gp = make(d);
+  gp->fit(*k, d.X, d.Y);
+  const auto copy = gp->clone();
+  EXPECT_NE(&copy->kernel(), &gp->kernel());
+  const Eigen::Vector3d x(0.45, 0.02, 0.33);
+  auto before = copy->make_point_prediction(), after = copy->make_point_prediction();
+  copy->predict_point(x, before);
+  const Eigen::VectorXd theta = copy->kernel().log_hyperparameters();
+
+  gp->add_to_targets(Eigen::MatrixXd::Constant(d.Y.rows(), d.Y.cols(), 0.25));
+  gp->append(Eigen::Vector3d(0.5, 0.0, 0.3), Eigen::Vector2d(1.0, -1.0));
+  auto other = k->clone();
+  other->set_log_hyperparameters(other->log_hyperparameters().array() + 0.1);
+  gp->fit(*other, d.X, d.Y);
+  gp.reset();
+
+  copy->predict_point(x, after);
+  EXPECT_EQ(after.mean, before.mean);
+  EXPECT_EQ(after.noisy_variance, before.noisy_variance);
+  EXPECT_EQ(after.variance_gradient, before.variance_gradient);
+  EXPECT_EQ(copy->kernel().log_hyperparameters(), theta);
+  EXPECT_EQ(copy->size(), d.X.rows());
 }
 
 INSTANTIATE_TEST_SUITE_P(AllRegistered, RegressorInterface, ::testing::ValuesIn(all_registered()),

@@ -13,6 +13,7 @@
 #include "../install/consumer/cauchy_kernel.hpp"
 #include "common/errors.hpp"
 #include "kernel_checker.hpp"
+#include "kernels/composite_kernels.hpp"
 #include "kernels/kernel_registry.hpp"
 
 namespace ilosa::kernels {
@@ -85,9 +86,40 @@ TEST(KernelConformance, EveryRegisteredKernelMeetsTheContract) {
   ASSERT_FALSE(kernel_names().empty());
   for (const std::string& name : kernel_names()) {
     for (const std::string& spec : specs_of(name)) {
-      for (const int dimension : {1, 3}) {
+      for (const int dimension : {1, 2, 3}) {
         SCOPED_TRACE(spec + " in " + std::to_string(dimension) + "-D");
         auto kernel = make_kernel(spec);
+        narrow_bounds(*kernel);
+        ilosa::testing::check_kernel_contract(*kernel, dimension, kSeed);
+        std::mt19937_64 rng(kSeed);
+        check_capabilities(*kernel, dimension, rng);
+        EXPECT_EQ(make_kernel(kernel->to_string())->to_string(), kernel->to_string());
+      }
+    }
+  }
+}
+
+// Sums, products and parentheses over the registered kernels: each kernel is the left and the
+// right operand of a sum and of a product, inside and outside parentheses (a*b+c, (a+b)*c,
+// a*b*c over consecutive names), so that a new kernel is composed with the others too.
+TEST(KernelConformance, EveryRegisteredKernelMeetsTheContractInCompositions) {
+  register_user_kernel_once();
+  const std::vector<std::string> names = kernel_names();
+  ASSERT_GE(names.size(), 3u);
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string& a = names[i];
+    const std::string& b = names[(i + 1) % names.size()];
+    const std::string& c = names[(i + 2) % names.size()];
+    for (const std::string& spec :
+         {a + "*" + b + "+" + c, "(" + a + "+" + b + ")*" + c, a + "(ard)*" + b + "*" + c}) {
+      for (const int dimension : {2, 3}) {
+        SCOPED_TRACE(spec + " in " + std::to_string(dimension) + "-D");
+        std::unique_ptr<Kernel> kernel;
+        try {
+          kernel = make_kernel(spec);
+        } catch (const InvalidInput&) {
+          kernel = make_kernel(a + "*" + b + "*" + c);  // `a` takes no ard flag
+        }
         narrow_bounds(*kernel);
         ilosa::testing::check_kernel_contract(*kernel, dimension, kSeed);
         std::mt19937_64 rng(kSeed);
@@ -105,6 +137,35 @@ TEST(KernelConformance, EveryPresetMeetsTheContract) {
     ilosa::testing::check_kernel_contract(*kernel, 3, kSeed);
     std::mt19937_64 rng(kSeed);
     check_capabilities(*kernel, 3, rng);
+  }
+}
+
+// A clone of a composite owns its operands: changing or destroying the original leaves the
+// clone's θ and values as they were (a copy sharing an operand fails here, or under ASan).
+TEST(KernelConformance, ACloneOfACompositeIsDeepAndIndependent) {
+  register_user_kernel_once();
+  for (const std::string& name : kernel_names()) {
+    SCOPED_TRACE(name);
+    auto original = make_kernel("const*" + name + "+white");
+    original->bind_input_dimension(2);
+    const auto copy = original->clone();
+    const auto* original_sum = dynamic_cast<const CompositeKernel*>(original.get());
+    const auto* copy_sum = dynamic_cast<const CompositeKernel*>(copy.get());
+    ASSERT_NE(original_sum, nullptr);
+    ASSERT_NE(copy_sum, nullptr);
+    EXPECT_NE(&copy_sum->left(), &original_sum->left());
+    EXPECT_NE(&copy_sum->right(), &original_sum->right());
+    const Eigen::VectorXd theta = copy->log_hyperparameters();
+    const Eigen::Vector2d a(0.1, -0.2), b(0.3, 0.05);
+    const double value = copy->value(a, b);
+
+    const Eigen::VectorXd lowered = (original->log_hyperparameters().array() - 0.5)
+                                        .matrix()
+                                        .cwiseMax(original->log_lower_bounds());
+    original->set_log_hyperparameters(lowered);
+    original.reset();
+    EXPECT_EQ(copy->log_hyperparameters(), theta);
+    EXPECT_EQ(copy->value(a, b), value);
   }
 }
 
