@@ -11,6 +11,7 @@ ilosa_add_library(control
     cartesian_impedance_controller.cpp
     external_forces.cpp
     reflexes.cpp
+    motion_peaks.cpp
     table.cpp
     simbody_panda.cpp
     simbody_scene.cpp

@@ -26,6 +26,11 @@ struct PandaParameters {
   double tcp_offset_m = 0.1034;                    ///< TCP along the hand's z
 
   Vector7d q_min_rad, q_max_rad, qd_max_rad_per_s, tau_max_nm, tau_rate_max_nm_per_s;
+  /// The acceleration limits of the robot's motion generators (q̈_max), and the Cartesian ones:
+  /// they bind commanded trajectories, not a torque-controlled arm (control/motion_peaks.hpp).
+  Vector7d qdd_max_rad_per_s2;
+  double tcp_acceleration_max_m_per_s2 = 13.0;
+  double tcp_angular_acceleration_max_rad_per_s2 = 25.0;
 
   std::array<BodyInertia, kNumJoints> links;  ///< links 1..7, each in its joint frame
   BodyInertia hand;                           ///< in the flange frame

@@ -146,6 +146,7 @@ void SimbodyPanda::Impl::ensure_initialized() {
   system.realize(state, SimTK::Stage::Velocity);
   arm_model = std::make_unique<detail::SimbodyArmModel>(system, joints, scene.X_7E, state,
                                                         params.gravity_m_per_s2);
+  motion_peaks.restart_from(robot_state);
   initialized = true;
 }
 
@@ -237,7 +238,8 @@ void SimbodyPanda::Impl::tick(const PolicyCallback& policy) {
   }
   const Clock::time_point t1 = timing_enabled ? Clock::now() : Clock::time_point{};
   Vector7d tau = Vector7d::Zero();
-  const bool motors_on = options.controller_enabled && !reflex;
+  const bool braked = reflex.has_value();
+  const bool motors_on = options.controller_enabled && !braked;
   if (motors_on) tau = controller.compute(*model, s.q_rad, s.qd_rad_per_s).tau_total_nm;
   Vector6d F_ext = Vector6d::Zero();
   for (const auto& source : wrench_sources) F_ext += source->wrench(s);
@@ -268,6 +270,11 @@ void SimbodyPanda::Impl::tick(const PolicyCallback& policy) {
 
   const Clock::time_point t3 = timing_enabled ? Clock::now() : Clock::time_point{};
   refresh_state();
+  if (braked) {
+    motion_peaks.restart_from(robot_state);  // the brakes' stop is not a motion of the arm
+  } else {
+    motion_peaks.add(params, robot_state, options.control_period_s);
+  }
   robot_state.tau_ext_nm = tau_ext_sampled_nm;
   robot_state.F_ext_hat_WE = wrench_at_tcp(nominal.J_WE(), tau_ext_sampled_nm);
   check_divergence();
@@ -384,6 +391,7 @@ void SimbodyPanda::set_joint_state(const Vector7d& q_rad, const Vector7d& qd_rad
     }
   }
   m.refresh_state();
+  m.motion_peaks.restart_from(m.robot_state);
   m.controller.reset(m.controller.command(), Vector7d::Zero());
   m.reflex.reset();
   m.previous_tau_d_nm.setZero();
@@ -402,6 +410,10 @@ void SimbodyPanda::add_held_sphere(const Eigen::Vector3d& p_E_m, double radius_m
 }
 
 const std::optional<Reflex>& SimbodyPanda::reflex() const { return impl_->reflex; }
+
+const MotionPeaks& SimbodyPanda::motion_peaks() const { return impl_->motion_peaks.peaks(); }
+
+void SimbodyPanda::reset_motion_peaks() { impl_->motion_peaks.reset(); }
 
 double SimbodyPanda::total_energy() const {
   impl_->ensure_initialized();

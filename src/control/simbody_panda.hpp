@@ -18,6 +18,7 @@
 
 #include "control/cartesian_impedance_controller.hpp"
 #include "control/external_forces.hpp"
+#include "control/motion_peaks.hpp"
 #include "control/panda_model.hpp"
 #include "control/reflexes.hpp"
 #include "control/robot.hpp"
@@ -132,6 +133,11 @@ class SimbodyPanda final : public Robot {
 
   /// The reflex that stopped the arm, if one did since the last set_joint_state.
   const std::optional<Reflex>& reflex() const;
+
+  /// The arm's peak accelerations since the last reset_motion_peaks (motion_peaks.hpp: measured,
+  /// not a reflex), over the ticks the arm moved on its motors or freely (not on its brakes).
+  const MotionPeaks& motion_peaks() const;
+  void reset_motion_peaks();
 
   /// Sets the joint state (and time keeps running); the controller's torque memory is reset.
   /// It is also the error recovery after a reflex: the brakes let go.

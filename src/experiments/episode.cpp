@@ -93,6 +93,7 @@ class Episode {
     out.record.config["teacher"]["profile_used"] = profile_used_;
     out.record.metrics = metrics_.finish(*learner_, recorder_, config_, task_->intent(0).loops > 1);
     add_reflex_metrics(reflexes_, out.record.metrics);
+    add_motion_peak_metrics(eval_motion_peaks_, interaction_motion_peaks_, out.record.metrics);
     out.record.metrics["eval_peak_external_force_n"] = peak_external_force_eval_n_;
     out.record.metrics["interaction_peak_external_force_n"] = peak_external_force_interaction_n_;
     out.record.reflexes = reflexes_to_json(reflexes_);
@@ -167,6 +168,7 @@ class Episode {
   bool rollout(Phase phase, int episode, double duration_s, bool teach,
                RecordedDisturbance* disturbance) {
     task_->reset(*robot_);
+    robot_->reset_motion_peaks();
     if (teach) teacher_->begin_episode();
     const double t0 = robot_->state().time_s;
     bool any_feedback = false;
@@ -225,6 +227,8 @@ class Episode {
       say(std::string("roll-out diverged: ") + e.what());
     }
     robot_->clear_tcp_wrench_sources();
+    (phase == Phase::kEvaluation ? eval_motion_peaks_ : interaction_motion_peaks_)
+        .merge(robot_->motion_peaks());
     tasks::TaskProgress progress = task_->progress();
     last_reflex_ = robot_->reflex().has_value();
     if (last_reflex_) {
@@ -306,6 +310,8 @@ class Episode {
   std::vector<ReflexEvent> reflexes_;
   bool last_reflex_ = false;  ///< the last roll-out ended in a reflex
   double peak_external_force_eval_n_ = 0.0;
+  control::MotionPeaks eval_motion_peaks_;
+  control::MotionPeaks interaction_motion_peaks_;
   double peak_external_force_interaction_n_ = 0.0;
 };
 

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "control/motion_peaks.hpp"
 #include "control/reflexes.hpp"
 #include "experiments/timeseries.hpp"
 
@@ -32,6 +33,17 @@ nlohmann::json reflexes_to_json(const std::vector<ReflexEvent>& events);
 /// `demonstration_reflexes` to a run's metrics.
 void add_reflex_metrics(const std::vector<ReflexEvent>& events,
                         std::map<std::string, double>& metrics);
+
+/// Adds the arm's peak accelerations against the Panda's acceleration limits, which are not
+/// reflexes under torque control (control/motion_peaks.hpp), over the evaluation roll-outs:
+/// `peak_joint_acceleration_ratio` (max |q̈_i| / q̈_max,i), `peak_joint_acceleration_joint`
+/// (1..7), `peak_joint_acceleration_radps2` (signed), `peak_tcp_acceleration_mps2` (against
+/// 13 m/s²), `peak_tcp_angular_acceleration_radps2` (against 25 rad/s²); and over the
+/// interaction rounds `interaction_peak_joint_acceleration_ratio`,
+/// `interaction_peak_tcp_acceleration_mps2`. NaN where the phase had no roll-out.
+void add_motion_peak_metrics(const control::MotionPeaks& evaluation,
+                             const control::MotionPeaks& interaction,
+                             std::map<std::string, double>& metrics);
 
 /// Evaluation reflexes of a `reflexes` list per limit name (for summary.json).
 std::map<std::string, int> count_evaluation_reflexes(const nlohmann::json& reflexes);

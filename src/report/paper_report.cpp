@@ -79,10 +79,49 @@ std::vector<std::vector<std::string>> speed_rows(const PaperExperimentResult& e)
   return rows;
 }
 
+// The robot's limits per variant: the evaluation roll-outs a reflex ended (by limit), and the
+// largest accelerations of any run's evaluation against the data sheet's acceleration limits,
+// which a torque-controlled Panda does not stop on (control/motion_peaks.hpp).
+std::vector<std::vector<std::string>> limit_rows(const PaperExperimentResult& e) {
+  struct Peak {
+    double ratio = -1, tcp = -1;
+    int joint = 0;
+  };
+  std::map<std::string, Peak> peaks;
+  for (const auto& r : e.result.runs) {
+    if (!r.ok) continue;
+    Peak& p = peaks[r.group];
+    const auto value = [&](const char* key) {
+      const auto it = r.metrics.find(key);
+      return it == r.metrics.end() || !std::isfinite(it->second) ? -1.0 : it->second;
+    };
+    if (value("peak_joint_acceleration_ratio") > p.ratio) {
+      p.ratio = value("peak_joint_acceleration_ratio");
+      p.joint = static_cast<int>(value("peak_joint_acceleration_joint"));
+    }
+    p.tcp = std::max(p.tcp, value("peak_tcp_acceleration_mps2"));
+  }
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& [group, g] : e.result.summary.groups) {
+    std::string limits;
+    for (const auto& [limit, n] : g.reflex_limits)
+      limits += (limits.empty() ? " (" : ", ") + limit + " " + std::to_string(n);
+    const Peak& p = peaks[group];
+    rows.push_back(
+        {group, std::to_string(g.reflexes) + (limits.empty() ? "" : limits + ")"),
+         p.ratio < 0 ? "–" : number(p.ratio) + " (joint " + std::to_string(p.joint) + ")",
+         p.tcp < 0 ? "–" : number(p.tcp)});
+  }
+  return rows;
+}
+
 bool shown_elsewhere(const std::string& metric, const std::vector<std::string>& listed) {
   static const std::vector<std::string> speed = {
-      "demo_peak_speed_mps", "eval_peak_speed_mps", "eval_demo_peak_speed_ratio",
-      "demo_mean_speed_mps", "eval_mean_speed_mps", "eval_demo_mean_speed_ratio"};
+      "demo_peak_speed_mps",           "eval_peak_speed_mps",
+      "eval_demo_peak_speed_ratio",    "demo_mean_speed_mps",
+      "eval_mean_speed_mps",           "eval_demo_mean_speed_ratio",
+      "peak_joint_acceleration_ratio", "peak_joint_acceleration_joint",
+      "peak_tcp_acceleration_mps2"};
   return std::find(listed.begin(), listed.end(), metric) != listed.end() ||
          std::find(speed.begin(), speed.end(), metric) != speed.end();
 }
@@ -186,6 +225,14 @@ ReportDocument build_paper_document(const PaperSuiteResult& suite,
     doc.table(
         {"variant", "demo peak", "eval peak", "eval/demo", "demo mean", "eval mean", "eval/demo"},
         speed_rows(e));
+    doc.paragraph(
+        "The Panda's limits: evaluation roll-outs a reflex ended, and the largest acceleration "
+        "of any run's evaluation (velocity differences per 1 ms tick) against the data sheet's "
+        "acceleration limits — which bind the robot's motion generators, not a torque-controlled "
+        "arm, so nothing stops on them (docs/control.md).");
+    doc.table({"variant", "evaluation reflexes (limit)", "peak |q̈|/q̈_max (joint)",
+               "peak TCP acceleration (m/s²; limit 13)"},
+              limit_rows(e));
     const auto [other_header, other_rows] = other_metrics(e);
     if (!other_rows.empty()) doc.table(other_header, other_rows);
     const auto loops = loop_tables(e, report_dir);

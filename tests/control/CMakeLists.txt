@@ -6,6 +6,7 @@ ilosa_add_test(control_test
     simbody_panda_test.cpp
     simbody_scene_test.cpp
     reflexes_test.cpp
+    motion_peaks_test.cpp
     table_test.cpp
   DEPS ilosa::control)
 

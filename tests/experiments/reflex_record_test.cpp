@@ -2,6 +2,8 @@
 // and its reflex metrics, summary.json's counts per variant, and `robot.reflexes` in configs.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "common/errors.hpp"
 #include "control/simbody_panda.hpp"
 #include "experiments/episode.hpp"
@@ -68,6 +70,25 @@ TEST(ReflexRecord, TheRunRecordKeepsEveryReflexAndTheFirstEvaluationOnesValues) 
   EXPECT_EQ(g.reflex_limits.at("joint_velocity"), 1);
   EXPECT_EQ(g.reflex_limits.at("cartesian_translation_velocity"), 1);
   EXPECT_DOUBLE_EQ(g.metrics.at("reflex").mean, 1.0);
+}
+
+TEST(ReflexRecord, PeakAccelerationsAreRecordedPerPhaseAndAbsentWithoutRollOuts) {
+  control::MotionPeaks eval;
+  eval.joint_acceleration_ratio = 3.5;
+  eval.joint = 6;
+  eval.joint_acceleration_rad_per_s2 = -70.0;
+  eval.tcp_acceleration_m_per_s2 = 21.0;
+  eval.tcp_angular_acceleration_rad_per_s2 = 40.0;
+  eval.ticks = 100;
+  std::map<std::string, double> m;
+  add_motion_peak_metrics(eval, control::MotionPeaks{}, m);
+  EXPECT_EQ(m.at("peak_joint_acceleration_ratio"), 3.5);
+  EXPECT_EQ(m.at("peak_joint_acceleration_joint"), 6.0);
+  EXPECT_EQ(m.at("peak_joint_acceleration_radps2"), -70.0);
+  EXPECT_EQ(m.at("peak_tcp_acceleration_mps2"), 21.0);
+  EXPECT_EQ(m.at("peak_tcp_angular_acceleration_radps2"), 40.0);
+  EXPECT_TRUE(std::isnan(m.at("interaction_peak_joint_acceleration_ratio")));
+  EXPECT_TRUE(std::isnan(m.at("interaction_peak_tcp_acceleration_mps2")));
 }
 
 TEST(ReflexRecord, RobotReflexesIsReadFromTheConfigAndReachesTheSimulatedArm) {
@@ -139,6 +160,11 @@ TEST(ReflexRecord, AReflexDuringADemonstrationIsRecordedWithItsPhase) {
             25.0);
   // The recording stopped with the arm: far shorter than the 7 s demonstration.
   EXPECT_LT(out.record.metrics.at("demo_time_s"), 6.0);
+  // The evaluation's peak accelerations are in the record (no interaction rounds: NaN there).
+  EXPECT_GT(out.record.metrics.at("peak_joint_acceleration_ratio"), 0.0);
+  EXPECT_GE(out.record.metrics.at("peak_joint_acceleration_joint"), 1.0);
+  EXPECT_GT(out.record.metrics.at("peak_tcp_acceleration_mps2"), 0.0);
+  EXPECT_TRUE(std::isnan(out.record.metrics.at("interaction_peak_tcp_acceleration_mps2")));
 }
 
 }  // namespace

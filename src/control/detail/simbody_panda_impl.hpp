@@ -174,6 +174,7 @@ class SimbodyPanda::Impl {
   std::optional<Reflex> reflex;
   Vector7d braked_q_rad = Vector7d::Zero();
   Vector7d previous_tau_d_nm = Vector7d::Zero();
+  MotionPeakTracker motion_peaks;
   std::optional<SimTK::Force::Gravity> gravity_force;
   bool sample_external_torques = false;
   Vector7d tau_ext_sampled_nm = Vector7d::Zero();
