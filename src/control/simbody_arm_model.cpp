@@ -66,18 +66,34 @@ void TableForce::calcForce(const SimTK::State& state,
                            SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                            SimTK::Vector_<SimTK::Vec3>& /*particle_forces*/,
                            SimTK::Vector& /*mobility_forces*/) const {
+  for (Eigen::Vector3d& f : box_forces_) f.setZero();
   for (const CollisionSphere& sphere : spheres_) {
     const SimTK::MobilizedBody& link = joints_[sphere.link - 1];
     const SimTK::Transform& X_WL = link.getBodyTransform(state);
     const SimTK::Vec3 p_L = to_simtk(sphere.p_L_m);
     const SimTK::Vec3 c_W = X_WL.shiftFrameStationToBase(p_L);
-    if (c_W[2] - sphere.radius_m >= table_.z_m) continue;  // the usual case: clear of it
-    const Eigen::Vector3d f =
-        table_force_on_sphere(table_, to_eigen(c_W), sphere.radius_m,
-                              to_eigen(link.findStationVelocityInGround(state, p_L)));
-    const SimTK::Vec3 contact_W = c_W - SimTK::Vec3(0.0, 0.0, sphere.radius_m);
-    link.applyForceToBodyPoint(state, X_WL.shiftBaseStationToFrame(contact_W), to_simtk(f),
-                               body_forces);
+    if (c_W[2] - sphere.radius_m < table_.z_m) {
+      const Eigen::Vector3d f =
+          table_force_on_sphere(table_, to_eigen(c_W), sphere.radius_m,
+                                to_eigen(link.findStationVelocityInGround(state, p_L)));
+      const SimTK::Vec3 contact_W = c_W - SimTK::Vec3(0.0, 0.0, sphere.radius_m);
+      link.applyForceToBodyPoint(state, X_WL.shiftBaseStationToFrame(contact_W), to_simtk(f),
+                                 body_forces);
+    }
+    for (std::size_t b = 0; b < boxes_.size(); ++b) {
+      const Eigen::Vector3d c = to_eigen(c_W);
+      const ObstacleBox& box = boxes_[b];
+      // The usual case, cheaply: clear of the box grown by the radius.
+      if (((c - box.min_W_m).array() < -sphere.radius_m).any() ||
+          ((c - box.max_W_m).array() > sphere.radius_m).any())
+        continue;
+      const SphereContact contact = obstacle_force_on_sphere(
+          box, c, sphere.radius_m, to_eigen(link.findStationVelocityInGround(state, p_L)));
+      if (contact.f_W.isZero()) continue;
+      link.applyForceToBodyPoint(state, X_WL.shiftBaseStationToFrame(to_simtk(contact.p_W)),
+                                 to_simtk(contact.f_W), body_forces);
+      box_forces_[b] += contact.f_W;
+    }
   }
 }
 

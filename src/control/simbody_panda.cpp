@@ -88,7 +88,8 @@ SimbodyPanda::Impl::Impl(SimbodyPanda& owner_in, const SimbodyPandaOptions& opti
   SimTK::Force::Custom(forces, new detail::ActuationForce(actuation, joints, scene.X_7E.p()));
   if (options.table.enabled) {
     table_spheres = options.table.spheres;
-    SimTK::Force::Custom(forces, new detail::TableForce(options.table, joints, table_spheres));
+    SimTK::Force::Custom(forces, new detail::TableForce(options.table, joints, table_spheres,
+                                                        obstacle_boxes, obstacle_forces));
   }
   fixed_clique = SimTK::ContactSurface::createNewContactClique();
 
@@ -407,6 +408,23 @@ void SimbodyPanda::add_held_sphere(const Eigen::Vector3d& p_E_m, double radius_m
   require(m.options.table.enabled, "simbody panda: a held sphere needs the table (table.enabled)");
   const Eigen::Vector3d p_7 = m.nominal.X_7E() * p_E_m;
   m.table_spheres.push_back(CollisionSphere{kNumJoints, p_7, radius_m});
+}
+
+int SimbodyPanda::add_obstacle_box(const ObstacleBox& box) {
+  Impl& m = *impl_;
+  m.require_scene_open("obstacle boxes");
+  box.validate();
+  require(m.options.table.enabled,
+          "simbody panda: an obstacle box needs the table's spheres (table.enabled)");
+  m.obstacle_boxes.push_back(box);
+  m.obstacle_forces.push_back(Eigen::Vector3d::Zero());
+  return static_cast<int>(m.obstacle_boxes.size()) - 1;
+}
+
+Eigen::Vector3d SimbodyPanda::obstacle_force_W(int index) const {
+  require(index >= 0 && index < static_cast<int>(impl_->obstacle_forces.size()),
+          "simbody panda: no obstacle box ", index);
+  return impl_->obstacle_forces[index];
 }
 
 const std::optional<Reflex>& SimbodyPanda::reflex() const { return impl_->reflex; }

@@ -131,6 +131,12 @@ class SimbodyPanda final : public Robot {
   /// plug's tip; before the first run().
   void add_held_sphere(const Eigen::Vector3d& p_E_m, double radius_m);
 
+  /// A box fixed in W that every link's sphere and the held spheres collide with (table.hpp),
+  /// before the first run(); returns its index.
+  int add_obstacle_box(const ObstacleBox& box);
+  /// The box's force on the arm and what it holds at the last force evaluation (N, in W).
+  Eigen::Vector3d obstacle_force_W(int index) const;
+
   /// The reflex that stopped the arm, if one did since the last set_joint_state.
   const std::optional<Reflex>& reflex() const;
 

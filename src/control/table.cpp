@@ -57,4 +57,47 @@ Eigen::Vector3d table_force_on_sphere(const TableOptions& t, const Eigen::Vector
   return Eigen::Vector3d(f_t.x(), f_t.y(), f_n);
 }
 
+void ObstacleBox::validate() const {
+  require(min_W_m.allFinite() && max_W_m.allFinite() && (max_W_m.array() > min_W_m.array()).all(),
+          "obstacle box: max_W_m must exceed min_W_m on every axis, got min [", min_W_m.transpose(),
+          "] max [", max_W_m.transpose(), "]");
+  require(stiffness_n_per_m > 0.0 && stiffness_n_per_m <= 1e6 && damping_ns_per_m >= 0.0,
+          "obstacle box: stiffness_n_per_m must be in (0, 1e6] and damping_ns_per_m >= 0, got ",
+          stiffness_n_per_m, " and ", damping_ns_per_m);
+}
+
+SphereContact obstacle_force_on_sphere(const ObstacleBox& box, const Eigen::Vector3d& c_W,
+                                       double radius_m, const Eigen::Vector3d& v_W) {
+  SphereContact out;
+  const Eigen::Vector3d closest = c_W.cwiseMax(box.min_W_m).cwiseMin(box.max_W_m);
+  Eigen::Vector3d n_W = Eigen::Vector3d::UnitZ();  // outward normal of the box at the contact
+  const double distance = (c_W - closest).norm();
+  if (distance > 1e-12) {
+    if (distance >= radius_m) return out;
+    n_W = (c_W - closest) / distance;
+    out.penetration_m = radius_m - distance;
+  } else {
+    // The centre is inside the box: out through the nearest face.
+    double best = 1e300;
+    for (int axis = 0; axis < 3; ++axis) {
+      const double to_min = c_W[axis] - box.min_W_m[axis];
+      const double to_max = box.max_W_m[axis] - c_W[axis];
+      if (to_min < best) {
+        best = to_min;
+        n_W = -Eigen::Vector3d::Unit(axis);
+      }
+      if (to_max < best) {
+        best = to_max;
+        n_W = Eigen::Vector3d::Unit(axis);
+      }
+    }
+    out.penetration_m = radius_m + best;
+  }
+  const double f = std::max(
+      0.0, box.stiffness_n_per_m * out.penetration_m - box.damping_ns_per_m * v_W.dot(n_W));
+  out.f_W = f * n_W;
+  out.p_W = c_W - radius_m * n_W;
+  return out;
+}
+
 }  // namespace ilosa::control

@@ -44,4 +44,29 @@ struct TableOptions {
 Eigen::Vector3d table_force_on_sphere(const TableOptions& table, const Eigen::Vector3d& c_W,
                                       double radius_m, const Eigen::Vector3d& v_W);
 
+/// A box fixed in W, its faces along W's axes (a shelf over a task's board): the table's spheres
+/// — every link's, the hand's and held objects' — collide with it, as with the table, by a
+/// penalty spring-damper (never pulling) along the normal from the box's nearest point to the
+/// sphere's centre, or out through the nearest face if the centre is inside. No friction.
+/// Outside the box grown by a sphere's radius nothing acts.
+struct ObstacleBox {
+  Eigen::Vector3d min_W_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d max_W_m = Eigen::Vector3d::Zero();
+  /// As the table's: a shelf is as rigid (the largest push the arm holds, 100 N, sinks a sphere
+  /// 1 mm).
+  double stiffness_n_per_m = 1e5;
+  double damping_ns_per_m = 300.0;
+  void validate() const;
+};
+
+struct SphereContact {
+  double penetration_m = 0.0;                     ///< > 0 in contact
+  Eigen::Vector3d f_W = Eigen::Vector3d::Zero();  ///< force on the sphere (N, in W)
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  ///< where it acts: the sphere's deepest point
+};
+
+/// The box's force on a sphere (centre `c_W`, velocity `v_W` of its centre); zero if apart.
+SphereContact obstacle_force_on_sphere(const ObstacleBox& box, const Eigen::Vector3d& c_W,
+                                       double radius_m, const Eigen::Vector3d& v_W);
+
 }  // namespace ilosa::control

@@ -66,57 +66,10 @@ PadContact evaluate_pad_contact(const SpongeBoardContact& contact,
   return out;
 }
 
-ObstacleContact evaluate_obstacle_contact(const HandObstacleContact& contact,
-                                          const control::BodyKinematics& tcp) {
-  ObstacleContact out;
-  out.p_W_hand = tcp.X_WB * contact.hand_offset_E_m;
-  const Eigen::Vector3d& c = out.p_W_hand;
-  const Eigen::Vector3d closest = c.cwiseMax(contact.box_min_W_m).cwiseMin(contact.box_max_W_m);
-  Eigen::Vector3d n_W;  // outward normal of the box at the contact
-  double penetration = 0.0;
-  const double distance = (c - closest).norm();
-  if (distance > 1e-12) {
-    n_W = (c - closest) / distance;
-    penetration = contact.hand_radius_m - distance;
-  } else {
-    // The centre is inside the box: out through the nearest face.
-    double best = 1e300;
-    for (int axis = 0; axis < 3; ++axis) {
-      const double to_min = c[axis] - contact.box_min_W_m[axis];
-      const double to_max = contact.box_max_W_m[axis] - c[axis];
-      if (to_min < best) {
-        best = to_min;
-        n_W = -Eigen::Vector3d::Unit(axis);
-      }
-      if (to_max < best) {
-        best = to_max;
-        n_W = Eigen::Vector3d::Unit(axis);
-      }
-    }
-    penetration = contact.hand_radius_m + best;
-  }
-  if (penetration <= 0.0) return out;
-  const double approach_speed = -point_velocity(tcp, c).dot(n_W);
-  const double f = std::max(
-      0.0, contact.stiffness_n_per_m * penetration + contact.damping_ns_per_m * approach_speed);
-  out.in_contact = f > 0.0;
-  out.penetration_m = penetration;
-  out.force_n = f;
-  out.f_W = f * n_W;
-  return out;
-}
-
 control::SceneForce make_pad_contact_force(const SpongeBoardContact& contact) {
   return [contact](control::ForceContext& context) {
     const PadContact c = evaluate_pad_contact(contact, context.body(control::kHand));
     if (!c.f_W.isZero()) context.apply_force(control::kHand, c.p_W_contact, c.f_W);
-  };
-}
-
-control::SceneForce make_obstacle_force(const HandObstacleContact& contact) {
-  return [contact](control::ForceContext& context) {
-    const ObstacleContact c = evaluate_obstacle_contact(contact, context.body(control::kHand));
-    if (c.in_contact) context.apply_force(control::kHand, c.p_W_hand, c.f_W);
   };
 }
 

@@ -4,8 +4,8 @@
 //  * a flat sponge pad held by the gripper, pressed on a horizontal board: a penalty contact
 //    (linear spring-damper in the sponge's compression, never pulling) with regularised Coulomb
 //    friction at the pad's centre;
-//  * an optional fixed obstacle (an axis-aligned box above the board, e.g. a shelf) against a
-//    sphere that stands for the gripper and wrist: a penalty contact, so a hit has a force.
+// (The obstacle of the task's variant is a box the arm's own spheres and the held pad collide
+// with: control::ObstacleBox, control/table.hpp.)
 // Simbody's own compliant contact would not tell the task the normal force per wiped spot (its
 // forces are not reported through the scene API), hence custom scene forces.
 #include "control/scene.hpp"
@@ -56,30 +56,7 @@ Eigen::Vector3d pad_center(const SpongeBoardContact& contact, const Eigen::Isome
 PadContact evaluate_pad_contact(const SpongeBoardContact& contact,
                                 const control::BodyKinematics& tcp);
 
-/// A fixed box [min, max] (m, in W) and the gripper/wrist sphere: centre at `hand_offset_E_m`
-/// in the TCP frame (above the TCP: negative z), radius `hand_radius_m`.
-struct HandObstacleContact {
-  Eigen::Vector3d box_min_W_m = Eigen::Vector3d::Zero();
-  Eigen::Vector3d box_max_W_m = Eigen::Vector3d::Zero();
-  Eigen::Vector3d hand_offset_E_m = Eigen::Vector3d(0.0, 0.0, -0.06);
-  double hand_radius_m = 0.04;
-  double stiffness_n_per_m = 20000.0;
-  double damping_ns_per_m = 100.0;
-};
-
-struct ObstacleContact {
-  bool in_contact = false;
-  double penetration_m = 0.0;
-  double force_n = 0.0;                                ///< magnitude of the normal force
-  Eigen::Vector3d p_W_hand = Eigen::Vector3d::Zero();  ///< hand sphere centre
-  Eigen::Vector3d f_W = Eigen::Vector3d::Zero();       ///< force on the hand at p_W_hand
-};
-
-ObstacleContact evaluate_obstacle_contact(const HandObstacleContact& contact,
-                                          const control::BodyKinematics& tcp);
-
-/// Scene forces applying these laws to the hand (kHand), for SimbodyPanda::add_scene_force.
+/// A scene force applying the law to the hand (kHand), for SimbodyPanda::add_scene_force.
 control::SceneForce make_pad_contact_force(const SpongeBoardContact& contact);
-control::SceneForce make_obstacle_force(const HandObstacleContact& contact);
 
 }  // namespace ilosa::tasks

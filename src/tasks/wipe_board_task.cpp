@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "common/errors.hpp"
 #include "common/math_constants.hpp"
+#include "control/panda_parameters.hpp"
+#include "control/table.hpp"
 #include "tasks/seeded_random.hpp"
 #include "tasks/start_pose.hpp"
 
@@ -18,6 +21,27 @@ constexpr int kWaypointsPerLoop = 36;
 constexpr int kOvershootWaypoints = 4;
 /// The hand keeps this much clear of the obstacle in the obstacle variant's intent.
 constexpr double kObstacleMarginM = 0.005;
+
+/// A sphere of the arm rigidly on the TCP, with the tool pointing down: its centre `height_m`
+/// above the TCP and `lateral_m` off the TCP's axis.
+struct HandSphere {
+  double height_m = 0.0;
+  double lateral_m = 0.0;
+  double radius_m = 0.0;
+};
+
+/// The hand's spheres of the table (on link 7, whose z axis is the TCP's) and the pad's.
+std::vector<HandSphere> spheres_on_the_hand(const SpongeBoardContact& contact) {
+  const control::PandaParameters& p = control::panda_parameters();
+  std::vector<HandSphere> out;
+  for (const control::CollisionSphere& s : control::panda_collision_spheres()) {
+    if (s.link != control::kNumJoints) continue;
+    out.push_back(
+        {p.flange_offset_m + p.tcp_offset_m - s.p_L_m.z(), s.p_L_m.head<2>().norm(), s.radius_m});
+  }
+  out.push_back({-contact.pad_offset_m, 0.0, contact.pad_radius_m});
+  return out;
+}
 /// The shelf's thickness above its underside.
 constexpr double kObstacleThicknessM = 0.05;
 const Eigen::Quaterniond kToolDown(0.0, 1.0, 0.0, 0.0);  // TCP z axis along −z of W
@@ -84,7 +108,7 @@ std::vector<ParameterSpec> WipeBoardTask::parameter_specs() {
       {"sponge_damping_ns_per_m", 100.0, 0.0, 1000.0, "compression damping of the sponge"},
       {"friction_coefficient", 0.3, 0.0, 1.5, "Coulomb friction of the sponge on the board"},
       {"obstacle", 0, 0, 1, "1 adds the shelf above the board's far (+y) side", true},
-      {"obstacle_offset_y_m", 0.055, 0.01, 0.5,
+      {"obstacle_offset_y_m", 0.115, 0.01, 0.5,
        "distance from the area's centre to the shelf's near edge along +y"},
       {"obstacle_clearance_m", 0.05, 0.02, 0.3, "height of the shelf's underside above the board"},
       {"path_variation", 0.08, 0.0, 0.3,
@@ -116,21 +140,24 @@ WipeBoardTask::WipeBoardTask(const ParameterMap& parameters)
   obstacle_enabled_ = p.get_int("obstacle") == 1;
   const double y_edge = contact_.board_center_xy_m.y() + contact_.board_half_size_m.y();
   const double y_near = area.center_xy_m.y() + p.get("obstacle_offset_y_m");
-  obstacle_.box_min_W_m =
+  obstacle_.min_W_m =
       Eigen::Vector3d(contact_.board_center_xy_m.x() - contact_.board_half_size_m.x(), y_near,
                       contact_.surface_z_m + p.get("obstacle_clearance_m"));
-  obstacle_.box_max_W_m = Eigen::Vector3d(
-      contact_.board_center_xy_m.x() + contact_.board_half_size_m.x(),
-      std::max(y_edge, y_near + 0.01), obstacle_.box_min_W_m.z() + kObstacleThicknessM);
-  obstacle_.stiffness_n_per_m = 5000.0;
+  obstacle_.max_W_m =
+      Eigen::Vector3d(contact_.board_center_xy_m.x() + contact_.board_half_size_m.x(),
+                      std::max(y_edge, y_near + 0.01), obstacle_.min_W_m.z() + kObstacleThicknessM);
   if (obstacle_enabled_) {
-    // How far the hand sphere reaches beyond the TCP at the shelf's underside while pressing.
-    const double hand_z =
-        tcp_height_pressing(p.get("press_force_n")) - obstacle_.hand_offset_E_m.z();
-    const double below = obstacle_.box_min_W_m.z() - hand_z;
-    const double r = obstacle_.hand_radius_m;
-    if (below < r) {
-      const double reach = below <= 0.0 ? r : std::sqrt(r * r - below * below);
+    // How far the hand and the pad reach beyond the TCP's axis at the shelf's underside while
+    // pressing.
+    const double tcp_z = tcp_height_pressing(p.get("press_force_n"));
+    double reach = 0.0;
+    for (const HandSphere& s : spheres_on_the_hand(contact_)) {
+      const double below = obstacle_.min_W_m.z() - (tcp_z + s.height_m);
+      if (below >= s.radius_m) continue;
+      const double r = s.radius_m;
+      reach = std::max(reach, s.lateral_m + (below <= 0.0 ? r : std::sqrt(r * r - below * below)));
+    }
+    if (reach > 0.0) {
       const double y_max = y_near - reach - kObstacleMarginM - area.center_xy_m.y();
       require(y_max > 0.0, who,
               "the obstacle at obstacle_offset_y_m = ", p.get("obstacle_offset_y_m"),
@@ -167,7 +194,9 @@ control::SimbodyPandaOptions WipeBoardTask::robot_options() const {
 
 void WipeBoardTask::build_scene(control::SimbodyPanda& robot) {
   robot.add_scene_force(make_pad_contact_force(contact_));
-  if (obstacle_enabled_) robot.add_scene_force(make_obstacle_force(obstacle_));
+  // The pad's bounding sphere: what the gripper holds collides with the obstacle and the table.
+  robot.add_held_sphere(Eigen::Vector3d(0.0, 0.0, contact_.pad_offset_m), contact_.pad_radius_m);
+  obstacle_index_ = obstacle_enabled_ ? robot.add_obstacle_box(obstacle_) : -1;
 }
 
 TaskIntent WipeBoardTask::intent(int demonstration_index) const {
@@ -236,7 +265,7 @@ void WipeBoardTask::reset(control::SimbodyPanda& robot) {
   last_observe_s_ = -1.0;
 }
 
-void WipeBoardTask::observe(const control::RobotState& state, control::SimbodyPanda& /*robot*/) {
+void WipeBoardTask::observe(const control::RobotState& state, control::SimbodyPanda& robot) {
   const double t = state.time_s - episode_start_s_;
   control::BodyKinematics tcp;
   tcp.X_WB.translation() = state.p_WE_m;
@@ -246,15 +275,16 @@ void WipeBoardTask::observe(const control::RobotState& state, control::SimbodyPa
   tracker_.add(t, state.p_WE_m, pad);
   max_normal_force_n_ = std::max(max_normal_force_n_, pad.normal_force_n);
   Eigen::Vector3d force = pad.f_W;
-  if (obstacle_enabled_) {
-    const ObstacleContact hit = evaluate_obstacle_contact(obstacle_, tcp);
-    if (hit.in_contact) {
+  if (obstacle_index_ >= 0) {
+    const Eigen::Vector3d hit = robot.obstacle_force_W(obstacle_index_);
+    const bool touching = !hit.isZero();
+    if (touching) {
       if (last_observe_s_ >= 0.0) obstacle_contact_s_ += t - last_observe_s_;
       if (!obstacle_touching_) ++obstacle_hits_;
-      obstacle_max_force_n_ = std::max(obstacle_max_force_n_, hit.force_n);
-      force += hit.f_W;
+      obstacle_max_force_n_ = std::max(obstacle_max_force_n_, hit.norm());
+      force += hit;
     }
-    obstacle_touching_ = hit.in_contact;
+    obstacle_touching_ = touching;
   }
   last_observe_s_ = t;
 

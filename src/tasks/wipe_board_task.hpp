@@ -7,9 +7,10 @@
 // at least min_force_n (wipe_board_loops.hpp).
 //
 // Success: `loops` loops that each wiped the whole area. The variant `obstacle: 1` adds a shelf
-// above the board's far side (+y): the hand (a sphere above the TCP) hits it when the loop
-// reaches too far towards it, so it limits the loop's extent; the intent then flattens the loop
-// to keep 5 mm clear, and the progress reports every hit.
+// above the board's far side (+y): the arm's spheres (the hand's sides, 7 cm either side of the
+// TCP along the fingers, which point along y) and the held pad collide with it
+// (control::ObstacleBox), so it limits the loop's extent; the intent then flattens the loop to
+// keep 5 mm clear, and the progress reports every hit.
 //
 // The intent: from the start 5 cm above the loop's first point, down onto the board, `loops`
 // ellipses around the area's centre at the TCP height of a pad compressed by press_force_n,
@@ -45,7 +46,7 @@ class WipeBoardTask final : public Task {
   const WipeLoopTracker& loop_tracker() const { return tracker_; }
   const SpongeBoardContact& contact() const { return contact_; }
   bool has_obstacle() const { return obstacle_enabled_; }
-  const HandObstacleContact& obstacle() const { return obstacle_; }
+  const control::ObstacleBox& obstacle() const { return obstacle_; }
   /// The ellipse of the nominal intent (semi-axes in x and y, m), after the obstacle's limit.
   Eigen::Vector2d loop_semi_axes_m() const { return semi_axes_m_; }
   /// TCP height on the board when the pad presses with `force_n`.
@@ -56,8 +57,9 @@ class WipeBoardTask final : public Task {
  private:
   TaskParameters parameters_;
   SpongeBoardContact contact_;
-  HandObstacleContact obstacle_;
+  control::ObstacleBox obstacle_;
   bool obstacle_enabled_ = false;
+  int obstacle_index_ = -1;  ///< in the robot the scene was built in
   WipeLoopTracker tracker_;
   Eigen::Vector2d semi_axes_m_;
   control::Vector7d q_start_rad_;

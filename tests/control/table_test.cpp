@@ -101,5 +101,116 @@ TEST(Table, TheLargestControllerPressSinksLessThanTheStatedBound) {
   EXPECT_LT(tip_z, 0.0);  // it is the held tip that stands on the table
 }
 
+TEST(Table, AnObstacleBoxPushesASphereOnlyWhereTheyOverlap) {
+  ObstacleBox box;
+  box.min_W_m = Eigen::Vector3d(0.3, -0.1, 0.3);
+  box.max_W_m = Eigen::Vector3d(0.6, 0.2, 0.35);
+  const double r = 0.03;
+  const Eigen::Vector3d v(0.1, -0.2, 0.05);
+  int touching = 0;
+  for (double x = 0.1; x <= 0.8; x += 0.01)
+    for (double y = -0.3; y <= 0.4; y += 0.02)
+      for (double z = 0.2; z <= 0.45; z += 0.005) {
+        const Eigen::Vector3d c(x, y, z);
+        const Eigen::Vector3d closest = c.cwiseMax(box.min_W_m).cwiseMin(box.max_W_m);
+        const SphereContact f = obstacle_force_on_sphere(box, c, r, v);
+        if ((c - closest).norm() >= r) {
+          EXPECT_EQ(f.f_W.norm(), 0.0) << c.transpose();
+          continue;
+        }
+        ++touching;
+        EXPECT_GT(f.penetration_m, 0.0);
+        // Never pulling: the force points out of the box, from the contact towards the centre
+        // (or out through the nearest face for a centre inside).
+        EXPECT_GE(f.f_W.dot(c - closest), 0.0) << c.transpose();
+        EXPECT_LE(f.f_W.norm(), box.stiffness_n_per_m * f.penetration_m + 300.0 * v.norm() + 1e-9);
+      }
+  EXPECT_GT(touching, 100);
+}
+
+TEST(Table, EveryLinksSphereAndAHeldOneCollideWithAnObstacleBox) {
+  // One small box under each sphere's lowest point, 5 mm into it: each box pushes the arm up.
+  SimbodyPandaOptions options;
+  options.reflexes = ReflexMode::kOff;
+  SimbodyPanda robot(options);
+  const Eigen::Vector3d held_E(0.0, 0.0, 0.04);  // a held pad 4 cm beyond the TCP
+  robot.add_held_sphere(held_E, 0.02);
+  std::vector<CollisionSphere> spheres = robot.options().table.spheres;
+  spheres.push_back({7, robot.nominal_model().X_7E() * held_E, 0.02});
+  const PandaModel& model = robot.nominal_model();
+  std::vector<int> boxes;
+  std::vector<ObstacleBox> added;
+  const auto robot_box = [&](const SimbodyPanda&, int id) { return added[id]; };
+  for (const CollisionSphere& s : spheres) {
+    const Eigen::Vector3d c = model.X_W_link(s.link) * s.p_L_m;
+    ObstacleBox box;
+    box.min_W_m = c - Eigen::Vector3d(0.002, 0.002, s.radius_m + 0.02);
+    box.max_W_m = c + Eigen::Vector3d(0.002, 0.002, 0.005 - s.radius_m);
+    boxes.push_back(robot.add_obstacle_box(box));
+    added.push_back(box);
+  }
+  std::vector<Eigen::Vector3d> centres;
+  for (const CollisionSphere& s : spheres) centres.push_back(model.X_W_link(s.link) * s.p_L_m);
+  robot.run_ticks(1);  // the forces of the first step, at the start pose at rest
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    const Eigen::Vector3d f = robot.obstacle_force_W(boxes[i]);
+    // Its own sphere is pushed up by 5 mm of penetration (and a box may reach others too).
+    Eigen::Vector3d expected = Eigen::Vector3d::Zero();
+    for (std::size_t j = 0; j < spheres.size(); ++j)
+      expected += obstacle_force_on_sphere(robot_box(robot, boxes[i]), centres[j],
+                                           spheres[j].radius_m, Eigen::Vector3d::Zero())
+                      .f_W;
+    EXPECT_GT(f.norm(), 0.0) << "sphere " << i << " on link " << spheres[i].link;
+    EXPECT_LT((f - expected).norm(), 1e-9) << "sphere " << i << " on link " << spheres[i].link;
+    EXPECT_NEAR(obstacle_force_on_sphere(robot_box(robot, boxes[i]), centres[i],
+                                         spheres[i].radius_m, Eigen::Vector3d::Zero())
+                    .f_W.z(),
+                1e5 * 0.005, 1e-6);
+  }
+}
+
+TEST(Table, TheLargestControllerPushIntoAnObstacleSinksTheHandLessThanTheStatedBound) {
+  // A wall 2 cm beyond the hand's side (+y: the fingers' direction at the start pose) and the
+  // attractor running into it at 5 cm/s to 15 cm beyond: the clipped error pushes with
+  // 1200 N/m x 0.05 m = 60 N, about the most the arm holds sideways (the wall's push acts on the
+  // hand's side, 10-20 cm off the wrist's axes: at 70 N joints 5-7 saturate their 12 Nm and the
+  // arm buckles into a joint velocity reflex). The collision thresholds are out of reach, as in
+  // the press above.
+  SimbodyPandaOptions options;
+  options.collision_thresholds.cartesian_wrench.setConstant(1e4);
+  options.collision_thresholds.joint_torque_nm.setConstant(1e4);
+  SimbodyPanda robot(options);
+  const PandaModel& model = robot.nominal_model();
+  double reach_y = -1e9;  // the arm's furthest point along +y
+  for (const CollisionSphere& s : robot.options().table.spheres)
+    reach_y = std::max(reach_y, (model.X_W_link(s.link) * s.p_L_m).y() + s.radius_m);
+  ObstacleBox wall;
+  wall.min_W_m = Eigen::Vector3d(0.0, reach_y + 0.02, 0.0);
+  wall.max_W_m = Eigen::Vector3d(1.0, reach_y + 0.5, 1.0);
+  const int id = robot.add_obstacle_box(wall);
+  ImpedanceCommand cmd = robot.command();
+  cmd.stiffness << 1200, 1200, 1200, 30, 30, 30;
+  double deepest = 0.0, largest_n = 0.0;
+  const double y0 = cmd.p_WD.y();
+  for (int k = 0; k < 4000; ++k) {
+    if (k % 10 == 0) {
+      cmd.p_WD.y() = std::min(y0 + 0.15, cmd.p_WD.y() + 0.05 * 0.01);
+      robot.set_command(cmd);
+    }
+    robot.run_ticks(1);
+    for (const CollisionSphere& s : robot.options().table.spheres)
+      deepest =
+          std::max(deepest, (model.X_W_link(s.link) * s.p_L_m).y() + s.radius_m - wall.min_W_m.y());
+    largest_n = std::max(largest_n, robot.obstacle_force_W(id).norm());
+  }
+  std::printf("pushing into a wall: deepest %.2f mm, largest force %.1f N, at the end %.1f N\n",
+              1e3 * deepest, largest_n, robot.obstacle_force_W(id).norm());
+  EXPECT_FALSE(robot.reflex()) << robot.reflex()->limit << " of " << robot.reflex()->joint << " at "
+                               << robot.reflex()->at_s << " value " << robot.reflex()->value;
+  EXPECT_GT(robot.obstacle_force_W(id).norm(), 50.0);  // it does push hard
+  EXPECT_LT(robot.obstacle_force_W(id).y(), 0.0);      // back out of the wall
+  EXPECT_LT(deepest, 0.0025);  // stated: 0.6 mm at 60 N (1e5 N/m), 2.5 mm in the impact
+}
+
 }  // namespace
 }  // namespace ilosa::control

@@ -12,6 +12,7 @@
 #include "tasks/task_registry.hpp"
 #include "tasks/unplug_socket.hpp"
 #include "tasks/wipe_board_contact.hpp"
+#include "tasks/wipe_board_task.hpp"
 
 namespace ilosa::tasks {
 namespace {
@@ -115,6 +116,36 @@ TEST(SceneContact, TheBoardPushesOnlyInsideItsSlab) {
   const Eigen::Vector3d under(b.board_center_xy_m.x(), b.board_center_xy_m.y(),
                               b.surface_z_m - 0.15);
   EXPECT_TRUE(evaluate_pad_contact(b, tcp_with_point_at(under, b.pad_offset_m)).f_W.isZero());
+}
+
+TEST(SceneContact, TheShelfStopsTheHandsSideNotOnlyASphereOnTheToolsAxis) {
+  // The TCP led 3 cm above the board (the pad 1 cm clear of it) to 9.5 cm short of the shelf's
+  // near face: the hand's side (7 cm along the fingers, which point along y; radius 3 cm) reaches
+  // 5 mm into the shelf, the gripper's body on the tool's axis stays 4.5 cm clear of it.
+  WipeBoardTask task({{"obstacle", 1.0}});
+  control::SimbodyPanda robot(task.robot_options());
+  task.build_scene(robot);
+  task.reset(robot);
+  const control::ObstacleBox& shelf = task.obstacle();
+  const Eigen::Vector3d from = robot.state().p_WE_m;
+  const Eigen::Vector3d to(from.x(), shelf.min_W_m.y() - 0.095, task.contact().surface_z_m + 0.03);
+  control::ImpedanceCommand command = robot.command();
+  command.stiffness.head<3>().setConstant(1000.0);
+  robot.run(3.0, [&](const control::RobotState& s, control::Robot& r) {
+    command.p_WD = from + std::min(1.0, s.time_s / 2.0) * (to - from);
+    r.set_command(command);
+    task.observe(s, robot);
+  });
+  const TaskProgress p = task.progress();
+  std::printf("hand's side against the shelf: %g hit(s), max %.2f N, TCP %.1f mm short\n",
+              p.metrics.at("obstacle_hits"), p.metrics.at("obstacle_max_force_n"),
+              1e3 * (to.y() - robot.state().p_WE_m.y()));
+  EXPECT_FALSE(robot.reflex());
+  EXPECT_EQ(p.metrics.at("obstacle_hit"), 1.0);
+  EXPECT_GT(p.metrics.at("obstacle_max_force_n"), 2.0);
+  EXPECT_LT(p.contact_force_W_n.y(), -2.0);             // the shelf pushes the hand back
+  EXPECT_GT(to.y() - robot.state().p_WE_m.y(), 0.002);  // held off: the TCP stops short
+  EXPECT_EQ(p.metrics.at("max_normal_force_n"), 0.0);   // the pad never touched the board
 }
 
 /// Drives the insertion task's TCP with impedance commands to `target` (tool down) from its

@@ -44,9 +44,11 @@ class ActuationForce final : public SimTK::Force::Custom::Implementation {
 /// The table under the arm: a penalty force on the collision spheres of the links (table.hpp).
 class TableForce final : public SimTK::Force::Custom::Implementation {
  public:
+  /// `box_forces` receives each obstacle box's force on the arm at every evaluation.
   TableForce(const TableOptions& table, const std::array<SimTK::MobilizedBody, kNumJoints>& joints,
-             const std::vector<CollisionSphere>& spheres)
-      : table_(table), joints_(joints), spheres_(spheres) {}
+             const std::vector<CollisionSphere>& spheres, const std::vector<ObstacleBox>& boxes,
+             std::vector<Eigen::Vector3d>& box_forces)
+      : table_(table), joints_(joints), spheres_(spheres), boxes_(boxes), box_forces_(box_forces) {}
   void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<SimTK::Vec3>& particle_forces,
                  SimTK::Vector& mobility_forces) const override;
@@ -57,6 +59,8 @@ class TableForce final : public SimTK::Force::Custom::Implementation {
   const TableOptions& table_;
   std::array<SimTK::MobilizedBody, kNumJoints> joints_;
   const std::vector<CollisionSphere>& spheres_;
+  const std::vector<ObstacleBox>& boxes_;
+  std::vector<Eigen::Vector3d>& box_forces_;
 };
 
 /// Bodies the scene refers to by BodyId, shared by the scene API and scene forces.
@@ -169,6 +173,10 @@ class SimbodyPanda::Impl {
   RobotState robot_state;
   /// The table's spheres: the options' and those of held objects (add_held_sphere).
   std::vector<CollisionSphere> table_spheres;
+  /// Boxes fixed in W the same spheres collide with, and their forces on the arm (last
+  /// evaluation).
+  std::vector<ObstacleBox> obstacle_boxes;
+  std::vector<Eigen::Vector3d> obstacle_forces;
   /// The reflex that stopped the arm (until set_joint_state, the error recovery), and the
   /// joint positions the brakes hold.
   std::optional<Reflex> reflex;
