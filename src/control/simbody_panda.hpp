@@ -18,6 +18,7 @@
 
 #include "control/cartesian_impedance_controller.hpp"
 #include "control/external_forces.hpp"
+#include "control/motion_peaks.hpp"
 #include "control/panda_model.hpp"
 #include "control/reflexes.hpp"
 #include "control/robot.hpp"
@@ -130,8 +131,19 @@ class SimbodyPanda final : public Robot {
   /// plug's tip; before the first run().
   void add_held_sphere(const Eigen::Vector3d& p_E_m, double radius_m);
 
+  /// A box fixed in W that every link's sphere and the held spheres collide with (table.hpp),
+  /// before the first run(); returns its index.
+  int add_obstacle_box(const ObstacleBox& box);
+  /// The box's force on the arm and what it holds at the last force evaluation (N, in W).
+  Eigen::Vector3d obstacle_force_W(int index) const;
+
   /// The reflex that stopped the arm, if one did since the last set_joint_state.
   const std::optional<Reflex>& reflex() const;
+
+  /// The arm's peak accelerations since the last reset_motion_peaks (motion_peaks.hpp: measured,
+  /// not a reflex), over the ticks the arm moved on its motors or freely (not on its brakes).
+  const MotionPeaks& motion_peaks() const;
+  void reset_motion_peaks();
 
   /// Sets the joint state (and time keeps running); the controller's torque memory is reset.
   /// It is also the error recovery after a reflex: the brakes let go.
