@@ -6,12 +6,10 @@
 # libstdc++. python3 does not link libstdc++ (only the module does, loaded later by dlopen), and
 # ASan resolves the real __cxa_throw behind its interceptor once, at start-up: without libstdc++
 # already loaded it finds none, and the first C++ exception (every InvalidInput that becomes a
-# ValueError) stops the process with "CHECK failed: real___cxa_throw != 0". Leak detection is
-# off there: the interpreter itself leaves its allocations at exit by design (every import,
-# interned string and type object), and a suppression cannot single them out, since LSan matches
-# a pattern against every frame of the allocation's stack and the interpreter's frames are in
-# every stack, the module's included (the C++ the module calls is leak-checked by the C++ tests).
-# Every other ASan and UBSan check stays on and aborts the test.
+# ValueError) stops the process with "CHECK failed: real___cxa_throw != 0".
+# Leak detection stays on, with the interpreter's and numpy's own blocks (left allocated at exit
+# by design) suppressed by lsan-python.supp.in, which says why it cannot hide a leak of the module's
+# C++. Every other ASan and UBSan check stays on and aborts the test.
 if(NOT ILOSA_PYTHON_BUILT)
   return()
 endif()
@@ -35,8 +33,13 @@ if(ILOSA_SANITIZE)
   execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so
     OUTPUT_VARIABLE libstdcxx OUTPUT_STRIP_TRAILING_WHITESPACE)
   get_filename_component(libstdcxx "${libstdcxx}" REALPATH)
+  execute_process(COMMAND "${ILOSA_PYTHON_EXECUTABLE}" -c
+    "import sys; print('python%d.%d' % sys.version_info[:2])"
+    OUTPUT_VARIABLE python_name OUTPUT_STRIP_TRAILING_WHITESPACE)
+  configure_file(lsan-python.supp.in lsan-python.supp @ONLY)
   list(APPEND python_test_environment "LD_PRELOAD=${libasan}:${libstdcxx}"
-    "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1"
+    "ASAN_OPTIONS=detect_leaks=1:malloc_context_size=2:abort_on_error=1"
+    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_BINARY_DIR}/lsan-python.supp:print_suppressions=0"
     "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1"
     "ILOSA_SANITIZED=1")
 endif()

@@ -49,10 +49,21 @@ def test_lasa_fit_matches_the_command_line(root, cli, tmp_path):
                     str(tmp_path / "cfg.yaml")], check=True, capture_output=True)
     with open(tmp_path / "cli" / "metrics.json") as f:
         cli_metrics = json.load(f)
-    # The same training and roll-outs; the metrics agree to round-off (the hyper-parameter
-    # search's summation order depends on the BLAS threads, ~1e-10 relative).
+    # The same code on the same BLAS (both bind OpenBLAS, see docs/python.md), one BLAS thread
+    # in both (the LASA fit sets it): the same bits, in every metric but the measured times.
+    def without_times(value):
+        if isinstance(value, dict):
+            return {k: without_times(v) for k, v in value.items() if "seconds" not in k}
+        if isinstance(value, list):
+            return [without_times(v) for v in value]
+        return value
+
+    with open(tmp_path / "py" / "metrics.json") as f:
+        assert without_times(json.load(f)) == without_times(cli_metrics)
     for key in ("dtw_mm", "sea_mm2", "vrms_mm_per_s", "end_error_mm"):
-        assert metrics[key] == pytest.approx(cli_metrics[key], rel=1e-7), key
+        assert metrics[key] == cli_metrics[key], key
+    assert (tmp_path / "py" / "reproductions.csv").read_bytes() == \
+        (tmp_path / "cli" / "reproductions.csv").read_bytes()
     # The field at a demonstration's start points along its first recorded step.
     start = fit.demonstrations[0][0]
     v = fit.velocity(start[None, :])[0]

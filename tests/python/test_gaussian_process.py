@@ -105,7 +105,9 @@ def test_fit_releases_the_gil():
     done = threading.Event()
 
     def train():
-        gp.fit(X, Y, restarts=4, seed=1)
+        # Enough restarts that the fit lasts a while (about 0.3 s here; 4 restarts took 45 ms,
+        # too short to tell on a loaded machine).
+        gp.fit(X, Y, restarts=40, seed=1)
         done.set()
 
     worker = threading.Thread(target=train)
@@ -116,9 +118,11 @@ def test_fit_releases_the_gil():
         time.sleep(0.001)
     worker.join()
     elapsed = time.perf_counter() - start
-    # With the GIL held for the whole fit, the loop would not tick until it ended.
     assert elapsed > 0.05, "the fit was too quick to tell"
-    assert len(ticks) > 10 and ticks[1] - start < 0.5 * elapsed
+    # With the GIL held for the whole fit, the loop would tick only before it began and after it
+    # ended, never in its middle half.
+    middle = [t for t in ticks if 0.25 * elapsed < t - start < 0.75 * elapsed]
+    assert middle, f"no tick in the middle of {elapsed:.3f} s of fitting ({len(ticks)} ticks)"
 
 
 def test_bad_input_is_a_value_error_naming_the_field():
