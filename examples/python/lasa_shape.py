@@ -4,7 +4,7 @@ metrics, and (if Debian's python3-matplotlib is installed) plot the demonstratio
 reproductions and the learned field. The numbers do not need matplotlib.
 
 Usage: PYTHONPATH=build/release/python /usr/bin/python3 examples/python/lasa_shape.py
-           [data/lasa/Angle.csv] [--plot angle.png]
+           [data/lasa/Angle.csv] [--plot angle.png] [--restarts 5] [--grid 5]
 """
 import argparse
 import os
@@ -21,10 +21,13 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("shape", nargs="?", default=os.path.join(ROOT, "data", "lasa", "Angle.csv"))
     parser.add_argument("--plot", help="write a figure here (needs matplotlib)")
+    parser.add_argument("--restarts", type=int, default=5, help="hyper-parameter search restarts")
+    parser.add_argument("--grid", type=int, default=5, help="convergence map: grid x grid starts")
     args = parser.parse_args()
 
     # The recipe of docs/lasa.md with fewer restarts and a coarse convergence map: seconds.
-    fit = ilosa.lasa.fit(args.shape, config={"restarts": 5, "convergence_grid": 5, "figures": False})
+    fit = ilosa.lasa.fit(args.shape, config={"restarts": args.restarts,
+                                             "convergence_grid": args.grid, "figures": False})
     m = fit.metrics
     print(f"{fit.name}: {len(fit.demonstrations)} demonstrations, kernel {fit.kernel}")
     print(f"  LML {fit.training['log_marginal_likelihood']:.2f} after {fit.training['evaluations']} "

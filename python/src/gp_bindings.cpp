@@ -167,7 +167,10 @@ void bind_gaussian_process(py::module_& m) {
                                                  inducing, alpha);
                }),
            py::arg("kernel") = "ilosa", py::arg("regressor") = "exact", py::arg("inducing") = 256,
-           py::arg("alpha") = 1e-10)
+           py::arg("alpha") = 1e-10,
+           "An unfitted GP: kernel (a spec string, preset or Kernel), regressor ('exact', "
+           "'sparse-vfe', 'sparse-fitc', 'compact'), inducing (M of the sparse regressors), "
+           "alpha (the diagonal jitter). Bad values raise ValueError naming the argument.")
       .def(
           "fit",
           [](py::object self, py::handle X, py::handle y, py::object optimizer, int restarts,

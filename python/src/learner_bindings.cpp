@@ -226,7 +226,10 @@ void bind_learner(py::module_& m) {
              return std::make_unique<LearnerObject>(
                  std::make_unique<IlosaLearner>(config_argument(config, preset)));
            }),
-           py::arg("config") = py::none(), py::arg("preset") = "default")
+           py::arg("config") = py::none(), py::arg("preset") = "default",
+           "An untrained learner: config is None, a preset name, a YAML/JSON config file or a "
+           "dict of LearnerConfig fields applied over `preset` ('default', 'reference'). A bad "
+           "field raises ValueError naming it.")
       .def(
           "train",
           [](LearnerObject& self, py::handle demonstrations) {

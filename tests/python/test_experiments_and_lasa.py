@@ -1,5 +1,5 @@
 """ilosa.experiments.run (the unplug experiment's quick run, as `ilosa run`) and ilosa.lasa.fit
-(a LASA shape, as `ilosa lasa`)."""
+(a LASA shape, as `ilosa lasa`), both without the GIL."""
 import json
 import os
 import subprocess
@@ -8,12 +8,15 @@ import numpy as np
 import pytest
 
 import ilosa
+from conftest import run_without_the_gil
 
 
 def test_unplug_quick_run_returns_the_summary_it_writes(root, tmp_path):
     config = os.path.join(root, "experiments", "A-unplug.yaml")
     out = tmp_path / "A"
-    summary, runs = ilosa.experiments.run(config, seed=1, quick=True, out=out, return_runs=True)
+    summary, runs = run_without_the_gil(
+        lambda: ilosa.experiments.run(config, seed=1, quick=True, out=out, return_runs=True),
+        "the experiment")
     with open(out / "summary.json") as f:
         assert json.load(f) == summary
     assert summary["experiment"] == "A-unplug"
@@ -40,7 +43,8 @@ def test_experiment_dict_errors_name_the_field(tmp_path):
 def test_lasa_fit_matches_the_command_line(root, cli, tmp_path):
     shape = os.path.join(root, "data", "lasa", "Angle.csv")
     config = {"restarts": 2, "convergence_grid": 3, "figures": False}
-    fit = ilosa.lasa.fit(shape, config=config, out=tmp_path / "py")
+    fit = run_without_the_gil(lambda: ilosa.lasa.fit(shape, config=config, out=tmp_path / "py"),
+                              "the LASA fit")
     assert fit.name == "Angle" and len(fit.reproductions) == len(fit.demonstrations) == 7
     metrics = fit.metrics
     assert metrics["dtw_mm"] > 0 and np.isfinite(metrics["end_error_mm"])

@@ -1,13 +1,10 @@
 """ilosa.GaussianProcess beyond scikit-learn's reference: the control step, append, the sparse
 and compact regressors, the GIL during fit, and bad input as ValueError naming the field."""
-import threading
-import time
-
 import numpy as np
 import pytest
 
 import ilosa
-from conftest import lasa_training_set
+from conftest import lasa_training_set, run_without_the_gil
 
 
 def fitted(regressor="exact", kernel="const*matern32(ard)+white", **kwargs):
@@ -101,28 +98,10 @@ def test_compact_regressor_with_a_compact_kernel():
 def test_fit_releases_the_gil():
     X, Y = lasa_training_set("Angle", demos=(0, 1, 2, 3))
     gp = ilosa.GaussianProcess("ilosa")
-    ticks = []
-    done = threading.Event()
-
-    def train():
-        # Enough restarts that the fit lasts a while (about 0.3 s here; 4 restarts took 45 ms,
-        # too short to tell on a loaded machine).
-        gp.fit(X, Y, restarts=40, seed=1)
-        done.set()
-
-    worker = threading.Thread(target=train)
-    start = time.perf_counter()
-    worker.start()
-    while not done.is_set():
-        ticks.append(time.perf_counter())
-        time.sleep(0.001)
-    worker.join()
-    elapsed = time.perf_counter() - start
-    assert elapsed > 0.05, "the fit was too quick to tell"
-    # With the GIL held for the whole fit, the loop would tick only before it began and after it
-    # ended, never in its middle half.
-    middle = [t for t in ticks if 0.25 * elapsed < t - start < 0.75 * elapsed]
-    assert middle, f"no tick in the middle of {elapsed:.3f} s of fitting ({len(ticks)} ticks)"
+    # Enough restarts that the fit lasts a while (about 0.3 s here; 4 restarts took 45 ms, too
+    # short to tell on a loaded machine).
+    run_without_the_gil(lambda: gp.fit(X, Y, restarts=40, seed=1), "fitting")
+    assert gp.training_["optimized"]
 
 
 def test_bad_input_is_a_value_error_naming_the_field():

@@ -3,13 +3,12 @@ and commands as the C++ command line (`ilosa train`, `ilosa replay`) on the same
 import csv
 import os
 import subprocess
-import threading
-import time
 
 import numpy as np
 import pytest
 
 import ilosa
+from conftest import run_without_the_gil
 
 REPLAY_COLUMNS = ["t", "ax", "ay", "az", "kx", "ky", "kz", "var", "fx", "fy", "fz", "n_data", "modified"]
 
@@ -152,28 +151,13 @@ def test_bad_input_is_a_value_error_naming_the_field(files, tmp_path):
         ilosa.Learner.load(str(broken))
 
 
-def test_train_releases_the_gil(files):
+def test_train_and_replay_release_the_gil(files):
     # Enough restarts that training lasts a while (about 0.2 s here; 25 ms with the preset's 20,
-    # too short to tell on a loaded machine, where the waiting loop below is rarely scheduled).
+    # too short to tell on a loaded machine).
     learner = ilosa.Learner({"optimizer_restarts": 400}, preset="reference")
-    ticks = []
-    done = threading.Event()
-
-    def train():
-        learner.train(files["demo"])
-        done.set()
-
-    worker = threading.Thread(target=train)
-    start = time.perf_counter()
-    worker.start()
-    while not done.is_set():
-        ticks.append(time.perf_counter())
-        time.sleep(0.001)
-    worker.join()
-    elapsed = time.perf_counter() - start
+    run_without_the_gil(lambda: learner.train(files["demo"]), "training")
     assert learner.trained
-    assert elapsed > 0.05, "the training was too quick to tell"
-    # With the GIL held for the whole training, the loop would tick only before it began and
-    # after it ended, never in its middle half.
-    middle = [t for t in ticks if 0.25 * elapsed < t - start < 0.75 * elapsed]
-    assert middle, f"no tick in the middle of {elapsed:.3f} s of training ({len(ticks)} ticks)"
+    # The events 150 times over: about 0.4 s of replay.
+    events = np.loadtxt(files["events"], delimiter=",", skiprows=1)
+    replayed = run_without_the_gil(lambda: learner.replay(np.vstack([events] * 150)), "replaying")
+    assert len(replayed["t"]) == 150 * len(events)
