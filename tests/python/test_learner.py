@@ -161,3 +161,16 @@ def test_train_and_replay_release_the_gil(files):
     events = np.loadtxt(files["events"], delimiter=",", skiprows=1)
     replayed = run_without_the_gil(lambda: learner.replay(np.vstack([events] * 150)), "replaying")
     assert len(replayed["t"]) == 150 * len(events)
+
+
+def test_bad_config_file_gives_the_command_lines_message(cli, files):
+    bad = files["dir"] / "bad.yaml"
+    bad.write_text("add_point_threshold: 1.5\n")
+    done = subprocess.run([cli, "train", "--demo", files["demo"], "--config", str(bad), "--out",
+                           str(files["dir"] / "m.json")], capture_output=True, text=True)
+    assert done.returncode == 2
+    with pytest.raises(ValueError) as error:
+        ilosa.Learner(str(bad))
+    # InvalidInput's message, as the command line prints it after its "ilosa: error: ".
+    assert done.stderr.strip() == "ilosa: error: " + str(error.value)
+    assert "add_point_threshold" in str(error.value) and "1.5" in str(error.value)
