@@ -21,8 +21,13 @@ def test_pip_install_offline_into_a_virtual_environment(root, tmp_path):
                    check=True)
     # pip, CMake and the compiler are not instrumented: they run without the sanitizer runtime.
     tools = {k: v for k, v in os.environ.items() if k not in SANITIZER_VARIABLES}
+    # setuptools' own build and egg-info directories in tmp_path, not in the checkout, where the
+    # release and asan runs of this test would overwrite each other's copy of the module.
+    config = tmp_path / "setuptools.cfg"
+    config.write_text(f"[build]\nbuild_base = {tmp_path / 'build'}\n"
+                      f"[egg_info]\negg_base = {tmp_path}\n")
     tools.update(ILOSA_PIP_BUILD_DIR=build, PIP_NO_INDEX="1", PIP_DISABLE_PIP_VERSION_CHECK="1",
-                 CMAKE_BUILD_PARALLEL_LEVEL="1")
+                 CMAKE_BUILD_PARALLEL_LEVEL="1", DIST_EXTRA_CONFIG=str(config))
     tools.pop("PYTHONPATH", None)
     done = subprocess.run([str(venv / "bin" / "python"), "-m", "pip", "install", "--no-build-isolation", "--no-index",
                            "-q", root], capture_output=True, text=True, env=tools, cwd=str(tmp_path))

@@ -11,6 +11,9 @@ from conftest import SANITIZED, lasa_training_set
 
 RTOL = 1e-8
 SHAPES = ["Angle", "CShape", "GShape", "Sshape", "WShape"]
+# Under the sanitizers (tests/python/CMakeLists.txt) two shapes exercise the same code paths in
+# a third of the time; the release build checks all five.
+CHECKED_SHAPES = ["Angle", "Sshape"] if SANITIZED else SHAPES
 
 
 def kernels(kind, c, ls, noise, bounds):
@@ -26,7 +29,7 @@ WIDE = ((1e-6, 10.0), (1e-3, 10.0), (1e-8, 1.0))
 
 
 def test_lml_gradient_and_predictions_at_the_same_theta():
-    for shape in SHAPES:
+    for shape in CHECKED_SHAPES:
         X, Y = lasa_training_set(shape)
         for kind, ls in (("matern32", [0.01, 0.02]), ("rbf", [0.015, 0.01])):
             ours_spec, theirs_kernel = kernels(kind, 1e-3, ls, 1e-6, WIDE)
@@ -78,7 +81,7 @@ def test_one_output_shapes_match_sklearn():
     assert variance == pytest.approx(theirs.predict(X_star[:1], return_std=True)[1][0] ** 2, rel=RTOL)
 
 
-@pytest.mark.parametrize("shape", ["Angle", "Sshape"] if SANITIZED else SHAPES)
+@pytest.mark.parametrize("shape", CHECKED_SHAPES)
 def test_fitted_lml_is_at_least_sklearns(shape):
     X, Y = lasa_training_set(shape)
     # ILoSA's reference kernel, start and bounds, as tests/gp/make_sklearn_fixtures.py.
