@@ -34,6 +34,14 @@ set_target_properties(ilosa_python PROPERTIES OUTPUT_NAME _ilosa
 target_include_directories(ilosa_python PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_link_libraries(ilosa_python PRIVATE ilosa::experiments ilosa::lasa ilosa::learners
   ilosa::gp ilosa::kernels ilosa::common ilosa_compile_options)
+# OpenBLAS (BLAS_LIBRARIES: libopenblas.so) as the module's first needed library: Simbody's
+# exported targets name the generic libblas.so and liblapack.so (whatever Debian's alternatives
+# point at) and come first in the module's link line, and the dynamic linker binds dgemm_,
+# dpotrf_, ... to the first needed library that defines them. The `ilosa` program's link line
+# already has OpenBLAS first; so the module binds the same library whichever BLAS the
+# alternatives select. (Link options precede the objects, hence --no-as-needed.)
+target_link_options(ilosa_python BEFORE PRIVATE "LINKER:--push-state,--no-as-needed"
+  ${BLAS_LIBRARIES} "LINKER:--pop-state")
 # pybind11 hides the module's symbols; the default visibility of the static libraries' symbols
 # would otherwise make -Werror builds warn about mixed visibility.
 set_target_properties(ilosa_python PROPERTIES CXX_VISIBILITY_PRESET hidden

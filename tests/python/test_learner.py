@@ -53,6 +53,25 @@ def assert_same_file(a, b):
                     f"{left[max(0, first - 40):first + 40]!r} vs {right[max(0, first - 40):first + 40]!r}")
 
 
+def first_blas_library(path):
+    """The first library the ELF file needs that provides BLAS or LAPACK symbols: the one the
+    dynamic linker binds the file's dgemm_ and dpotrf_ to."""
+    dynamic = subprocess.run(["readelf", "-d", str(path)], check=True, capture_output=True,
+                             text=True).stdout
+    needed = [line.split("[")[1].rstrip("]") for line in dynamic.splitlines() if "(NEEDED)" in line]
+    blas = [n for n in needed if any(n.startswith(p) for p in
+                                     ("libopenblas", "libblas", "liblapack", "libatlas", "libf77blas",
+                                      "libsatlas", "libtatlas", "libcblas", "libmkl"))]
+    assert blas, f"{path} needs no BLAS: {needed}"
+    return blas[0]
+
+
+def test_the_module_and_the_program_bind_the_same_blas(cli):
+    # Model files are byte-equal only if both run the same BLAS and LAPACK code.
+    assert first_blas_library(ilosa._ilosa.__file__) == "libopenblas.so.0"
+    assert first_blas_library(cli) == "libopenblas.so.0"
+
+
 def as_matrix(replayed):
     assert list(replayed) == REPLAY_COLUMNS
     return np.column_stack([replayed[c] for c in REPLAY_COLUMNS])
