@@ -98,9 +98,9 @@ def test_compact_regressor_with_a_compact_kernel():
 def test_fit_releases_the_gil():
     X, Y = lasa_training_set("Angle", demos=(0, 1, 2, 3))
     gp = ilosa.GaussianProcess("ilosa")
-    # Enough restarts that the fit lasts a while (about 0.3 s here; 4 restarts took 45 ms, too
-    # short to tell on a loaded machine).
-    run_without_the_gil(lambda: gp.fit(X, Y, restarts=40, seed=1), "fitting")
+    # Enough restarts that the fit lasts a while (about 0.2 s of CPU time; 4 restarts took 45 ms,
+    # too short to tell on a loaded machine).
+    run_without_the_gil(lambda: gp.fit(X, Y, restarts=80, seed=1), "fitting")
     assert gp.training_["optimized"]
 
 

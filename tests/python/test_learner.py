@@ -176,10 +176,10 @@ def test_train_and_replay_release_the_gil(files):
     learner = ilosa.Learner({"optimizer_restarts": 400}, preset="reference")
     run_without_the_gil(lambda: learner.train(files["demo"]), "training")
     assert learner.trained
-    # The events 150 times over: about 0.4 s of replay.
+    # The events 600 times over: about 0.3 s of CPU time (a replay of 150 took 45 ms at times).
     events = np.loadtxt(files["events"], delimiter=",", skiprows=1)
-    replayed = run_without_the_gil(lambda: learner.replay(np.vstack([events] * 150)), "replaying")
-    assert len(replayed["t"]) == 150 * len(events)
+    replayed = run_without_the_gil(lambda: learner.replay(np.vstack([events] * 600)), "replaying")
+    assert len(replayed["t"]) == 600 * len(events)
 
 
 def test_bad_config_file_gives_the_command_lines_message(cli, files):
