@@ -22,7 +22,7 @@ def main():
     parser.add_argument("shape", nargs="?", default=os.path.join(ROOT, "data", "lasa", "Angle.csv"))
     parser.add_argument("--plot", help="write a figure here (needs matplotlib)")
     parser.add_argument("--restarts", type=int, default=5, help="hyper-parameter search restarts")
-    parser.add_argument("--grid", type=int, default=5, help="convergence map: grid x grid starts")
+    parser.add_argument("--grid", type=int, default=5, help="convergence map: grid x grid starts (0: none)")
     args = parser.parse_args()
 
     # The recipe of docs/lasa.md with fewer restarts and a coarse convergence map: seconds.

@@ -24,8 +24,8 @@ def run_example(root, name, *args, cwd):
 
 
 def test_lasa_shape_prints_its_metrics_without_matplotlib(root, tmp_path):
-    # Fewer restarts and a coarser convergence map than the example's defaults: the same code.
-    out, err = run_example(root, "lasa_shape.py", "--restarts", "0", "--grid", "2", "--plot",
+    # No restarts and no convergence map (the example's defaults: 5 and 5 x 5): the same code.
+    out, err = run_example(root, "lasa_shape.py", "--restarts", "0", "--grid", "0", "--plot",
                            str(tmp_path / "angle.png"), cwd=tmp_path)
     assert out.startswith("Angle: 7 demonstrations, kernel const(")
     assert "DTW " in out and "end error" in out

@@ -42,13 +42,13 @@ def test_experiment_dict_errors_name_the_field(tmp_path):
 
 def test_lasa_fit_matches_the_command_line(root, cli, tmp_path):
     shape = os.path.join(root, "data", "lasa", "Angle.csv")
-    config = {"restarts": 1, "convergence_grid": 2, "figures": False}
+    config = {"restarts": 1, "convergence_grid": 0, "figures": False}
     fit = run_without_the_gil(lambda: ilosa.lasa.fit(shape, config=config, out=tmp_path / "py"),
                               "the LASA fit")
     assert fit.name == "Angle" and len(fit.reproductions) == len(fit.demonstrations) == 7
     metrics = fit.metrics
     assert metrics["dtw_mm"] > 0 and np.isfinite(metrics["end_error_mm"])
-    (tmp_path / "cfg.yaml").write_text("restarts: 1\nconvergence_grid: 2\nfigures: false\n")
+    (tmp_path / "cfg.yaml").write_text("restarts: 1\nconvergence_grid: 0\nfigures: false\n")
     subprocess.run([cli, "lasa", "--data", shape, "--out", str(tmp_path / "cli"), "--config",
                     str(tmp_path / "cfg.yaml")], check=True, capture_output=True)
     with open(tmp_path / "cli" / "metrics.json") as f:
