@@ -1,5 +1,5 @@
 """ilosa.experiments.run (the unplug experiment's quick run, as `ilosa run`) and ilosa.lasa.fit
-(a LASA shape, as `ilosa lasa`)."""
+(a LASA shape, as `ilosa lasa`), both without the GIL."""
 import json
 import os
 import subprocess
@@ -8,12 +8,15 @@ import numpy as np
 import pytest
 
 import ilosa
+from conftest import run_without_the_gil
 
 
 def test_unplug_quick_run_returns_the_summary_it_writes(root, tmp_path):
     config = os.path.join(root, "experiments", "A-unplug.yaml")
     out = tmp_path / "A"
-    summary, runs = ilosa.experiments.run(config, seed=1, quick=True, out=out, return_runs=True)
+    summary, runs = run_without_the_gil(
+        lambda: ilosa.experiments.run(config, seed=1, quick=True, out=out, return_runs=True),
+        "the experiment")
     with open(out / "summary.json") as f:
         assert json.load(f) == summary
     assert summary["experiment"] == "A-unplug"
@@ -39,20 +42,32 @@ def test_experiment_dict_errors_name_the_field(tmp_path):
 
 def test_lasa_fit_matches_the_command_line(root, cli, tmp_path):
     shape = os.path.join(root, "data", "lasa", "Angle.csv")
-    config = {"restarts": 2, "convergence_grid": 3, "figures": False}
-    fit = ilosa.lasa.fit(shape, config=config, out=tmp_path / "py")
+    config = {"restarts": 1, "convergence_grid": 0, "figures": False}
+    fit = run_without_the_gil(lambda: ilosa.lasa.fit(shape, config=config, out=tmp_path / "py"),
+                              "the LASA fit")
     assert fit.name == "Angle" and len(fit.reproductions) == len(fit.demonstrations) == 7
     metrics = fit.metrics
     assert metrics["dtw_mm"] > 0 and np.isfinite(metrics["end_error_mm"])
-    (tmp_path / "cfg.yaml").write_text("restarts: 2\nconvergence_grid: 3\nfigures: false\n")
+    (tmp_path / "cfg.yaml").write_text("restarts: 1\nconvergence_grid: 0\nfigures: false\n")
     subprocess.run([cli, "lasa", "--data", shape, "--out", str(tmp_path / "cli"), "--config",
                     str(tmp_path / "cfg.yaml")], check=True, capture_output=True)
     with open(tmp_path / "cli" / "metrics.json") as f:
         cli_metrics = json.load(f)
-    # The same training and roll-outs; the metrics agree to round-off (the hyper-parameter
-    # search's summation order depends on the BLAS threads, ~1e-10 relative).
+    # The same code on the same BLAS (both bind OpenBLAS, see docs/python.md), one BLAS thread
+    # in both (the LASA fit sets it): the same bits, in every metric but the measured times.
+    def without_times(value):
+        if isinstance(value, dict):
+            return {k: without_times(v) for k, v in value.items() if "seconds" not in k}
+        if isinstance(value, list):
+            return [without_times(v) for v in value]
+        return value
+
+    with open(tmp_path / "py" / "metrics.json") as f:
+        assert without_times(json.load(f)) == without_times(cli_metrics)
     for key in ("dtw_mm", "sea_mm2", "vrms_mm_per_s", "end_error_mm"):
-        assert metrics[key] == pytest.approx(cli_metrics[key], rel=1e-7), key
+        assert metrics[key] == cli_metrics[key], key
+    assert (tmp_path / "py" / "reproductions.csv").read_bytes() == \
+        (tmp_path / "cli" / "reproductions.csv").read_bytes()
     # The field at a demonstration's start points along its first recorded step.
     start = fit.demonstrations[0][0]
     v = fit.velocity(start[None, :])[0]

@@ -3,13 +3,12 @@ and commands as the C++ command line (`ilosa train`, `ilosa replay`) on the same
 import csv
 import os
 import subprocess
-import threading
-import time
 
 import numpy as np
 import pytest
 
 import ilosa
+from conftest import run_without_the_gil
 
 REPLAY_COLUMNS = ["t", "ax", "ay", "az", "kx", "ky", "kz", "var", "fx", "fy", "fz", "n_data", "modified"]
 
@@ -52,6 +51,25 @@ def assert_same_file(a, b):
             else min(len(left), len(right))
         pytest.fail(f"{a} and {b} differ at byte {first}: "
                     f"{left[max(0, first - 40):first + 40]!r} vs {right[max(0, first - 40):first + 40]!r}")
+
+
+def first_blas_library(path):
+    """The first library the ELF file needs that provides BLAS or LAPACK symbols: the one the
+    dynamic linker binds the file's dgemm_ and dpotrf_ to."""
+    dynamic = subprocess.run(["readelf", "-d", str(path)], check=True, capture_output=True,
+                             text=True).stdout
+    needed = [line.split("[")[1].rstrip("]") for line in dynamic.splitlines() if "(NEEDED)" in line]
+    blas = [n for n in needed if any(n.startswith(p) for p in
+                                     ("libopenblas", "libblas", "liblapack", "libatlas", "libf77blas",
+                                      "libsatlas", "libtatlas", "libcblas", "libmkl"))]
+    assert blas, f"{path} needs no BLAS: {needed}"
+    return blas[0]
+
+
+def test_the_module_and_the_program_bind_the_same_blas(cli):
+    # Model files are byte-equal only if both run the same BLAS and LAPACK code.
+    assert first_blas_library(ilosa._ilosa.__file__) == "libopenblas.so.0"
+    assert first_blas_library(cli) == "libopenblas.so.0"
 
 
 def as_matrix(replayed):
@@ -152,28 +170,26 @@ def test_bad_input_is_a_value_error_naming_the_field(files, tmp_path):
         ilosa.Learner.load(str(broken))
 
 
-def test_train_releases_the_gil(files):
+def test_train_and_replay_release_the_gil(files):
     # Enough restarts that training lasts a while (about 0.2 s here; 25 ms with the preset's 20,
-    # too short to tell on a loaded machine, where the waiting loop below is rarely scheduled).
+    # too short to tell on a loaded machine).
     learner = ilosa.Learner({"optimizer_restarts": 400}, preset="reference")
-    ticks = []
-    done = threading.Event()
-
-    def train():
-        learner.train(files["demo"])
-        done.set()
-
-    worker = threading.Thread(target=train)
-    start = time.perf_counter()
-    worker.start()
-    while not done.is_set():
-        ticks.append(time.perf_counter())
-        time.sleep(0.001)
-    worker.join()
-    elapsed = time.perf_counter() - start
+    run_without_the_gil(lambda: learner.train(files["demo"]), "training")
     assert learner.trained
-    assert elapsed > 0.05, "the training was too quick to tell"
-    # With the GIL held for the whole training, the loop would tick only before it began and
-    # after it ended, never in its middle half.
-    middle = [t for t in ticks if 0.25 * elapsed < t - start < 0.75 * elapsed]
-    assert middle, f"no tick in the middle of {elapsed:.3f} s of training ({len(ticks)} ticks)"
+    # The events 600 times over: about 0.3 s of CPU time (a replay of 150 took 45 ms at times).
+    events = np.loadtxt(files["events"], delimiter=",", skiprows=1)
+    replayed = run_without_the_gil(lambda: learner.replay(np.vstack([events] * 600)), "replaying")
+    assert len(replayed["t"]) == 600 * len(events)
+
+
+def test_bad_config_file_gives_the_command_lines_message(cli, files):
+    bad = files["dir"] / "bad.yaml"
+    bad.write_text("add_point_threshold: 1.5\n")
+    done = subprocess.run([cli, "train", "--demo", files["demo"], "--config", str(bad), "--out",
+                           str(files["dir"] / "m.json")], capture_output=True, text=True)
+    assert done.returncode == 2
+    with pytest.raises(ValueError) as error:
+        ilosa.Learner(str(bad))
+    # InvalidInput's message, as the command line prints it after its "ilosa: error: ".
+    assert done.stderr.strip() == "ilosa: error: " + str(error.value)
+    assert "add_point_threshold" in str(error.value) and "1.5" in str(error.value)
