@@ -81,8 +81,9 @@ def test_one_output_shapes_match_sklearn():
     assert variance == pytest.approx(theirs.predict(X_star[:1], return_std=True)[1][0] ** 2, rel=RTOL)
 
 
-@pytest.mark.parametrize("shape", CHECKED_SHAPES)
-def test_fitted_lml_is_at_least_sklearns(shape):
+@pytest.mark.parametrize("shape,optimizer", [(s, "nlopt-lbfgs") for s in CHECKED_SHAPES]
+                         + [("Angle", "ceres-lbfgs")])
+def test_fitted_lml_is_at_least_sklearns(shape, optimizer):
     X, Y = lasa_training_set(shape)
     # ILoSA's reference kernel, start and bounds, as tests/gp/make_sklearn_fixtures.py.
     ours_spec, theirs_kernel = kernels("rbf", 0.01, [0.1, 0.1], 2.5e-4,
@@ -90,7 +91,7 @@ def test_fitted_lml_is_at_least_sklearns(shape):
     restarts = 3
     theirs = GaussianProcessRegressor(theirs_kernel, alpha=1e-10, n_restarts_optimizer=restarts,
                                       random_state=0).fit(X, Y)
-    ours = ilosa.GaussianProcess(ours_spec).fit(X, Y, restarts=restarts, seed=0)
+    ours = ilosa.GaussianProcess(ours_spec).fit(X, Y, optimizer=optimizer, restarts=restarts, seed=0)
     their_lml = theirs.log_marginal_likelihood_value_
     assert ours.log_marginal_likelihood_value_ >= their_lml - 1e-9 * abs(their_lml), (
         ours.kernel_, theirs.kernel_)
