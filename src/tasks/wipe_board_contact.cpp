@@ -50,9 +50,12 @@ PadContact evaluate_pad_contact(const SpongeBoardContact& contact,
     out.f_W = f * n;
     return out;
   }
-  // Spring-damper in the compression; the damper may not make the board pull the pad.
-  const double f_n =
-      std::max(0.0, contact.stiffness_n_per_m * penetration - contact.damping_ns_per_m * v.z());
+  // Spring-damper in the compression (the sponge, then its backing); the damper may not make the
+  // board pull the pad.
+  const double spring =
+      contact.stiffness_n_per_m * std::min(penetration, contact.sponge_thickness_m) +
+      contact.backing_stiffness_n_per_m * std::max(0.0, penetration - contact.sponge_thickness_m);
+  const double f_n = std::max(0.0, spring - contact.damping_ns_per_m * v.z());
   const Eigen::Vector3d v_t(v.x(), v.y(), 0.0);
   const double v_s =
       std::max(contact.slip_speed_m_per_s,

@@ -23,12 +23,20 @@ struct SpongeBoardContact {
   Eigen::Vector2d board_center_xy_m = Eigen::Vector2d(0.45, 0.0);
   Eigen::Vector2d board_half_size_m = Eigen::Vector2d(0.2, 0.15);  ///< beyond it, no board
   double surface_z_m = 0.25;
-  double thickness_m = 0.02;
+  /// 5 cm (a board on its block): thicker than the sponge's compression under the largest push
+  /// of the arm, so a hard press stays a press on the top face (a 2 cm slab let a pad pressed
+  /// more than 1 cm be pushed out through the underside).
+  double thickness_m = 0.05;
   double pad_offset_m = 0.02;
   double pad_radius_m = 0.03;
   /// Sponge compression: a kitchen sponge is about 5 kN/m; with the arm's 600 N/m in series a
   /// 3 cm deep attractor presses with ~16 N.
   double stiffness_n_per_m = 5000.0;
+  /// The sponge is this thick: compressed further, the pad's rigid backing presses on the board,
+  /// as stiff as the table (the largest push, 250 N = 5000 N/m × 5 cm of clipped error, then
+  /// compresses it 1.5 cm + 1.75 mm instead of 5 cm).
+  double sponge_thickness_m = 0.015;
+  double backing_stiffness_n_per_m = 1e5;
   double damping_ns_per_m = 100.0;    ///< about half of critical for the arm's ~2 kg at the TCP
   double friction_coefficient = 0.3;  ///< sponge on a whiteboard
   /// Coulomb friction is regularised as μ f_n v_t / √(|v_t|² + v_s²): below v_s the pad slips

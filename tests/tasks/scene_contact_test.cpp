@@ -148,6 +148,32 @@ TEST(SceneContact, TheShelfStopsTheHandsSideNotOnlyASphereOnTheToolsAxis) {
   EXPECT_EQ(p.metrics.at("max_normal_force_n"), 0.0);   // the pad never touched the board
 }
 
+TEST(SceneContact, TheHardestPressCompressesTheSpongeAndNeverPushesThePadThroughTheBoard) {
+  // The pad pressed ever deeper into the board's top at rest: the board's force on it grows
+  // monotonically and upwards up to the largest push of the arm (5000 N/m × 5 cm of clipped
+  // error = 250 N), which it meets at the sponge's thickness plus the backing's stated
+  // compliance, inside the board.
+  const SpongeBoardContact b;
+  const double largest_n = 250.0;
+  const double bound_m =
+      b.sponge_thickness_m +
+      (largest_n - b.stiffness_n_per_m * b.sponge_thickness_m) / b.backing_stiffness_n_per_m;
+  double previous = 0.0, depth_at_largest = -1.0;
+  for (double d = 1e-4; d <= bound_m + 0.001; d += 1e-4) {
+    const Eigen::Vector3d pad(b.board_center_xy_m.x(), b.board_center_xy_m.y(), b.surface_z_m - d);
+    const PadContact c = evaluate_pad_contact(b, tcp_with_point_at(pad, b.pad_offset_m));
+    ASSERT_TRUE(c.in_contact) << "pad " << 1e3 * d << " mm deep";
+    EXPECT_GE(c.f_W.z(), previous) << "pad " << 1e3 * d << " mm deep";
+    previous = c.f_W.z();
+    if (depth_at_largest < 0.0 && c.f_W.z() >= largest_n) depth_at_largest = d;
+  }
+  std::printf("hardest press: %.0f N at %.2f mm (bound %.2f mm, board %.0f mm thick)\n", largest_n,
+              1e3 * depth_at_largest, 1e3 * bound_m, 1e3 * b.thickness_m);
+  EXPECT_GT(depth_at_largest, 0.0);
+  EXPECT_LE(depth_at_largest, bound_m + 1e-4);
+  EXPECT_LT(bound_m, 0.5 * b.thickness_m);
+}
+
 /// Drives the insertion task's TCP with impedance commands to `target` (tool down) from its
 /// start, stiffness k; returns the task's progress and the lowest tip height.
 struct Drive {
