@@ -49,8 +49,14 @@ bool across_motion(const ForceRegion& region, const PathPoint& on_path) {
   return std::abs(on_path.tangent_W.dot(region.direction_W)) < kAcrossMotionCosine;
 }
 
-/// The stretch of a periodic path one loop long (its loops overlap in space).
+/// The time one loop of a periodic path takes (its loops overlap in space).
 double loop_window_s(const TaskIntent& intent) { return intent.duration_s() / intent.loops; }
+/// On a periodic path the robot's place is searched from this much of a loop behind the progress
+/// so far to this much ahead: the robot moves on along the loop, rarely back.
+constexpr double kSearchBehindLoops = 0.2;
+constexpr double kSearchAheadLoops = 0.6;
+/// A periodic path passes its end on every loop: only a pass in the last half loop counts.
+constexpr double kLastPassLoops = 0.5;
 
 }  // namespace
 
@@ -126,44 +132,30 @@ void ScriptedTeacher::begin_episode() {
   deviated_since_s_ = -1.0;
 }
 
-TeleopInput ScriptedTeacher::perceive(const control::RobotState& state,
-                                      const TaskProgress& progress) {
-  TeleopInput in;
-  const Eigen::Vector3d& p = state.p_WE_m;
-  const double speed = state.V_WE.head<3>().norm();
-  const Eigen::Vector3d& path_end = intent_.path.back().p_WE_m;
+PathPoint ScriptedTeacher::closest_on_path(const Eigen::Vector3d& p) const {
+  if (intent_.loops == 1) return intent_.closest_point(p);
+  const double loop_s = loop_window_s(intent_);
+  return intent_.closest_point(p, path_time_s_ - kSearchBehindLoops * loop_s,
+                               path_time_s_ + kSearchAheadLoops * loop_s);
+}
 
-  // Where on the intended path the robot is: the whole path for a single motion; around the
-  // progress so far for a periodic one (its loops overlap in space).
-  PathPoint closest;
-  if (intent_.loops == 1) {
-    closest = intent_.closest_point(p);
-  } else {
-    const double window_s = intent_.duration_s() / intent_.loops;
-    closest =
-        intent_.closest_point(p, path_time_s_ - 0.2 * window_s, path_time_s_ + 0.6 * window_s);
-  }
-  path_time_s_ = closest.time_s;
-
-  // A periodic path passes its end on every loop: only the last loop's pass counts.
-  const double loop_s = intent_.duration_s() / intent_.loops;
+bool ScriptedTeacher::at_path_end(const Eigen::Vector3d& p) const {
   const bool in_last_loop =
-      intent_.loops == 1 || path_time_s_ >= intent_.duration_s() - 0.5 * loop_s;
-  const bool at_end = in_last_loop && (p - path_end).norm() < 0.5 * intent_.goal_tolerance_m;
-  const bool finished = progress.success || at_end;
+      intent_.loops == 1 ||
+      path_time_s_ >= intent_.duration_s() - kLastPassLoops * loop_window_s(intent_);
+  return in_last_loop && (p - intent_.path.back().p_WE_m).norm() < 0.5 * intent_.goal_tolerance_m;
+}
 
+bool ScriptedTeacher::deviation_tap(const control::RobotState& state, Eigen::Vector3d& u) {
   // Off the path: push back towards it, when the deviation matters for the task (beyond the
   // profile's tolerance and the task's own goal tolerance: a plug carried to a goal within 3 cm
   // is not steered on a centimetre) and lasts (for the person's patience: the recoil after the
   // plug gives is not fought). A person knows their input arrives late and judges where the
   // robot will be by then (its position plus its velocity times the delay): a robot already
   // moving back onto the path is not pushed on, so person and robot do not oscillate.
-  const Eigen::Vector3d anticipated = p + profile_.reaction_delay_s * state.V_WE.head<3>();
-  const PathPoint anticipated_closest =
-      intent_.loops == 1
-          ? intent_.closest_point(anticipated)
-          : intent_.closest_point(anticipated, path_time_s_ - 0.2 * loop_window_s(intent_),
-                                  path_time_s_ + 0.6 * loop_window_s(intent_));
+  const Eigen::Vector3d anticipated =
+      state.p_WE_m + profile_.reaction_delay_s * state.V_WE.head<3>();
+  const PathPoint anticipated_closest = closest_on_path(anticipated);
   // The correction is a tap (kTapS), then the person watches what it did before tapping again
   // (the move-and-wait strategy of people operating with a delay, Ferrell 1965): the next
   // decision waits until the robot's answer to the tap's end has been seen (the tap reaches the
@@ -177,40 +169,51 @@ TeleopInput ScriptedTeacher::perceive(const control::RobotState& state,
   }
   const double tau = profile_.reaction_delay_s;
   if (state.time_s < tap_until_s_) {
-    in.u = tap_u_;
-  } else if (state.time_s >= watch_until_s_ && deviated_since_s_ >= 0.0 &&
-             state.time_s - deviated_since_s_ >= profile_.patience_s) {
+    u = tap_u_;
+    return true;
+  }
+  if (state.time_s >= watch_until_s_ && deviated_since_s_ >= 0.0 &&
+      state.time_s - deviated_since_s_ >= profile_.patience_s) {
     tap_u_ = profile_.gain_per_m * deviation;
     tap_until_s_ = state.time_s + kTapS;
     watch_until_s_ = state.time_s + kTapS + 2.0 * tau;
-    in.u = tap_u_;
+    u = tap_u_;
+    return true;
   }
+  return false;
+}
 
+void ScriptedTeacher::add_stall_push(const control::RobotState& state, const PathPoint& closest,
+                                     bool finished, Eigen::Vector3d& u) {
   // Stalled before the end: push on, along the force the task needs where it needs one along
   // the motion (the plug that does not come out is pulled); where the force is across the motion
   // (the sponge pressed on the board) the robot is pushed on along the path.
+  const Eigen::Vector3d& p = state.p_WE_m;
+  const double speed = state.V_WE.head<3>().norm();
   if (speed < kStallSpeedMps && !finished) {
     if (stall_since_s_ < 0.0) stall_since_s_ = state.time_s;
   } else if (speed > 2.0 * kStallSpeedMps || finished) {
     stall_since_s_ = -1.0;
   }
-  if (stall_since_s_ >= 0.0 && state.time_s - stall_since_s_ >= profile_.patience_s) {
-    Eigen::Vector3d direction = Eigen::Vector3d::Zero();
-    const ForceRegion* stall_region = intent_.force_region_at(p);
-    if (stall_region != nullptr && !across_motion(*stall_region, closest)) {
-      direction = stall_region->direction_W;
-    } else {
-      const Eigen::Vector3d ahead = intent_.position_at(closest.time_s + 0.5) - p;
-      if (ahead.norm() > 1e-6) direction = ahead.normalized();
-    }
-    const double pushing_s = state.time_s - stall_since_s_ - profile_.patience_s;
-    in.u += profile_.push_input * std::min(1.0, pushing_s / kPushBuildUpS) * direction;
+  if (stall_since_s_ < 0.0 || state.time_s - stall_since_s_ < profile_.patience_s) return;
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();
+  const ForceRegion* stall_region = intent_.force_region_at(p);
+  if (stall_region != nullptr && !across_motion(*stall_region, closest)) {
+    direction = stall_region->direction_W;
+  } else {
+    const Eigen::Vector3d ahead = intent_.position_at(closest.time_s + 0.5) - p;
+    if (ahead.norm() > 1e-6) direction = ahead.normalized();
   }
+  const double pushing_s = state.time_s - stall_since_s_ - profile_.patience_s;
+  u += profile_.push_input * std::min(1.0, pushing_s / kPushBuildUpS) * direction;
+}
 
+void ScriptedTeacher::add_press_push(const control::RobotState& state, const TaskProgress& progress,
+                                     const PathPoint& closest, bool finished, Eigen::Vector3d& u) {
   // Pressing too lightly where the task needs force across the motion (the sponge on the
   // board): push along the force after patience. Force along the motion (pulling, pushing a
   // box, inserting) is left to the stall rule: a person does not push on into a vanished box.
-  const ForceRegion* region = intent_.force_region_at(p);
+  const ForceRegion* region = intent_.force_region_at(state.p_WE_m);
   const bool across = region != nullptr && across_motion(*region, closest);
   // The contact's force on the TCP, negated: what the robot applies along the region's direction.
   const double applied_n =
@@ -220,27 +223,43 @@ TeleopInput ScriptedTeacher::perceive(const control::RobotState& state,
   } else if (!across || finished || applied_n >= kFirmPressFraction * region->force_n) {
     light_since_s_ = -1.0;
   }
-  if (light_since_s_ >= 0.0 && state.time_s - light_since_s_ >= profile_.patience_s) {
-    const double pressing_s = state.time_s - light_since_s_ - profile_.patience_s;
-    in.u += profile_.push_input * std::min(1.0, pressing_s / kPushBuildUpS) * region->direction_W;
-  }
+  if (light_since_s_ < 0.0 || state.time_s - light_since_s_ < profile_.patience_s) return;
+  const double pressing_s = state.time_s - light_since_s_ - profile_.patience_s;
+  u += profile_.push_input * std::min(1.0, pressing_s / kPushBuildUpS) * region->direction_W;
+}
 
-  if (!in.u.isZero()) {
-    // Motor noise: a constant part and one that grows with the command (teacher_profile.hpp).
-    const double noise_sd =
-        std::hypot(profile_.input_noise, profile_.signal_dependent_noise * in.u.norm());
-    for (int axis = 0; axis < 3; ++axis) in.u[axis] += noise_sd * random_.standard_normal();
-    in.u = in.u.cwiseMax(-1.0).cwiseMin(1.0);
-    for (int axis = 0; axis < 3; ++axis) {
-      if (std::abs(in.u[axis]) < profile_.dead_band) in.u[axis] = 0.0;
-    }
+void ScriptedTeacher::add_motor_noise(Eigen::Vector3d& u) {
+  // A constant part and one that grows with the command (teacher_profile.hpp), then the knob's
+  // travel and the person's dead band.
+  const double noise_sd =
+      std::hypot(profile_.input_noise, profile_.signal_dependent_noise * u.norm());
+  for (int axis = 0; axis < 3; ++axis) u[axis] += noise_sd * random_.standard_normal();
+  u = u.cwiseMax(-1.0).cwiseMin(1.0);
+  for (int axis = 0; axis < 3; ++axis) {
+    if (std::abs(u[axis]) < profile_.dead_band) u[axis] = 0.0;
   }
+}
+
+TeleopInput ScriptedTeacher::perceive(const control::RobotState& state,
+                                      const TaskProgress& progress) {
+  TeleopInput in;
+  // Where on the intended path the robot is.
+  const PathPoint closest = closest_on_path(state.p_WE_m);
+  path_time_s_ = closest.time_s;
+  const bool at_end = at_path_end(state.p_WE_m);
+  const bool finished = progress.success || at_end;
+
+  deviation_tap(state, in.u);
+  add_stall_push(state, closest, finished, in.u);
+  add_press_push(state, progress, closest, finished, in.u);
+  if (!in.u.isZero()) add_motor_noise(in.u);
 
   // The goal button: once per arrival, when the robot comes to rest at the end of the path.
   // A robot settling there crosses the "at rest" speed a few times; a person who has labelled
   // the goal does not label it again until the robot has left the goal and come back. Not on a
   // periodic task: its skill is the cycle, and a goal label (zero attractor distance at maximum
   // stiffness) on the loop is a rest point the next loop stops at.
+  const double speed = state.V_WE.head<3>().norm();
   const bool at_rest_at_end = intent_.loops == 1 && at_end && speed < 2.0 * kStallSpeedMps;
   in.goal_pressed = at_rest_at_end && !goal_labelled_on_this_arrival_;
   if (in.goal_pressed) goal_labelled_on_this_arrival_ = true;

@@ -98,6 +98,22 @@ class ScriptedTeacher {
     TeleopInput input;
   };
   TeleopInput perceive(const control::RobotState& state, const TaskProgress& progress);
+  /// The point of the intended path closest to p: over the whole path for a single motion,
+  /// around the progress so far for a periodic one (its loops overlap in space).
+  PathPoint closest_on_path(const Eigen::Vector3d& p) const;
+  /// Whether p is at the path's end (on a periodic path, in its last loop).
+  bool at_path_end(const Eigen::Vector3d& p) const;
+  /// Sets u to the correction tap of a lasting deviation (move and wait) and says whether one is
+  /// given now.
+  bool deviation_tap(const control::RobotState& state, Eigen::Vector3d& u);
+  /// Adds the push on a robot stalled before the end, built up after the person's patience.
+  void add_stall_push(const control::RobotState& state, const PathPoint& closest, bool finished,
+                      Eigen::Vector3d& u);
+  /// Adds the push along a force region pressed too lightly, built up after patience.
+  void add_press_push(const control::RobotState& state, const TaskProgress& progress,
+                      const PathPoint& closest, bool finished, Eigen::Vector3d& u);
+  /// Motor noise on an input given, then the knob's travel and the dead band.
+  void add_motor_noise(Eigen::Vector3d& u);
 
   const Task& task_;
   TeacherProfile profile_;
