@@ -237,74 +237,76 @@ nlohmann::json evaluation_task_parameters(const RunConfig& config) {
   return parameters;
 }
 
-RunConfig parse_run_config(const nlohmann::json& run_part, const std::string& path) {
-  JsonReader root(run_part, path);
-  RunConfig c;
-  {
-    const auto& section = root.raw("task");
-    if (section.is_null()) fail_field(root.field_path("task"), "is required", section);
-    JsonReader r(section, root.field_path("task"));
-    const auto& name = r.raw("name");
-    if (!name.is_string() || name.get<std::string>().empty())
-      fail_field(r.field_path("name"), "must be a task name", name);
-    c.task = name.get<std::string>();
-    c.task_parameters = numeric_mapping(r, "parameters");
-    r.finish();
+namespace {
+
+void parse_task_section(JsonReader& root, RunConfig& c) {
+  const auto& section = root.raw("task");
+  if (section.is_null()) fail_field(root.field_path("task"), "is required", section);
+  JsonReader r(section, root.field_path("task"));
+  const auto& name = r.raw("name");
+  if (!name.is_string() || name.get<std::string>().empty())
+    fail_field(r.field_path("name"), "must be a task name", name);
+  c.task = name.get<std::string>();
+  c.task_parameters = numeric_mapping(r, "parameters");
+  r.finish();
+}
+
+void parse_teacher_section(JsonReader& root, RunConfig& c) {
+  JsonReader r(root.raw("teacher"), root.field_path("teacher"));
+  c.teacher.profiles = r.strings("profile", c.teacher.profiles);
+  c.teacher.demonstrations =
+      static_cast<int>(r.integer_at_least("demonstrations", c.teacher.demonstrations, 1, 20));
+  c.teacher.parameters = numeric_mapping(r, "parameters");
+  c.teacher.population_seed = r.seed("population_seed", c.teacher.population_seed);
+  c.teacher.demonstration_task_parameters = numeric_mapping(r, "demonstration_task_parameters");
+  r.finish();
+}
+
+void parse_robot_section(JsonReader& root, RunConfig& c) {
+  JsonReader r(root.raw("robot"), root.field_path("robot"));
+  c.robot.max_position_error_m =
+      r.number_in("max_position_error_m", c.robot.max_position_error_m, 1e-3, 10);
+  c.robot.joint_friction = r.boolean("joint_friction", c.robot.joint_friction);
+  c.robot.reflexes = control::parse_reflex_mode(
+      r.string("reflexes", control::reflex_mode_name(c.robot.reflexes)), r.field_path("reflexes"));
+  c.robot.collision_thresholds = parse_collision_thresholds(r.raw("collision_thresholds"),
+                                                            r.field_path("collision_thresholds"),
+                                                            c.robot.collision_thresholds);
+  r.finish();
+}
+
+void parse_interaction_section(JsonReader& root, RunConfig& c) {
+  JsonReader r(root.raw("interaction"), root.field_path("interaction"));
+  c.interaction.max_correction_rounds = static_cast<int>(r.integer_at_least(
+      "max_correction_rounds", c.interaction.max_correction_rounds, 0, kMaxCorrectionRounds));
+  c.interaction.duration_s = r.number_in("duration_s", c.interaction.duration_s, 0.01, 3600);
+  r.finish();
+}
+
+void parse_evaluation_section(JsonReader& root, RunConfig& c) {
+  JsonReader r(root.raw("evaluation"), root.field_path("evaluation"));
+  c.evaluation.rollouts =
+      static_cast<int>(r.integer_at_least("rollouts", c.evaluation.rollouts, 1, kMaxRollouts));
+  c.evaluation.duration_s = r.number_in("duration_s", c.evaluation.duration_s, 0.01, 3600);
+  c.evaluation.task_parameters = numeric_mapping(r, "task_parameters");
+  const auto& stabilizer = r.raw("stabilizer");
+  if (!stabilizer.is_null()) {
+    const auto names = learners::stabilizer_names();
+    if (!stabilizer.is_string() ||
+        std::find(names.begin(), names.end(), stabilizer.get<std::string>()) == names.end())
+      fail_field(r.field_path("stabilizer"), "must be a stabiliser name", stabilizer);
+    c.evaluation.stabilizer = stabilizer.get<std::string>();
   }
-  {
-    JsonReader r(root.raw("teacher"), root.field_path("teacher"));
-    c.teacher.profiles = r.strings("profile", c.teacher.profiles);
-    c.teacher.demonstrations =
-        static_cast<int>(r.integer_at_least("demonstrations", c.teacher.demonstrations, 1, 20));
-    c.teacher.parameters = numeric_mapping(r, "parameters");
-    c.teacher.population_seed = r.seed("population_seed", c.teacher.population_seed);
-    c.teacher.demonstration_task_parameters = numeric_mapping(r, "demonstration_task_parameters");
-    r.finish();
-  }
-  {
-    JsonReader r(root.raw("robot"), root.field_path("robot"));
-    c.robot.max_position_error_m =
-        r.number_in("max_position_error_m", c.robot.max_position_error_m, 1e-3, 10);
-    c.robot.joint_friction = r.boolean("joint_friction", c.robot.joint_friction);
-    c.robot.reflexes = control::parse_reflex_mode(
-        r.string("reflexes", control::reflex_mode_name(c.robot.reflexes)),
-        r.field_path("reflexes"));
-    c.robot.collision_thresholds = parse_collision_thresholds(r.raw("collision_thresholds"),
-                                                              r.field_path("collision_thresholds"),
-                                                              c.robot.collision_thresholds);
-    r.finish();
-  }
-  c.learner = parse_learner(root.raw("learner"), root.field_path("learner"), c.learner_preset);
-  {
-    JsonReader r(root.raw("interaction"), root.field_path("interaction"));
-    c.interaction.max_correction_rounds = static_cast<int>(r.integer_at_least(
-        "max_correction_rounds", c.interaction.max_correction_rounds, 0, kMaxCorrectionRounds));
-    c.interaction.duration_s = r.number_in("duration_s", c.interaction.duration_s, 0.01, 3600);
-    r.finish();
-  }
-  {
-    JsonReader r(root.raw("evaluation"), root.field_path("evaluation"));
-    c.evaluation.rollouts =
-        static_cast<int>(r.integer_at_least("rollouts", c.evaluation.rollouts, 1, kMaxRollouts));
-    c.evaluation.duration_s = r.number_in("duration_s", c.evaluation.duration_s, 0.01, 3600);
-    c.evaluation.task_parameters = numeric_mapping(r, "task_parameters");
-    const auto& stabilizer = r.raw("stabilizer");
-    if (!stabilizer.is_null()) {
-      const auto names = learners::stabilizer_names();
-      if (!stabilizer.is_string() ||
-          std::find(names.begin(), names.end(), stabilizer.get<std::string>()) == names.end())
-        fail_field(r.field_path("stabilizer"), "must be a stabiliser name", stabilizer);
-      c.evaluation.stabilizer = stabilizer.get<std::string>();
-    }
-    const auto& disturbance = r.raw("disturbance");
-    c.evaluation.disturbance = !disturbance.is_null();
-    if (c.evaluation.disturbance)
-      c.evaluation.disturbance_options =
-          parse_disturbance(disturbance, r.field_path("disturbance"));
-    r.finish();
-  }
-  root.finish();
-  // The task validates its parameters in each phase's scene; its messages name the key.
+  const auto& disturbance = r.raw("disturbance");
+  c.evaluation.disturbance = !disturbance.is_null();
+  if (c.evaluation.disturbance)
+    c.evaluation.disturbance_options = parse_disturbance(disturbance, r.field_path("disturbance"));
+  r.finish();
+}
+
+// The task validates its parameters in each phase's scene (its messages name the key), and each
+// teacher profile is built, so that a bad run fails when the config is read.
+void require_buildable(const RunConfig& c, const JsonReader& root) {
   require_task_scene(c.task, c.task_parameters, root.field_path("task"));
   require_task_scene(c.task, evaluation_task_parameters(c),
                      root.field_path("evaluation.task_parameters"));
@@ -312,42 +314,28 @@ RunConfig parse_run_config(const nlohmann::json& run_part, const std::string& pa
                      root.field_path("teacher.demonstration_task_parameters"));
   for (std::size_t k = 0; k < c.teacher.profiles.size(); ++k)
     teacher_for_run(c.teacher, k, root.field_path("teacher"));
+}
+
+}  // namespace
+
+RunConfig parse_run_config(const nlohmann::json& run_part, const std::string& path) {
+  JsonReader root(run_part, path);
+  RunConfig c;
+  parse_task_section(root, c);
+  parse_teacher_section(root, c);
+  parse_robot_section(root, c);
+  c.learner = parse_learner(root.raw("learner"), root.field_path("learner"), c.learner_preset);
+  parse_interaction_section(root, c);
+  parse_evaluation_section(root, c);
+  root.finish();
+  require_buildable(c, root);
   return c;
 }
 
-ExperimentDefinition parse_experiment(const nlohmann::json& original, const std::string& source,
-                                      bool quick) {
-  require(original.is_object(), source, ": an experiment must be a mapping, got ",
-          JsonText(original));
-  nlohmann::json document = original;
-  if (quick) {
-    const auto it = original.find("quick");
-    if (it != original.end() && !it->is_null()) {
-      if (!it->is_object()) fail_field("quick", "must be a mapping (a patch of this file)", *it);
-      nlohmann::json patch = *it;
-      patch.erase("quick");
-      document.merge_patch(patch);
-    }
-  }
-  ExperimentDefinition e;
-  e.source = source;
-  e.quick = quick;
-  e.document = document;
-  JsonReader top(document, "");
-  e.name = top.string("name", "");
-  if (e.name.empty()) fail_field("name", "is required", nullptr);
-  // The name is the experiment's folder under --out: no separators, no "..".
-  if (!is_folder_name(e.name))
-    fail_field("name", "may use letters, digits, - _ . (not first: .), as a folder name", e.name);
-  e.description = top.has("description") ? top.string("description", "") : "";
-  top.raw("quick");
-  for (const char* key : {"task", "teacher", "learner", "robot", "interaction", "evaluation"}) {
-    const auto& section = top.raw(key);
-    if (!section.is_null()) e.run_part[key] = section;
-  }
-  const RunConfig base = parse_run_config(e.run_part, "");
+namespace {
 
-  // seeds: a list, or {first, count}
+// seeds: a list, or {first, count}; no seed twice.
+void parse_seeds(JsonReader& top, ExperimentDefinition& e) {
   const auto& seeds = top.raw("seeds");
   if (seeds.is_array()) {
     e.seeds.clear();
@@ -372,7 +360,10 @@ ExperimentDefinition parse_experiment(const nlohmann::json& original, const std:
   std::sort(sorted.begin(), sorted.end());
   if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
     fail_field("seeds", "must not repeat a seed", seeds);
+}
 
+// variants: name -> patch of the run, each checked as a run; one "default" when absent.
+void parse_variants(JsonReader& top, ExperimentDefinition& e) {
   const auto& variants = top.raw("variants");
   if (!variants.is_null()) {
     if (!variants.is_object() || variants.empty())
@@ -389,7 +380,11 @@ ExperimentDefinition parse_experiment(const nlohmann::json& original, const std:
   } else {
     e.variants.push_back({"default", nlohmann::json::object()});
   }
+}
 
+// sweep: dotted path -> list of values, or level name -> patch; every point checked as a run
+// with every variant.
+void parse_sweep(JsonReader& top, ExperimentDefinition& e) {
   const auto& sweep = top.raw("sweep");
   if (!sweep.is_null()) {
     if (!sweep.is_object()) fail_field("sweep", "must be a mapping of dotted path to list", sweep);
@@ -424,6 +419,45 @@ ExperimentDefinition parse_experiment(const nlohmann::json& original, const std:
       e.sweep.push_back(std::move(axis));
     }
   }
+}
+
+}  // namespace
+
+ExperimentDefinition parse_experiment(const nlohmann::json& original, const std::string& source,
+                                      bool quick) {
+  require(original.is_object(), source, ": an experiment must be a mapping, got ",
+          JsonText(original));
+  nlohmann::json document = original;
+  if (quick) {
+    const auto it = original.find("quick");
+    if (it != original.end() && !it->is_null()) {
+      if (!it->is_object()) fail_field("quick", "must be a mapping (a patch of this file)", *it);
+      nlohmann::json patch = *it;
+      patch.erase("quick");
+      document.merge_patch(patch);
+    }
+  }
+  ExperimentDefinition e;
+  e.source = source;
+  e.quick = quick;
+  e.document = document;
+  JsonReader top(document, "");
+  e.name = top.string("name", "");
+  if (e.name.empty()) fail_field("name", "is required", nullptr);
+  // The name is the experiment's folder under --out: no separators, no "..".
+  if (!is_folder_name(e.name))
+    fail_field("name", "may use letters, digits, - _ . (not first: .), as a folder name", e.name);
+  e.description = top.has("description") ? top.string("description", "") : "";
+  top.raw("quick");
+  for (const char* key : {"task", "teacher", "learner", "robot", "interaction", "evaluation"}) {
+    const auto& section = top.raw(key);
+    if (!section.is_null()) e.run_part[key] = section;
+  }
+  const RunConfig base = parse_run_config(e.run_part, "");
+
+  parse_seeds(top, e);
+  parse_variants(top, e);
+  parse_sweep(top, e);
   std::map<std::string, std::vector<nlohmann::json>> axes;
   for (const auto& v : e.variants) axes["variant"].push_back(v.name);
   for (const auto& axis : e.sweep)
