@@ -9,6 +9,7 @@
 #include "experiments/json_reader.hpp"
 #include "experiments/teacher_selection.hpp"
 #include "experiments/yaml_json.hpp"
+#include "learners/config_field_error.hpp"
 #include "learners/config_io.hpp"
 #include "learners/stabilizer.hpp"
 #include "tasks/task_registry.hpp"
@@ -68,26 +69,6 @@ control::CollisionThresholds parse_collision_thresholds(const nlohmann::json& ra
   return fallback;
 }
 
-// The learner's messages read "learner config: <field> <rule>"; say it as "<path>.<field>: <rule>".
-[[noreturn]] void rethrow_learner_error(const InvalidInput& e, const std::string& path) {
-  std::string message = e.what();
-  const std::string prefix = "learner config: ";
-  if (message.rfind(prefix, 0) == 0) {
-    message = message.substr(prefix.size());
-    const auto space = message.find(' ');
-    const std::string field = message.substr(0, space);
-    // Only a lower-case identifier is a field name ("need min <= mean …" is a sentence).
-    const bool is_field = !field.empty() && std::all_of(field.begin(), field.end(), [](char c) {
-      return (c >= 'a' && c <= 'z') || c == '_' || (c >= '0' && c <= '9');
-    });
-    if (is_field && space != std::string::npos && field != "need" && field != "the" &&
-        field != "unknown") {
-      throw InvalidInput(join_path(path, field) + ": " + message.substr(space + 1));
-    }
-  }
-  throw InvalidInput(path + ": " + message);
-}
-
 learners::LearnerConfig parse_learner(const nlohmann::json& section, const std::string& path,
                                       std::string& preset) {
   JsonReader reader(section, path);
@@ -102,8 +83,10 @@ learners::LearnerConfig parse_learner(const nlohmann::json& section, const std::
   fields.erase("preset");
   try {
     return learners::config_from_json(fields, base);
+  } catch (const learners::InvalidField& e) {
+    throw InvalidInput(join_path(path, e.field()) + ": " + e.rule());
   } catch (const InvalidInput& e) {
-    rethrow_learner_error(e, path);
+    throw InvalidInput(path + ": " + e.what());
   }
 }
 

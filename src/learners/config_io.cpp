@@ -11,6 +11,7 @@
 #include "common/config_text.hpp"
 #include "common/errors.hpp"
 #include "common/json_text.hpp"
+#include "learners/config_field_error.hpp"
 
 namespace ilosa::learners {
 namespace {
@@ -78,8 +79,7 @@ Field& find_field(std::vector<Field>& all, const std::string& key) {
 void assign_from_json(const Field& field, const nlohmann::json& value) {
   const std::string name = field.name;
   auto fail = [&](const char* expected) {
-    throw InvalidInput("learner config: " + name + " must be " + expected + ", got " +
-                       JsonText(value).str());
+    throw InvalidField(name, std::string("must be ") + expected + ", got " + JsonText(value).str());
   };
   std::visit(
       [&](auto* target) {
@@ -107,7 +107,7 @@ void assign_from_json(const Field& field, const nlohmann::json& value) {
 // YAML scalars carry no type: read them as the field's type.
 void assign_from_yaml(const Field& field, const YAML::Node& node) {
   const std::string name = field.name;
-  require(node.IsScalar(), "learner config: ", name, " must be a scalar");
+  require_field(node.IsScalar(), name, "must be a scalar");
   const std::string text = node.Scalar();
   std::visit(
       [&](auto* target) {
@@ -115,8 +115,7 @@ void assign_from_yaml(const Field& field, const YAML::Node& node) {
         try {
           *target = node.as<T>();
         } catch (const YAML::Exception&) {
-          throw InvalidInput("learner config: " + name + " has a value of the wrong type: '" +
-                             text + "'");
+          throw InvalidField(name, "has a value of the wrong type: '" + text + "'");
         }
       },
       field.ref);

@@ -275,3 +275,31 @@ TEST(ExperimentsConfig, SetAtPathCreatesMappings) {
 
 }  // namespace
 }  // namespace ilosa::experiments
+
+namespace ilosa::experiments {
+namespace {
+
+// The learner's field errors come under the learner section's path with the field the learner
+// names (carried by learners::InvalidField, not read back out of the message); its other
+// messages (a rule between fields, an unknown key) come whole under the section's path.
+TEST(ExperimentConfig, LearnerErrorsComeUnderTheLearnerSectionsPath) {
+  EXPECT_EQ(error_of(kBase + "learner: {inducing: 0}\n"), "learner.inducing: must be >= 1, got 0");
+  EXPECT_EQ(error_of(kBase + "learner: {inducing: 2.5}\n"),
+            "learner.inducing: must be an integer, got 2.5");
+  EXPECT_EQ(error_of(kBase + "learner: {update_rule: pseudo-inversee}\n")
+                .rfind("learner.update_rule: must be one of ", 0),
+            0u);
+  EXPECT_EQ(error_of(kBase + "learner: {min_stiffness_increment_n_per_m: 5, "
+                             "max_stiffness_increment_n_per_m: 1}\n"),
+            "learner.min_stiffness_increment_n_per_m: (5) must be <= "
+            "max_stiffness_increment_n_per_m (1)");
+  EXPECT_EQ(error_of(kBase + "learner: {min_stiffness_n_per_m: 900}\n")
+                .rfind("learner: learner config: need min_stiffness_n_per_m <= ", 0),
+            0u);
+  EXPECT_EQ(error_of(kBase + "learner: {unknown_field: 1}\n")
+                .rfind("learner: learner config: unknown key 'unknown_field'", 0),
+            0u);
+}
+
+}  // namespace
+}  // namespace ilosa::experiments

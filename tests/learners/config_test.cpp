@@ -6,6 +6,7 @@
 #include "temp_files.hpp"
 
 #include "common/errors.hpp"
+#include "learners/config_field_error.hpp"
 #include "learners/config_io.hpp"
 #include "learners/learner_config.hpp"
 
@@ -152,6 +153,25 @@ TEST(ConfigIo, AKeyThatIsAListOrMappingIsAnError) {
   std::ofstream(path) << "? {theta: 1}\n: 0.4\n";
   EXPECT_THAT([&] { read_config_file(path); },
               ::testing::ThrowsMessage<InvalidInput>(HasSubstr("line 1")));
+}
+
+}  // namespace
+}  // namespace ilosa::learners
+
+namespace ilosa::learners {
+namespace {
+
+TEST(LearnerConfig, AFieldErrorCarriesItsFieldAndRule) {
+  LearnerConfig config;
+  config.optimizer_restarts = -1;
+  try {
+    config.validate();
+    FAIL() << "a negative optimizer_restarts was accepted";
+  } catch (const InvalidField& e) {
+    EXPECT_EQ(e.field(), "optimizer_restarts");
+    EXPECT_EQ(e.rule(), "must be >= 0, got -1");
+    EXPECT_STREQ(e.what(), "learner config: optimizer_restarts must be >= 0, got -1");
+  }
 }
 
 }  // namespace
