@@ -291,7 +291,20 @@ void IlosaLearner::add_point(const Eigen::Vector3d& x, const Eigen::Ref<const Ei
   ++n_;
 }
 
-void IlosaLearner::change_targets(const Eigen::Ref<const Eigen::VectorXd>& epsilon) {
+// How a clipped rank-one change w εᵀ reaches the GP, per output column, in the cheapest of
+// three ways:
+//  * rank-one: w ε_c, except in the few rows that clipping changed;
+//  * sparse: only a few rows changed at all (ΔK targets held at a limit clip back everywhere);
+//  * general: clipping touched many rows but left others changed (one K⁻¹ product).
+// Rows outside a rank-one or sparse description are corrected one by one with a column of
+// K⁻¹ (O(N P) each); the general columns go through one matrix-vector product each.
+struct IlosaLearner::ClippedChange {
+  Eigen::Matrix<double, kOutputs, 1> rank_one_epsilon;  // ε, 0 in the columns not rank one
+  std::array<bool, kOutputs> general{};
+  bool any_general = false;
+};
+
+CorrectionContext IlosaLearner::correction_context() {
   const double prior = policy_gp_->kernel().prior_variance() + policy_gp_->observation_noise();
   // A(ξ, x)ᵀ = c(x) with μ(x) = c(x)ᵀY. A regressor with point weights (the exact GP's
   // (K + σn² I)⁻¹k*) computed it in the step at x (predict_at); the others compute it here
@@ -299,11 +312,15 @@ void IlosaLearner::change_targets(const Eigen::Ref<const Eigen::VectorXd>& epsil
   // (resize_workspaces), so that a misuse shows.
   if (!point_weights_ && rule_->uses_posterior_weights())
     policy_gp_->mean_weights(last_x_, mean_weights_.head(n_));
-  const CorrectionContext context{k_star_.head(n_),
-                                  point_weights_
-                                      ? policy_gp_->last_point_weights()
-                                      : Eigen::Ref<const Eigen::VectorXd>(mean_weights_.head(n_)),
-                                  prior};
+  return CorrectionContext{k_star_.head(n_),
+                           point_weights_
+                               ? policy_gp_->last_point_weights()
+                               : Eigen::Ref<const Eigen::VectorXd>(mean_weights_.head(n_)),
+                           prior};
+}
+
+bool IlosaLearner::propose_target_change(const CorrectionContext& context,
+                                         const Eigen::Ref<const Eigen::VectorXd>& epsilon) {
   auto dY = dY_.topRows(n_);
   auto w = w_.head(n_);
   const bool rank_one = rule_->target_direction(context, w);
@@ -312,8 +329,82 @@ void IlosaLearner::change_targets(const Eigen::Ref<const Eigen::VectorXd>& epsil
   } else {
     rule_->target_change(context, epsilon, dY);
   }
+  return rank_one;
+}
+
+IlosaLearner::ClippedChange IlosaLearner::describe_clipped_change(
+    const Eigen::Ref<const Eigen::VectorXd>& epsilon) {
+  const auto dY = dY_.topRows(n_);  // the clipped targets
+  const auto Y = Y_.topRows(n_);
+  const auto unclipped = unclipped_.topRows(n_);
+  const Eigen::Index few_rows = std::max<Eigen::Index>(1, n_ / 16);
+  ClippedChange change;
+  change.rank_one_epsilon = epsilon;
+  for (Eigen::Index c = 0; c < kOutputs; ++c) {
+    Eigen::Index clipped = 0, changed = 0;
+    for (Eigen::Index j = 0; j < n_; ++j) {
+      clipped += dY(j, c) != unclipped(j, c);
+      changed += dY(j, c) != Y(j, c);
+    }
+    if (clipped <= changed && clipped <= few_rows) continue;  // rank-one
+    change.rank_one_epsilon(c) = 0;
+    change.general[c] = changed > few_rows;
+    change.any_general = change.any_general || change.general[c];
+  }
+  clipped_rows_.clear();
+  for (Eigen::Index j = 0; j < n_; ++j) {
+    for (Eigen::Index c = 0; c < kOutputs; ++c) {
+      if (change.general[c]) continue;
+      const bool described =
+          change.rank_one_epsilon(c) != 0 ? dY(j, c) == unclipped(j, c) : dY(j, c) == Y(j, c);
+      if (!described) {
+        clipped_rows_.push_back(j);
+        break;
+      }
+    }
+  }
+  return change;
+}
+
+void IlosaLearner::apply_clipped_change(const CorrectionContext& context,
+                                        const ClippedChange& change) {
+  const auto dY = dY_.topRows(n_);  // the change made
+  const auto w = w_.head(n_);
+  if (!change.rank_one_epsilon.isZero()) {
+    // A rule's solved direction K⁻¹w comes from the point weights K⁻¹k*.
+    auto K_inverse_w = solved_w_.head(n_);
+    if (point_weights_ && rule_->solved_direction(context, K_inverse_w)) {
+      policy_gp_->add_solved_rank_one_to_targets(w, K_inverse_w, change.rank_one_epsilon);
+    } else {
+      policy_gp_->add_rank_one_to_targets(w, change.rank_one_epsilon);  // exact: α += K⁻¹w εᵀ
+    }
+  }
+  for (const Eigen::Index j : clipped_rows_) {
+    extra_row_ = dY.row(j).transpose() - w(j) * change.rank_one_epsilon;
+    for (Eigen::Index c = 0; c < kOutputs; ++c) {
+      if (change.general[c]) extra_row_(c) = 0;
+    }
+    policy_gp_->add_to_target_row(j, extra_row_);
+  }
+  if (change.any_general) {
+    auto general_change = unclipped_.topRows(n_);  // workspace: the general columns of dY only
+    for (Eigen::Index c = 0; c < kOutputs; ++c) {
+      if (change.general[c]) {
+        general_change.col(c) = dY.col(c);
+      } else {
+        general_change.col(c).setZero();
+      }
+    }
+    policy_gp_->add_to_targets(general_change);  // the exact GP skips the zero columns
+  }
+}
+
+void IlosaLearner::change_targets(const Eigen::Ref<const Eigen::VectorXd>& epsilon) {
+  const CorrectionContext context = correction_context();
+  const bool rank_one = propose_target_change(context, epsilon);
   // Clip the updated targets to the output limits; dY becomes the change actually made.
   auto Y = Y_.topRows(n_);
+  auto dY = dY_.topRows(n_);
   auto unclipped = unclipped_.topRows(n_);
   unclipped = Y + dY;
   dY = unclipped;
@@ -324,68 +415,10 @@ void IlosaLearner::change_targets(const Eigen::Ref<const Eigen::VectorXd>& epsil
     policy_gp_->add_to_targets(dY);
     return;
   }
-  // Describe each output column's change in the cheapest of three ways:
-  //  * rank-one: w ε_c, except in the few rows that clipping changed;
-  //  * sparse: only a few rows changed at all (ΔK targets held at a limit clip back everywhere);
-  //  * general: clipping touched many rows but left others changed (one K⁻¹ product).
-  // Rows outside a rank-one or sparse description are corrected one by one with a column of
-  // K⁻¹ (O(N P) each); the general columns go through one matrix-vector product each.
-  const Eigen::Index few_rows = std::max<Eigen::Index>(1, n_ / 16);
-  Eigen::Matrix<double, kOutputs, 1> rank_one_epsilon = epsilon;
-  std::array<bool, kOutputs> general{};
-  bool any_general = false;
-  for (Eigen::Index c = 0; c < kOutputs; ++c) {
-    Eigen::Index clipped = 0, changed = 0;
-    for (Eigen::Index j = 0; j < n_; ++j) {
-      clipped += dY(j, c) != unclipped(j, c);
-      changed += dY(j, c) != Y(j, c);
-    }
-    if (clipped <= changed && clipped <= few_rows) continue;  // rank-one
-    rank_one_epsilon(c) = 0;
-    general[c] = changed > few_rows;
-    any_general = any_general || general[c];
-  }
-  clipped_rows_.clear();
-  for (Eigen::Index j = 0; j < n_; ++j) {
-    for (Eigen::Index c = 0; c < kOutputs; ++c) {
-      if (general[c]) continue;
-      const bool described =
-          rank_one_epsilon(c) != 0 ? dY(j, c) == unclipped(j, c) : dY(j, c) == Y(j, c);
-      if (!described) {
-        clipped_rows_.push_back(j);
-        break;
-      }
-    }
-  }
+  const ClippedChange change = describe_clipped_change(epsilon);
   dY -= Y;
   Y += dY;
-  if (!rank_one_epsilon.isZero()) {
-    // A rule's solved direction K⁻¹w comes from the point weights K⁻¹k*.
-    auto K_inverse_w = solved_w_.head(n_);
-    if (point_weights_ && rule_->solved_direction(context, K_inverse_w)) {
-      policy_gp_->add_solved_rank_one_to_targets(w, K_inverse_w, rank_one_epsilon);
-    } else {
-      policy_gp_->add_rank_one_to_targets(w, rank_one_epsilon);  // exact: α += K⁻¹w εᵀ
-    }
-  }
-  for (const Eigen::Index j : clipped_rows_) {
-    extra_row_ = dY.row(j).transpose() - w(j) * rank_one_epsilon;
-    for (Eigen::Index c = 0; c < kOutputs; ++c) {
-      if (general[c]) extra_row_(c) = 0;
-    }
-    policy_gp_->add_to_target_row(j, extra_row_);
-  }
-  if (any_general) {
-    auto general_change = unclipped;  // reused as workspace: the general columns of dY only
-    for (Eigen::Index c = 0; c < kOutputs; ++c) {
-      if (general[c]) {
-        general_change.col(c) = dY.col(c);
-      } else {
-        general_change.col(c).setZero();
-      }
-    }
-    policy_gp_->add_to_targets(general_change);  // the exact GP skips the zero columns
-  }
+  apply_clipped_change(context, change);
 }
 
 Eigen::Vector4d IlosaLearner::sample_orientation(Eigen::Index i) const {

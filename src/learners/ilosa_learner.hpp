@@ -150,7 +150,20 @@ class IlosaLearner {
   void resize_workspaces(Eigen::Index capacity);
   void predict_at(const Eigen::Vector3d& x);
   void add_point(const Eigen::Vector3d& x, const Eigen::Ref<const Eigen::VectorXd>& y);
+  /// Changes the policy GP's targets by the rule's answer to the correction ε, clipped to the
+  /// output limits, in the cheapest way the clipping leaves (ClippedChange).
   void change_targets(const Eigen::Ref<const Eigen::VectorXd>& epsilon);
+  struct ClippedChange;
+  /// The rule's inputs at the last step: k*, the posterior weights c(x), Σ_max.
+  CorrectionContext correction_context();
+  /// The rule's change of the targets into dY_ (and its direction w_ when it is rank one w εᵀ,
+  /// which it returns).
+  bool propose_target_change(const CorrectionContext& context,
+                             const Eigen::Ref<const Eigen::VectorXd>& epsilon);
+  /// How the clipped targets in dY_ differ from the rank-one change (clipped_rows_ too).
+  ClippedChange describe_clipped_change(const Eigen::Ref<const Eigen::VectorXd>& epsilon);
+  /// Applies the change dY_ (already added to Y_) to the GP as `change` describes it.
+  void apply_clipped_change(const CorrectionContext& context, const ClippedChange& change);
   void clip_targets(Eigen::Ref<Eigen::MatrixXd> Y) const;
 
   LearnerConfig config_;
