@@ -30,6 +30,8 @@ class SessionWorld {
   virtual void set_wrist(bool holding, const Eigen::Quaterniond& Q_WE) = 0;
   /// The task, for display (its intent and progress), or nullptr.
   virtual const tasks::Task* task() const = 0;
+  /// The simulated robot with its scene, for display (the scene's contents, the bodies' poses).
+  virtual const control::SimbodyPanda& simulation() const = 0;
 
  protected:
   SessionWorld() = default;

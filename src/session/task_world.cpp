@@ -52,6 +52,7 @@ class TaskWorld final : public SessionWorld {
     hand_->Q_WE_ = Q_WE.normalized();
   }
   const tasks::Task* task() const override { return task_.get(); }
+  const control::SimbodyPanda& simulation() const override { return robot_; }
 
  private:
   std::unique_ptr<tasks::Task> task_;

@@ -99,9 +99,9 @@ RunPlayback::RunPlayback(const std::string& run_dir) : impl_(std::make_unique<Im
   } catch (const InvalidInput& e) {
     throw InvalidInput(detail::concat(metrics_path, ": config.task: ", e.what()));
   }
-  const auto* sim = dynamic_cast<const control::SimbodyPanda*>(session->robot());
-  ILOSA_DEMAND(sim != nullptr);
-  scene_ = scene_json(sim->scene_contents(), session->world()->task());
+  const session::SessionWorld* world = session->world();
+  ILOSA_DEMAND(world != nullptr);  // a simulated session always has one
+  scene_ = scene_json(world->simulation().scene_contents(), world->task());
 
   const CsvTable table = CsvTable::read(series_path);
   try {

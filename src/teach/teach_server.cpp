@@ -54,10 +54,10 @@ class TeachServer::Impl {
   Impl(std::unique_ptr<session::TeachingSession> s, session::SessionSetup setup_in, ServerOptions o)
       : session(std::move(s)), setup(std::move(setup_in)), options(std::move(o)) {
     options.validate();
-    const auto* sim = dynamic_cast<const control::SimbodyPanda*>(session->robot());
-    scene = sim ? scene_json(sim->scene_contents(),
-                             session->world() ? session->world()->task() : nullptr)
-                : nlohmann::json::object();
+    // Only a simulated robot has a world (session_world.hpp), and with it a scene to draw.
+    const session::SessionWorld* world = session->world();
+    scene = world ? scene_json(world->simulation().scene_contents(), world->task())
+                  : nlohmann::json::object();
     take_snapshot();
     loop =
         std::make_unique<RealtimeLoop>(*session, lock, options.speed, [this] { take_snapshot(); });
@@ -67,8 +67,8 @@ class TeachServer::Impl {
 
   // Under the session's lock: what the stream and the state requests read without it.
   void take_snapshot() {
-    const auto* sim = dynamic_cast<const control::SimbodyPanda*>(session->robot());
-    nlohmann::json bodies = sim ? body_poses_json(*sim) : nlohmann::json::array();
+    const session::SessionWorld* world = session->world();
+    nlohmann::json bodies = world ? body_poses_json(world->simulation()) : nlohmann::json::array();
     {
       std::lock_guard<std::mutex> guard(snapshot_lock);
       snapshot = session->view();

@@ -53,6 +53,17 @@ void teach(TeachingSession& s) {
   s.finish_log();
 }
 
+// A front end finds the scene to draw through the session's world, which only a simulated
+// robot has: it is the session's own robot, and an external robot's session has no world.
+TEST(TeachingSession, ASimulatedSessionsWorldIsItsRobotAndAnExternalOneHasNone) {
+  SessionSetup setup;
+  auto simulated = make_simulated_session(setup);
+  ASSERT_NE(simulated->world(), nullptr);
+  EXPECT_EQ(static_cast<const control::Robot*>(&simulated->world()->simulation()),
+            simulated->robot());
+  EXPECT_EQ(make_external_session(setup)->world(), nullptr);
+}
+
 TEST(TeachingSession, RefusesCommandsThePhaseDoesNotAllowAndLogsNothing) {
   SessionSetup setup;
   auto s = make_simulated_session(setup);
