@@ -67,6 +67,7 @@ void TableForce::calcForce(const SimTK::State& state,
                            SimTK::Vector_<SimTK::Vec3>& /*particle_forces*/,
                            SimTK::Vector& /*mobility_forces*/) const {
   for (Eigen::Vector3d& f : box_forces_) f.setZero();
+  for (Eigen::Vector3d& f : body_box_forces_) f.setZero();
   for (const CollisionSphere& sphere : spheres_) {
     const SimTK::MobilizedBody& link = joints_[sphere.link - 1];
     const SimTK::Transform& X_WL = link.getBodyTransform(state);
@@ -80,6 +81,7 @@ void TableForce::calcForce(const SimTK::State& state,
       link.applyForceToBodyPoint(state, X_WL.shiftBaseStationToFrame(contact_W), to_simtk(f),
                                  body_forces);
     }
+    if (!sphere.collides_with_boxes) continue;
     for (std::size_t b = 0; b < boxes_.size(); ++b) {
       const Eigen::Vector3d c = to_eigen(c_W);
       const ObstacleBox& box = boxes_[b];
@@ -93,6 +95,28 @@ void TableForce::calcForce(const SimTK::State& state,
       link.applyForceToBodyPoint(state, X_WL.shiftBaseStationToFrame(to_simtk(contact.p_W)),
                                  to_simtk(contact.f_W), body_forces);
       box_forces_[b] += contact.f_W;
+    }
+    for (std::size_t b = 0; b < body_boxes_.size(); ++b) {
+      // The same contact in the box's body frame, on the sphere's velocity relative to the
+      // box's material point at its centre; the box gets the opposite force.
+      const BodyBox& body_box = body_boxes_[b];
+      const SimTK::Transform& X_WB = body_box.body.getBodyTransform(state);
+      const SimTK::Vec3 c_B = X_WB.shiftBaseStationToFrame(c_W);
+      const ObstacleBox& box = body_box.box_B;
+      const Eigen::Vector3d c = to_eigen(c_B);
+      if (((c - box.min_W_m).array() < -sphere.radius_m).any() ||
+          ((c - box.max_W_m).array() > sphere.radius_m).any())
+        continue;
+      const SimTK::Vec3 v_W = link.findStationVelocityInGround(state, p_L) -
+                              body_box.body.findStationVelocityInGround(state, c_B);
+      const SphereContact contact =
+          obstacle_force_on_sphere(box, c, sphere.radius_m, to_eigen(~X_WB.R() * v_W));
+      if (contact.f_W.isZero()) continue;
+      const SimTK::Vec3 f_W = X_WB.R() * to_simtk(contact.f_W);
+      const SimTK::Vec3 p_W = X_WB.shiftFrameStationToBase(to_simtk(contact.p_W));
+      link.applyForceToBodyPoint(state, X_WL.shiftBaseStationToFrame(p_W), f_W, body_forces);
+      body_box.body.applyForceToBodyPoint(state, to_simtk(contact.p_W), -f_W, body_forces);
+      body_box_forces_[b] += to_eigen(f_W);
     }
   }
 }

@@ -88,8 +88,9 @@ SimbodyPanda::Impl::Impl(SimbodyPanda& owner_in, const SimbodyPandaOptions& opti
   SimTK::Force::Custom(forces, new detail::ActuationForce(actuation, joints, scene.X_7E.p()));
   if (options.table.enabled) {
     table_spheres = options.table.spheres;
-    SimTK::Force::Custom(forces, new detail::TableForce(options.table, joints, table_spheres,
-                                                        obstacle_boxes, obstacle_forces));
+    SimTK::Force::Custom(
+        forces, new detail::TableForce(options.table, joints, table_spheres, obstacle_boxes,
+                                       obstacle_forces, body_boxes, body_box_forces));
   }
   fixed_clique = SimTK::ContactSurface::createNewContactClique();
 
@@ -399,7 +400,8 @@ void SimbodyPanda::set_joint_state(const Vector7d& q_rad, const Vector7d& qd_rad
   m.robot_state.tau_J_d_nm.setZero();
 }
 
-void SimbodyPanda::add_held_sphere(const Eigen::Vector3d& p_E_m, double radius_m) {
+void SimbodyPanda::add_held_sphere(const Eigen::Vector3d& p_E_m, double radius_m,
+                                   bool collides_with_boxes) {
   Impl& m = *impl_;
   m.require_scene_open("held spheres");
   require(p_E_m.allFinite() && radius_m > 0.0 && radius_m < 0.5,
@@ -407,7 +409,7 @@ void SimbodyPanda::add_held_sphere(const Eigen::Vector3d& p_E_m, double radius_m
           radius_m);
   require(m.options.table.enabled, "simbody panda: a held sphere needs the table (table.enabled)");
   const Eigen::Vector3d p_7 = m.nominal.X_7E() * p_E_m;
-  m.table_spheres.push_back(CollisionSphere{kNumJoints, p_7, radius_m});
+  m.table_spheres.push_back(CollisionSphere{kNumJoints, p_7, radius_m, collides_with_boxes});
 }
 
 int SimbodyPanda::add_obstacle_box(const ObstacleBox& box) {
@@ -425,6 +427,25 @@ Eigen::Vector3d SimbodyPanda::obstacle_force_W(int index) const {
   require(index >= 0 && index < static_cast<int>(impl_->obstacle_forces.size()),
           "simbody panda: no obstacle box ", index);
   return impl_->obstacle_forces[index];
+}
+
+int SimbodyPanda::add_body_box(BodyId body, const ObstacleBox& box_B) {
+  Impl& m = *impl_;
+  m.require_scene_open("body boxes");
+  box_B.validate();
+  require(m.options.table.enabled,
+          "simbody panda: a body box needs the table's spheres (table.enabled)");
+  require(body >= 0 && static_cast<std::size_t>(body) < m.scene.bodies.size(),
+          "simbody panda: a body box needs a scene body, got id ", body);
+  m.body_boxes.push_back(detail::BodyBox{m.scene.mobod(body), box_B});
+  m.body_box_forces.push_back(Eigen::Vector3d::Zero());
+  return static_cast<int>(m.body_boxes.size()) - 1;
+}
+
+Eigen::Vector3d SimbodyPanda::body_box_force_W(int index) const {
+  require(index >= 0 && index < static_cast<int>(impl_->body_box_forces.size()),
+          "simbody panda: no body box ", index);
+  return impl_->body_box_forces[index];
 }
 
 const std::optional<Reflex>& SimbodyPanda::reflex() const { return impl_->reflex; }

@@ -129,13 +129,22 @@ class SimbodyPanda final : public Robot {
 
   /// A sphere on the held object (centre in the TCP frame E) that the table stops too, e.g. a
   /// plug's tip; before the first run().
-  void add_held_sphere(const Eigen::Vector3d& p_E_m, double radius_m);
+  /// `collides_with_boxes` false: the table only (a tool whose contact the task models itself).
+  void add_held_sphere(const Eigen::Vector3d& p_E_m, double radius_m,
+                       bool collides_with_boxes = true);
 
   /// A box fixed in W that every link's sphere and the held spheres collide with (table.hpp),
   /// before the first run(); returns its index.
   int add_obstacle_box(const ObstacleBox& box);
   /// The box's force on the arm and what it holds at the last force evaluation (N, in W).
   Eigen::Vector3d obstacle_force_W(int index) const;
+
+  /// A box on a free scene body (`box_B` along the body's axes, in its frame: a box to push)
+  /// that every link's sphere and the held spheres collide with as with an obstacle box; the
+  /// opposite force acts on the body. Before the first run(); returns its index.
+  int add_body_box(BodyId body, const ObstacleBox& box_B);
+  /// The body box's force on the arm and what it holds at the last force evaluation (N, in W).
+  Eigen::Vector3d body_box_force_W(int index) const;
 
   /// The reflex that stopped the arm, if one did since the last set_joint_state.
   const std::optional<Reflex>& reflex() const;

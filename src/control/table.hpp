@@ -16,6 +16,9 @@ struct CollisionSphere {
   int link = 7;
   Eigen::Vector3d p_L_m = Eigen::Vector3d::Zero();
   double radius_m = 0.05;
+  /// false: the table only, not the obstacle and body boxes (a held tool whose contact with a
+  /// task's object the task models itself, e.g. push-box's pusher).
+  bool collides_with_boxes = true;
 };
 
 /// Spheres that bound the Panda from the elbow to the fingertips (the shoulder and the upper

@@ -23,7 +23,10 @@ std::vector<ParameterSpec> push_box_specs() {
       {"push_distance_m", 0.25, 0.05, 0.5, "the goal is this far along +y from the start (m)"},
       {"goal_tolerance_m", 0.03, 0.005, 0.2, "success radius of the box centre (m)"},
       {"approach_gap_m", 0.03, 0.0, 0.2, "start gap between the pusher and the box face (m)"},
-      {"pusher_radius_m", 0.015, 0.005, 0.05, "radius of the contact sphere at the TCP (m)"},
+      {"pusher_radius_m", 0.015, 0.005, 0.05, "radius of the pusher's contact sphere (m)"},
+      {"pusher_offset_m", 0.07, 0.0, 0.2,
+       "the pusher's centre beyond the TCP along the tool axis: a push stick held in the "
+       "gripper (m); 0 pushes with the fingertips"},
       {"pusher_stiffness_n_per_m", 2e4, 1e3, 1e5, "pusher–box contact spring (N/m)"},
       {"pusher_friction", 0.2, 0.0, 1.0, "pusher–box friction coefficient"},
       {"remove_box_at_s", -1.0, -1.0, 600.0,
@@ -94,10 +97,14 @@ class PushBoxTask final : public Task {
     half_ = p.get("box_half_size_m");
     const double z = p.get("table_z_m") + half_;
     box_start_W_ = Eigen::Vector3d(p.get("box_x_m"), p.get("box_y_m"), z);
+    // The pusher hangs below the TCP along the tool axis (pointing down) and pushes at the
+    // box's mid-height; the TCP path is the pusher's, raised by the offset.
+    const Eigen::Vector3d up(0, 0, p.get("pusher_offset_m"));
     goal_W_ = box_start_W_ + Eigen::Vector3d(0, p.get("push_distance_m"), 0);
     const double contact_offset = half_ + p.get("pusher_radius_m");
-    tcp_start_W_ = box_start_W_ - Eigen::Vector3d(0, contact_offset + p.get("approach_gap_m"), 0);
-    tcp_end_W_ = goal_W_ - Eigen::Vector3d(0, contact_offset, 0);
+    tcp_start_W_ =
+        box_start_W_ - Eigen::Vector3d(0, contact_offset + p.get("approach_gap_m"), 0) + up;
+    tcp_end_W_ = goal_W_ - Eigen::Vector3d(0, contact_offset, 0) + up;
     // Far along +x on the table: beyond the Panda's 0.855 m reach.
     box_parked_W_ = Eigen::Vector3d(1.8, box_start_W_.y(), z);
     q_start_ = joint_configuration_for(tcp_start_W_, Q_WE_);
@@ -111,8 +118,11 @@ class PushBoxTask final : public Task {
     options.q_initial_rad = q_start_;
     // Brick on a half-space at the default 1e5 Pa and the pusher spring on a ≥ 0.1 kg box
     // (ω ≤ 450 rad/s) are stable at one 1 ms step; a lighter box or stiffer pusher is not.
+    // The arm's spheres on the box (an obstacle box's 1e5 N/m) too.
     const double m = parameters_.get("box_mass_kg");
-    const double omega = std::sqrt(parameters_.get("pusher_stiffness_n_per_m") / m);
+    const double k = std::max(parameters_.get("pusher_stiffness_n_per_m"),
+                              control::ObstacleBox{}.stiffness_n_per_m);
+    const double omega = std::sqrt(k / m);
     options.substeps = std::max(1, static_cast<int>(std::ceil(omega * 1e-3 / 0.5)));
     options.gripper_width_initial_m = 0.0;
     // The robot stands at the table: its links and the pusher stop on the table's surface.
@@ -138,6 +148,15 @@ class PushBoxTask final : public Task {
     brick.material = table;
     box.shapes.push_back(brick);
     box_ = robot.add_body(box);
+    // Every sphere of the arm and of what it holds collides with the box (as with the table),
+    // the hand's housing included: the pusher is not all of the robot that can touch it.
+    control::ObstacleBox solid;
+    solid.min_W_m = -Eigen::Vector3d::Constant(half_);
+    solid.max_W_m = Eigen::Vector3d::Constant(half_);
+    arm_box_ = robot.add_body_box(box_, solid);
+    // The table stops the pusher as it stops the fingertips.
+    const Eigen::Vector3d p_pusher_E(0, 0, p.get("pusher_offset_m"));
+    robot.add_held_sphere(p_pusher_E, p.get("pusher_radius_m"), /*collides_with_boxes=*/false);
 
     const control::BodyId id = box_;
     const Eigen::Vector3d h = Eigen::Vector3d::Constant(half_);
@@ -152,7 +171,8 @@ class PushBoxTask final : public Task {
       if (!pusher->enabled) return;
       const control::BodyKinematics hand = context.body(control::kHand);
       const control::BodyKinematics body = context.body(id);
-      const SphereBoxContact contact = sphere_box(hand.X_WB.translation(), r, body.X_WB, h);
+      const Eigen::Vector3d p_pusher_W = hand.X_WB * p_pusher_E;
+      const SphereBoxContact contact = sphere_box(p_pusher_W, r, body.X_WB, h);
       if (contact.depth_m <= 0.0) return;
       const Eigen::Vector3d& n = contact.normal_W;
       const Eigen::Vector3d& p_c = contact.point_W;
@@ -189,7 +209,8 @@ class PushBoxTask final : public Task {
       touch_fraction += random.uniform(-0.05, 0.05);
     }
     const Eigen::Vector3d touch =
-        box_start_W_ - Eigen::Vector3d(0, half_ + parameters_.get("pusher_radius_m"), 0) + shift;
+        box_start_W_ - Eigen::Vector3d(0, half_ + parameters_.get("pusher_radius_m"), 0) + shift +
+        Eigen::Vector3d(0, 0, parameters_.get("pusher_offset_m"));
     TaskIntent intent;
     intent.path = {{0.0, tcp_start_W_}, {touch_fraction * duration, touch}, {duration, tcp_end_W_}};
     intent.Q_WE = Q_WE_;
@@ -259,7 +280,7 @@ class PushBoxTask final : public Task {
         std::acos(std::clamp(box.X_WB.linear()(2, 2), -1.0, 1.0));  // box z against W z
     TaskProgress& out = progress_;
     out.time_s = t;
-    out.contact_force_W_n = pusher_->force_on_hand_W;
+    out.contact_force_W_n = pusher_->force_on_hand_W + robot.body_box_force_W(arm_box_);
     const double tol = p.get("goal_tolerance_m");
     const bool at_rest = speed < kRestSpeedMps;
     if (!removal) {
@@ -304,6 +325,7 @@ class PushBoxTask final : public Task {
   Eigen::Vector3d box_start_W_, goal_W_, tcp_start_W_, tcp_end_W_, box_parked_W_;
   control::Vector7d q_start_;
   control::BodyId box_ = 0;
+  int arm_box_ = 0;
   double start_time_s_ = 0.0;
   bool removed_ = false;
   double contact_loss_at_s_ = 0.0;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/errors.hpp"
+#include "tasks/start_pose.hpp"
 #include "tasks/task_registry.hpp"
 
 namespace ilosa::tasks {
@@ -38,6 +39,23 @@ struct Scene {
     });
   }
   Eigen::Vector3d path_end() const { return task->intent(0).path.back().p_WE_m; }
+  /// The arm put at rest with the TCP at `p_WE` (the task's orientation), holding there, after
+  /// one control tick: the box's force on the hand (pusher and every sphere of the arm).
+  Eigen::Vector3d force_with_tcp_at(const Eigen::Vector3d& p_WE) {
+    return force_with_joints_at(joint_configuration_for(p_WE, task->intent(0).Q_WE), p_WE);
+  }
+  /// The same at joints `q` (that put the TCP at `p_WE`).
+  Eigen::Vector3d force_with_joints_at(const control::Vector7d& q, const Eigen::Vector3d& p_WE) {
+    const Eigen::Quaterniond Q_WE = task->intent(0).Q_WE;
+    robot.set_joint_state(q, control::Vector7d::Zero());
+    ImpedanceCommand hold = robot.command();
+    hold.p_WD = p_WE;
+    hold.Q_WD = Q_WE;
+    robot.set_command(hold);
+    robot.run_ticks(1);
+    task->observe(robot.state(), robot);
+    return task->progress().contact_force_W_n;
+  }
   std::unique_ptr<Task> task;
   SimbodyPanda robot;
 };
@@ -128,77 +146,99 @@ TEST(PushBoxTask, RemovalByProgressHappensWhileRobotAndBoxMove) {
   EXPECT_TRUE(std::isnan(none.task->progress().metrics.at("push_progress_at_contact_loss")));
 }
 
-// The probe of the contact's geometry: the pusher sphere led all around the box, a few
-// millimetres off its faces and over its top, touches nothing and moves nothing; only where the
-// sphere overlaps the box is there a force.
-TEST(PushBoxTask, ThePusherTouchesTheBoxOnlyWhereTheyOverlap) {
-  Scene scene;
-  const TaskProgress start = scene.task->progress();
-  const Eigen::Vector3d box(start.metrics.at("box_x_m"), start.metrics.at("box_y_m"), 0.15);
-  const double h = 0.05;                            // box_half_size_m
-  const double r = 0.015;                           // pusher_radius_m
-  auto clearance = [&](const Eigen::Vector3d& p) {  // sphere surface to box surface
-    const Eigen::Vector3d d = ((p - box).cwiseAbs() - Eigen::Vector3d::Constant(h)).cwiseMax(0.0);
-    return d.norm() - r;
+// The probe of the contact's geometry, a grid: the arm put at rest with its TCP at every point
+// of a 40 × 40 × 20 cm grid (2.5 cm steps) around and over the box, one control tick each: the
+// box's force on the hand is zero wherever the pusher and every sphere of the arm are clear of
+// the box, and there is a force wherever one of them overlaps it by 1 mm to 2 cm. A 5 kg box
+// (the heaviest allowed) so that the deeper overlaps do not throw it in the one tick.
+TEST(PushBoxTask, TheBoxPushesTheHandOnlyWhereThePusherOrASphereOfTheArmOverlapsIt) {
+  Scene scene({{"box_mass_kg", 5.0}});
+  const Eigen::Vector3d box(0.5, -0.1, 0.15);                 // the defaults' box centre
+  const double h = 0.05;                                      // box_half_size_m
+  const Eigen::Vector3d pusher_E(0, 0, 0.07);                 // pusher_offset_m
+  const double pusher_r = 0.015;                              // pusher_radius_m
+  auto clearance = [&](const Eigen::Vector3d& c, double r) {  // sphere surface to box surface
+    const Eigen::Vector3d d = (c - box).cwiseAbs() - Eigen::Vector3d::Constant(h);
+    const double outside = d.cwiseMax(0.0).norm();
+    return (outside > 0.0 ? outside : d.maxCoeff()) - r;
   };
-  // A ring around the box at mid-height, then over its top, 8 mm beyond the sphere's reach.
-  const double a = h + r + 0.008;
-  const std::vector<Eigen::Vector3d> corners = {
-      box + Eigen::Vector3d(-a, -a, 0), box + Eigen::Vector3d(a, -a, 0),
-      box + Eigen::Vector3d(a, a, 0),   box + Eigen::Vector3d(-a, a, 0),
-      box + Eigen::Vector3d(-a, -a, 0), box + Eigen::Vector3d(-a, -a, a),
-      box + Eigen::Vector3d(a, a, a),   box + Eigen::Vector3d(-a, a, a)};
-  ImpedanceCommand command = scene.robot.command();
-  command.stiffness.head<3>().setConstant(1500);
-  double min_clearance = 1e9;
-  double max_force_apart = 0.0;
-  for (std::size_t i = 0; i < corners.size(); ++i) {
-    const double t0 = scene.robot.state().time_s;
-    const Eigen::Vector3d from = i == 0 ? scene.robot.state().p_WE_m : corners[i - 1];
-    const Eigen::Vector3d to = corners[i];
-    const double move_s = std::max(0.5, (to - from).norm() / 0.05);
-    scene.robot.run(move_s + 0.5, [&](const RobotState& state, control::Robot& robot) {
-      const double s = std::min(1.0, (state.time_s - t0) / move_s);
-      command.p_WD = from + s * (to - from);
-      robot.set_command(command);
-      scene.task->observe(state, scene.robot);
-      const double c = clearance(state.p_WE_m);
-      if (i > 0) min_clearance = std::min(min_clearance, c);
-      if (c > 0.0)
-        max_force_apart =
-            std::max(max_force_apart, scene.task->progress().contact_force_W_n.norm());
-    });
-  }
-  if (scene.robot.reflex())
-    std::printf("reflex %s at %.3f s\n", scene.robot.reflex()->limit.c_str(),
-                scene.robot.reflex()->at_s);
-  const TaskProgress after = scene.task->progress();
-  std::printf("probe: closest %.4f m from the box, largest force while apart %.3g N\n",
-              min_clearance, max_force_apart);
-  EXPECT_FALSE(scene.robot.reflex());
-  EXPECT_LT(min_clearance, 0.012);  // the probe did pass close
-  EXPECT_EQ(max_force_apart, 0.0);
-  EXPECT_LT(after.metrics.at("box_travel_m"), 1e-4);
-  EXPECT_LT(after.metrics.at("box_tilt_rad"), 1e-3);
+  const Eigen::Quaterniond Q_WE = scene.task->intent(0).Q_WE;
+  control::Vector7d seed = joint_configuration_for(box + Eigen::Vector3d(0, 0, 0.2), Q_WE);
+  int apart = 0, overlapping = 0, unreachable = 0;
+  double largest_apart_n = 0.0, smallest_overlapping_n = 1e9;
+  for (double dz = 0.0; dz <= 0.2 + 1e-9; dz += 0.025)
+    for (double dx = -0.2; dx <= 0.2 + 1e-9; dx += 0.025)
+      for (double dy = -0.2; dy <= 0.2 + 1e-9; dy += 0.025) {
+        const Eigen::Vector3d tcp = box + Eigen::Vector3d(dx, dy, dz - 0.03);
+        scene.task->reset(scene.robot);
+        try {  // from the last point's joints, else from the start pose's
+          seed = joint_configuration_for(tcp, Q_WE, seed);
+        } catch (const InvalidInput&) {
+          try {
+            seed = joint_configuration_for(tcp, Q_WE);
+          } catch (const InvalidInput&) {  // the tool cannot point down there
+            ++unreachable;
+            continue;
+          }
+        }
+        scene.robot.set_joint_state(seed, control::Vector7d::Zero());
+        const control::PandaModel& model = scene.robot.nominal_model();
+        double closest = clearance(model.X_WE() * pusher_E, pusher_r);
+        for (const control::CollisionSphere& s : scene.robot.options().table.spheres)
+          closest = std::min(closest, clearance(model.X_W_link(s.link) * s.p_L_m, s.radius_m));
+        // Deeper overlaps would throw even the 5 kg box past the divergence guard in the tick:
+        // inside, the probe keeps to the box's outer 2 cm.
+        if (closest < -0.02) continue;
+        const double f = scene.force_with_joints_at(seed, tcp).norm();
+        if (closest > 0.0) {
+          ++apart;
+          largest_apart_n = std::max(largest_apart_n, f);
+        } else if (closest < -0.001) {
+          ++overlapping;
+          smallest_overlapping_n = std::min(smallest_overlapping_n, f);
+        }
+      }
+  std::printf(
+      "grid: %d TCP points clear (largest force %.3g N), %d overlapping by > 1 mm "
+      "(smallest force %.3g N), %d out of reach\n",
+      apart, largest_apart_n, overlapping, smallest_overlapping_n, unreachable);
+  EXPECT_LT(unreachable, 100);
+  EXPECT_GT(apart, 1000);
+  EXPECT_GT(overlapping, 150);
+  EXPECT_EQ(largest_apart_n, 0.0);
+  EXPECT_GT(smallest_overlapping_n, 10.0);  // ≥ 2e4 N/m × 1 mm, less the damping of one tick
+}
 
-  // Beside the -x face (off it, as on the ring), then 1 cm into it: now the box pushes the
-  // hand back out of it (−x).
-  double push_back_n = 0.0;
-  for (const Eigen::Vector3d& to :
-       {Eigen::Vector3d(box + Eigen::Vector3d(-a, 0, 0)),
-        Eigen::Vector3d(box + Eigen::Vector3d(-(h + r - 0.01), 0, 0))}) {
-    const double t0 = scene.robot.state().time_s;
-    const Eigen::Vector3d from = command.p_WD;
-    const double move_s = std::max(0.5, (to - from).norm() / 0.05);
-    scene.robot.run(move_s + 0.5, [&](const RobotState& state, control::Robot& robot) {
-      command.p_WD = from + std::min(1.0, (state.time_s - t0) / move_s) * (to - from);
-      robot.set_command(command);
-      scene.task->observe(state, scene.robot);
-      push_back_n = std::min(push_back_n, scene.task->progress().contact_force_W_n.x());
-    });
-  }
-  EXPECT_FALSE(scene.robot.reflex());
-  EXPECT_LT(push_back_n, -1.0);
+// With the tool pointing down the hand's fingers point along ±y, the push direction: pushing
+// with the fingertips (pusher_offset_m 0) at the box's mid-height, the hand's housing (its +y
+// side sphere, 7 cm ahead of the TCP, 4.3 cm above it, radius 3 cm) is inside the box while the
+// pusher is still 1.5 cm short of its face. The box pushes that sphere out, hard.
+TEST(PushBoxTask, TheHandsHousingCollidesWithTheBoxNotOnlyThePusher) {
+  Scene scene({{"pusher_offset_m", 0.0}, {"box_mass_kg", 5.0}});
+  const Eigen::Vector3d box(0.5, -0.1, 0.15);  // the defaults' box centre
+  const Eigen::Vector3d tcp = box - Eigen::Vector3d(0, 0.05 + 0.015 + 0.015, 0);
+  const Eigen::Vector3d f = scene.force_with_tcp_at(tcp);
+  std::printf("fingertip push 1.5 cm short of the face: force on the hand [%.1f %.1f %.1f] N\n",
+              f.x(), f.y(), f.z());
+  // The side sphere's centre is 4 cm past the face and 7 mm below the top: it is pushed out
+  // through the top face, 3.7 cm deep at 1e5 N/m (before, nothing touched the hand here).
+  EXPECT_GT(f.z(), 1000.0);
+  // And the box the opposite: after the one tick it moves down into the table at F h / m.
+  EXPECT_LT(scene.robot.body(0).V_WB.z(), -0.5);
+}
+
+// At the default push stick (the pusher 7 cm below the TCP, the hand 1 cm over the box's top)
+// only the pusher meets the box: nothing a few millimetres short of the intent's touch point,
+// and 3 mm into the face exactly the pusher's spring (2e4 N/m x 3 mm = 60 N).
+TEST(PushBoxTask, AtTheIntentsTouchPointOnlyThePusherMeetsTheBox) {
+  Scene scene;
+  const Eigen::Vector3d touch = scene.task->intent(0).path[1].p_WE_m;
+  EXPECT_EQ(scene.force_with_tcp_at(touch - Eigen::Vector3d(0, 0.002, 0)).norm(), 0.0);
+  const Eigen::Vector3d f = scene.force_with_tcp_at(touch + Eigen::Vector3d(0, 0.003, 0));
+  std::printf("3 mm into the face: force on the hand [%.2f %.2f %.2f] N\n", f.x(), f.y(), f.z());
+  EXPECT_NEAR(f.y(), -60.0, 2.0);
+  EXPECT_NEAR(f.x(), 0.0, 0.5);
+  EXPECT_LE(std::abs(f.z()), 0.2 * 60.5);  // the pusher's friction, μ = 0.2
 }
 
 TEST(PushBoxTask, BadParametersAreRejectedWithTheirValues) {

@@ -41,14 +41,28 @@ class ActuationForce final : public SimTK::Force::Custom::Implementation {
   SimTK::Vec3 p_7E_;
 };
 
+/// A box on a scene body (add_body_box): the box in the body's frame and the body.
+struct BodyBox {
+  SimTK::MobilizedBody body;
+  ObstacleBox box_B;
+};
+
 /// The table under the arm: a penalty force on the collision spheres of the links (table.hpp).
 class TableForce final : public SimTK::Force::Custom::Implementation {
  public:
-  /// `box_forces` receives each obstacle box's force on the arm at every evaluation.
+  /// `box_forces` receives each obstacle box's force on the arm at every evaluation,
+  /// `body_box_forces` each body box's.
   TableForce(const TableOptions& table, const std::array<SimTK::MobilizedBody, kNumJoints>& joints,
              const std::vector<CollisionSphere>& spheres, const std::vector<ObstacleBox>& boxes,
-             std::vector<Eigen::Vector3d>& box_forces)
-      : table_(table), joints_(joints), spheres_(spheres), boxes_(boxes), box_forces_(box_forces) {}
+             std::vector<Eigen::Vector3d>& box_forces, const std::vector<BodyBox>& body_boxes,
+             std::vector<Eigen::Vector3d>& body_box_forces)
+      : table_(table),
+        joints_(joints),
+        spheres_(spheres),
+        boxes_(boxes),
+        box_forces_(box_forces),
+        body_boxes_(body_boxes),
+        body_box_forces_(body_box_forces) {}
   void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<SimTK::Vec3>& particle_forces,
                  SimTK::Vector& mobility_forces) const override;
@@ -61,6 +75,8 @@ class TableForce final : public SimTK::Force::Custom::Implementation {
   const std::vector<CollisionSphere>& spheres_;
   const std::vector<ObstacleBox>& boxes_;
   std::vector<Eigen::Vector3d>& box_forces_;
+  const std::vector<BodyBox>& body_boxes_;
+  std::vector<Eigen::Vector3d>& body_box_forces_;
 };
 
 /// Bodies the scene refers to by BodyId, shared by the scene API and scene forces.
@@ -177,6 +193,9 @@ class SimbodyPanda::Impl {
   /// evaluation).
   std::vector<ObstacleBox> obstacle_boxes;
   std::vector<Eigen::Vector3d> obstacle_forces;
+  /// Boxes on free scene bodies (a box to push) and their forces on the arm.
+  std::vector<detail::BodyBox> body_boxes;
+  std::vector<Eigen::Vector3d> body_box_forces;
   /// The reflex that stopped the arm (until set_joint_state, the error recovery), and the
   /// joint positions the brakes hold.
   std::optional<Reflex> reflex;
