@@ -60,9 +60,11 @@ UnplugContact evaluate_unplug_contact(const UnplugSocket& s, const control::Body
       latch->peak_pull_force_n =
           std::max(latch->peak_pull_force_n, s.detent_stiffness_n_per_m * travel);
   } else {
-    out.f_W.z() -= s.damping_ns_per_m * v.z();                                // rubbing in the hole
-    if (travel < 0.0) out.f_W.z() += std::max(0.0, -k * travel - c * v.z());  // the bottom
+    out.f_W.z() -= s.damping_ns_per_m * v.z();  // rubbing in the hole
   }
+  // The hole's bottom stops a plug pushed in past its seat, latched or not (the detent alone
+  // would let the controller's 100 N sink it 1 cm through the block).
+  if (travel < 0.0) out.f_W.z() += std::max(0.0, -k * travel - c * v.z());
   return out;
 }
 

@@ -241,6 +241,54 @@ TEST(PushBoxTask, AtTheIntentsTouchPointOnlyThePusherMeetsTheBox) {
   EXPECT_LE(std::abs(f.z()), 0.2 * 60.5);  // the pusher's friction, μ = 0.2
 }
 
+// The largest force the controller holds with the tool pointing down, 2000 N/m × the 5 cm error
+// clip = 100 N along the tool (sideways it holds 60 N, control.Table.TheLargestControllerPush…),
+// pressed by the pusher onto the box's top (the box cannot give way downwards), the attractor
+// going down at 0.2 m/s, the collision thresholds raised out of reach. Stated bound: the
+// pusher's spring, 100 N / 2e4 N/m = 5 mm, plus 1 mm for the impact; the box stays on the table.
+TEST(PushBoxTask, TheLargestControllerPressSinksThePusherLessThanTheStatedBound) {
+  std::unique_ptr<Task> task = make_task("push-box", {});
+  control::SimbodyPandaOptions options = task->robot_options();
+  options.collision_thresholds.cartesian_wrench.setConstant(1e4);
+  options.collision_thresholds.joint_torque_nm.setConstant(1e4);
+  SimbodyPanda robot(options);
+  task->build_scene(robot);
+  task->reset(robot);
+  const control::BodyId box = 0;  // the scene's only body
+  const Eigen::Vector3d box_start = robot.body(box).X_WB.translation();
+  const double h = 0.05, r = 0.015, offset = 0.07;  // the defaults
+  const Eigen::Vector3d above = box_start + Eigen::Vector3d(0, 0, h + r + offset + 0.002);
+  robot.set_joint_state(joint_configuration_for(above, task->intent(0).Q_WE),
+                        control::Vector7d::Zero());
+  ImpedanceCommand command = robot.command();
+  command.p_WD = above;
+  command.Q_WD = task->intent(0).Q_WE;
+  command.stiffness.head<3>().setConstant(2000);
+  double deepest = 0.0, largest_force = 0.0;
+  for (int k = 0; k < 3000; ++k) {
+    if (k % 10 == 0) {
+      command.p_WD.z() = std::max(above.z() - 0.3, command.p_WD.z() - 0.002);
+      robot.set_command(command);
+      task->observe(robot.state(), robot);
+      largest_force = std::max(largest_force, task->progress().contact_force_W_n.z());
+    }
+    robot.run_ticks(1);
+    const Eigen::Vector3d pusher =
+        robot.state().p_WE_m + robot.state().Q_WE * Eigen::Vector3d(0, 0, offset);
+    const double top = robot.body(box).X_WB.translation().z() + h;
+    deepest = std::max(deepest, top - (pusher.z() - r));
+  }
+  const Eigen::Vector3d box_end = robot.body(box).X_WB.translation();
+  std::printf(
+      "pressing the box's top with 100 N: the pusher %.2f mm deep (force up to %.1f N), "
+      "the box moved %.2f mm\n",
+      1e3 * deepest, largest_force, 1e3 * (box_end - box_start).norm());
+  EXPECT_FALSE(robot.reflex());
+  EXPECT_GT(largest_force, 90.0);
+  EXPECT_LT(deepest, 0.006);
+  EXPECT_LT(std::abs(box_end.z() - box_start.z()), 0.001);
+}
+
 TEST(PushBoxTask, BadParametersAreRejectedWithTheirValues) {
   EXPECT_THAT(
       [] {

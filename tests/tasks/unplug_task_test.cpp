@@ -42,6 +42,43 @@ struct Scene {
   SimbodyPanda robot;
 };
 
+// The largest force the controller holds along the tool with the tool pointing down: 2000 N/m ×
+// the 5 cm error clip = 100 N (control.Table.TheLargestControllerPress…: at 5000 N/m the wrist
+// buckles). The attractor goes down at 0.2 m/s to 30 cm below the seat; the collision
+// thresholds are raised out of reach, as a lab pressing this hard would. The seated plug stands
+// on the hole's bottom (1e5 N/m) in parallel with the latched detent (1e4 N/m): 100 N sink it
+// 0.9 mm (stated bound 1.5 mm with the impact). Without the bottom under a latched plug the
+// detent alone let it sink 1 cm through the block.
+TEST(UnplugTask, TheLargestControllerPressSinksTheSeatedPlugLessThanTheStatedBound) {
+  std::unique_ptr<Task> task = make_task("unplug", {});
+  control::SimbodyPandaOptions options = task->robot_options();
+  options.collision_thresholds.cartesian_wrench.setConstant(1e4);
+  options.collision_thresholds.joint_torque_nm.setConstant(1e4);
+  SimbodyPanda robot(options);
+  task->build_scene(robot);
+  task->reset(robot);
+  const double seat_z = robot.state().p_WE_m.z();
+  ImpedanceCommand command = robot.command();
+  command.stiffness.head<3>().setConstant(2000);
+  double lowest = seat_z;
+  for (int k = 0; k < 3000; ++k) {
+    if (k % 10 == 0) {
+      command.p_WD.z() = std::max(seat_z - 0.3, command.p_WD.z() - 0.002);
+      robot.set_command(command);
+      task->observe(robot.state(), robot);
+    }
+    robot.run_ticks(1);
+    lowest = std::min(lowest, robot.state().p_WE_m.z());
+  }
+  const double socket_force = task->progress().contact_force_W_n.z();
+  std::printf("pressing the seated plug with 100 N: sinks %.2f mm, the socket holds %.1f N\n",
+              1e3 * (seat_z - lowest), socket_force);
+  EXPECT_FALSE(robot.reflex());
+  EXPECT_GT(socket_force, 90.0);  // the press did reach the socket
+  EXPECT_LT(seat_z - lowest, 0.0015);
+  EXPECT_EQ(task->progress().metrics.at("released"), 0.0);
+}
+
 TEST(UnplugTask, StartsSeatedAndStaysThere) {
   Scene scene;
   EXPECT_LT((scene.robot.state().p_WE_m - scene.seat()).norm(), 1e-4);
