@@ -107,6 +107,9 @@ std::vector<ParameterSpec> WipeBoardTask::parameter_specs() {
       {"sponge_stiffness_n_per_m", 5000.0, 500.0, 50000.0, "compression stiffness of the sponge"},
       {"sponge_damping_ns_per_m", 100.0, 0.0, 1000.0, "compression damping of the sponge"},
       {"friction_coefficient", 0.3, 0.0, 1.5, "Coulomb friction of the sponge on the board"},
+      {"max_contact_force_n", 250.0, 10.0, 1000.0,
+       "success needs the board's and the shelf's force on the hand below this throughout the "
+       "episode (the most the controller commands along an axis, 5000 N/m x 0.05 m)"},
       {"obstacle", 0, 0, 1, "1 adds the shelf above the board's far (+y) side", true},
       {"obstacle_offset_y_m", 0.115, 0.01, 0.5,
        "distance from the area's centre to the shelf's near edge along +y"},
@@ -259,7 +262,7 @@ void WipeBoardTask::reset(control::SimbodyPanda& robot) {
   episode_start_s_ = robot.state().time_s;
   progress_ = TaskProgress{};
   progress_.goal_error_m = (robot.state().p_WE_m - goal_W_m_).norm();
-  obstacle_contact_s_ = obstacle_max_force_n_ = max_normal_force_n_ = 0.0;
+  obstacle_contact_s_ = obstacle_max_force_n_ = max_normal_force_n_ = max_contact_force_n_ = 0.0;
   obstacle_hits_ = 0;
   obstacle_touching_ = false;
   last_observe_s_ = -1.0;
@@ -287,11 +290,15 @@ void WipeBoardTask::observe(const control::RobotState& state, control::SimbodyPa
     obstacle_touching_ = touching;
   }
   last_observe_s_ = t;
+  max_contact_force_n_ = std::max(max_contact_force_n_, force.norm());
 
   const int loops = parameters_.get_int("loops");
   progress_.time_s = t;
   progress_.contact_force_W_n = force;
-  progress_.success = tracker_.wiped_loops() >= loops;
+  // Wiped, and never pressed harder than a Panda can (a loop wiped with a force the controller
+  // cannot command, or a hit on the shelf beyond it, is not a wipe the robot did).
+  progress_.success = tracker_.wiped_loops() >= loops &&
+                      max_contact_force_n_ <= parameters_.get("max_contact_force_n");
   progress_.done = progress_.success;
   progress_.goal_error_m = (state.p_WE_m - goal_W_m_).norm();
   std::map<std::string, double>& m = progress_.metrics;
@@ -308,6 +315,7 @@ void WipeBoardTask::observe(const control::RobotState& state, control::SimbodyPa
   m["obstacle_hits"] = obstacle_hits_;
   m["obstacle_contact_s"] = obstacle_contact_s_;
   m["obstacle_max_force_n"] = obstacle_max_force_n_;
+  m["max_contact_force_n"] = max_contact_force_n_;
   for (std::size_t k = 0; k < done.size(); ++k) {
     const std::string prefix = "loop_" + std::to_string(k) + "_";
     m[prefix + "start_s"] = done[k].start_s;

@@ -71,6 +71,7 @@ class WipeBoardTask final : public Task {
   int obstacle_hits_ = 0;
   bool obstacle_touching_ = false;
   double max_normal_force_n_ = 0.0;
+  double max_contact_force_n_ = 0.0;  ///< board + shelf on the hand, over the episode
   double last_observe_s_ = -1.0;
 };
 

@@ -262,6 +262,17 @@ TEST(WipeBoardTask, ALoopPressingOverTheAreaWipesItAndAHoveringOneDoesNot) {
   EXPECT_GT(m.at("loop_1_end_s"), m.at("loop_1_start_s"));
   EXPECT_GT(pressing.progress.contact_force_W_n.z(), 5.0);
 
+  EXPECT_NEAR(m.at("max_contact_force_n"), pressing.max_normal_force_n, 3.0);  // + friction
+
+  // The same wipe with a force bound below its ~18 N: wiped loops, no success (a wipe pressing
+  // harder than the bound, the Panda's 250 N by default, is not one the robot can do).
+  ParameterMap bounded = two_loops;
+  bounded["max_contact_force_n"] = 10.0;
+  const Episode too_hard = run_loops(bounded, b, 0.03);
+  EXPECT_EQ(too_hard.progress.metrics.at("loops_wiped"), 2.0);
+  EXPECT_GT(too_hard.progress.metrics.at("max_contact_force_n"), 10.0);
+  EXPECT_FALSE(too_hard.progress.success);
+
   const Episode hovering = run_loops(two_loops, b, -0.01);  // 1 cm above the board
   EXPECT_FALSE(hovering.progress.success);
   EXPECT_EQ(hovering.progress.metrics.at("loops_completed"), 0.0);
