@@ -88,6 +88,8 @@ constexpr double kOnTableToleranceM = 0.005;
 constexpr double kUprightToleranceRad = 0.1;
 /// Regularisation of the pusher's Coulomb friction: full friction above this slip speed (m/s).
 constexpr double kFrictionSlipMps = 0.01;
+/// The pusher's damping reaches its full value at this compression (m).
+constexpr double kDampingRampM = 0.001;
 
 class PushBoxTask final : public Task {
  public:
@@ -182,7 +184,11 @@ class PushBoxTask final : public Task {
       const Eigen::Vector3d v_box =
           body.V_WB.head<3>() + body.V_WB.tail<3>().cross(p_c - body.X_WB.translation());
       const Eigen::Vector3d v = v_hand - v_box;
-      const double normal = std::max(0.0, k * contact.depth_m - c * v.dot(n));
+      // The damping grows with the compression over the first millimetre: at first touch
+      // nothing is compressed yet, and a full damper there is a force step c·v (54 N at the
+      // 0.38 m/s a learned approach meets the box with) that no real contact has.
+      const double damping = c * std::min(1.0, contact.depth_m / kDampingRampM);
+      const double normal = std::max(0.0, k * contact.depth_m - damping * v.dot(n));
       const Eigen::Vector3d v_t = v - v.dot(n) * n;
       const double slip = v_t.norm();
       Eigen::Vector3d f = normal * n;
