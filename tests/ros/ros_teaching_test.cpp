@@ -32,6 +32,17 @@
 namespace ilosa::test {
 namespace {
 
+// The agreement, 5 mm, is a property of the real-time system and is asserted in the
+// release build. Under AddressSanitizer the three processes run 2–3× slower on 2 cores and
+// sim-ros misses its 1 kHz deadlines (1829 of 43 306 ticks, up to 99 ms late, in one run), which
+// moves where the teacher finds the arm at rest (the ROS goal label 10.9 mm from the goal instead
+// of 6–8 mm; 5.8 mm apart): there the test checks the processes, and the agreement only loosely.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double kAgreementM = 0.015;
+#else
+constexpr double kAgreementM = 0.005;
+#endif
+
 /// `ilosa ros-ctl WORDS…`; its exit status.
 int ros_ctl(const RosMaster& master, const std::vector<std::string>& words) {
   std::vector<std::string> argv = {ilosa_program(), "ros-ctl"};
@@ -167,7 +178,7 @@ TEST(RosTeaching, TaughtOverTopicsUnplugsAndAgreesWithTheInProcessTeacher) {
   };
   print_labels("in-process", reference.goal_labels_m);
   print_labels("over ROS", teacher.goal_labels());
-  EXPECT_NEAR(result.goal_error_m, reference.goal_error_m, 0.005);
+  EXPECT_NEAR(result.goal_error_m, reference.goal_error_m, kAgreementM);
 
   const int node_status = node.stop(SIGTERM, 20.0);
   EXPECT_TRUE(WIFEXITED(node_status) && WEXITSTATUS(node_status) == 0) << node.log();
