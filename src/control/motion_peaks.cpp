@@ -41,9 +41,7 @@ void MotionPeakTracker::add(const PandaParameters& params, const RobotState& s, 
         std::max(peaks_.tcp_angular_acceleration_rad_per_s2, Vdot.tail<3>().norm());
     ++peaks_.ticks;
   }
-  qd_previous_ = s.qd_rad_per_s;
-  V_previous_ = s.V_WE;
-  has_previous_ = true;
+  restart_from(s);
 }
 
 }  // namespace ilosa::control

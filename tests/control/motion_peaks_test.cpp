@@ -7,9 +7,10 @@
 #include <limits>
 #include <memory>
 
-#include "control/external_forces.hpp"
 #include "control/motion_peaks.hpp"
 #include "control/simbody_panda.hpp"
+#include "hand_shove.hpp"
+#include "test_support/collision_thresholds.hpp"
 
 namespace ilosa::control {
 namespace {
@@ -66,13 +67,9 @@ struct Shove {
 Shove shove(ReflexMode mode) {
   SimbodyPandaOptions options;
   options.reflexes = mode;
-  options.collision_thresholds.cartesian_wrench.setConstant(1e4);
-  options.collision_thresholds.joint_torque_nm.setConstant(1e4);
+  ilosa::testing::raise_collision_thresholds_out_of_reach(options);
   SimbodyPanda robot(options);
-  Vector6d F = Vector6d::Zero();
-  F[1] = 200.0;
-  robot.add_tcp_wrench_source(
-      std::make_shared<ScheduledWrench>(std::vector<ScheduledWrench::Segment>{{0.0, 0.3, F}}));
+  add_hand_shove(robot);
   const PandaParameters& p = panda_parameters();
   const double h = robot.control_period_s();
   Shove out;

@@ -10,6 +10,8 @@
 #include "control/panda_model.hpp"
 #include "control/reflexes.hpp"
 #include "control/simbody_panda.hpp"
+#include "hand_shove.hpp"
+#include "test_support/collision_thresholds.hpp"
 
 namespace ilosa::control {
 namespace {
@@ -219,13 +221,9 @@ ShoveResult shove(ReflexMode mode) {
   SimbodyPandaOptions options;
   options.reflexes = mode;
   // The speed limits are the subject here: a lab that raised its collision thresholds so far.
-  options.collision_thresholds.cartesian_wrench.setConstant(1e4);
-  options.collision_thresholds.joint_torque_nm.setConstant(1e4);
+  ilosa::testing::raise_collision_thresholds_out_of_reach(options);
   SimbodyPanda robot(options);
-  Vector6d F = Vector6d::Zero();
-  F[1] = 200.0;
-  robot.add_tcp_wrench_source(
-      std::make_shared<ScheduledWrench>(std::vector<ScheduledWrench::Segment>{{0.0, 0.3, F}}));
+  add_hand_shove(robot);
   ShoveResult out;
   const PandaParameters& p = panda_parameters();
   for (int k = 0; k < 600; ++k) {

@@ -6,6 +6,7 @@
 
 #include "common/errors.hpp"
 #include "control/simbody_panda.hpp"
+#include "test_support/collision_thresholds.hpp"
 
 namespace ilosa::control {
 namespace {
@@ -62,8 +63,7 @@ TEST(SimbodyScene, AHandSphereRestsOnATableTheAttractorIsBelow) {
   // The resting contact is the subject: the impact of the sudden descent would stop the arm on
   // the collision reflex (50 N) before it settles, so the thresholds are out of reach here.
   SimbodyPandaOptions options;
-  options.collision_thresholds.cartesian_wrench.setConstant(1e4);
-  options.collision_thresholds.joint_torque_nm.setConstant(1e4);
+  ilosa::testing::raise_collision_thresholds_out_of_reach(options);
   SimbodyPanda robot(options);
   const double radius = 0.01;
   const double table_z = 0.45;

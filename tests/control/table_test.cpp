@@ -6,6 +6,7 @@
 
 #include "control/simbody_panda.hpp"
 #include "control/table.hpp"
+#include "test_support/collision_thresholds.hpp"
 
 namespace ilosa::control {
 namespace {
@@ -74,8 +75,7 @@ TEST(Table, TheLargestControllerPressSinksLessThanTheStatedBound) {
   // is beyond the collision reflex's 50 N: the thresholds are raised out of reach, as a lab
   // pressing this hard would configure them.
   SimbodyPandaOptions options;
-  options.collision_thresholds.cartesian_wrench.setConstant(1e4);
-  options.collision_thresholds.joint_torque_nm.setConstant(1e4);
+  ilosa::testing::raise_collision_thresholds_out_of_reach(options);
   SimbodyPanda robot(options);
   const Eigen::Vector3d held_tip_E(0.0, 0.0, 0.05);  // a held rod 5 cm beyond the TCP
   robot.add_held_sphere(held_tip_E, 0.005);
@@ -177,8 +177,7 @@ TEST(Table, TheLargestControllerPushIntoAnObstacleSinksTheHandLessThanTheStatedB
   // arm buckles into a joint velocity reflex). The collision thresholds are out of reach, as in
   // the press above.
   SimbodyPandaOptions options;
-  options.collision_thresholds.cartesian_wrench.setConstant(1e4);
-  options.collision_thresholds.joint_torque_nm.setConstant(1e4);
+  ilosa::testing::raise_collision_thresholds_out_of_reach(options);
   SimbodyPanda robot(options);
   const PandaModel& model = robot.nominal_model();
   double reach_y = -1e9;  // the arm's furthest point along +y

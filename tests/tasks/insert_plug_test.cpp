@@ -12,6 +12,7 @@
 #include "common/errors.hpp"
 #include "tasks/insert_plug_task.hpp"
 #include "tasks/task_registry.hpp"
+#include "test_support/collision_thresholds.hpp"
 
 namespace ilosa::tasks {
 namespace {
@@ -217,8 +218,7 @@ TEST(InsertPlugTask, AHardPushSlidingOnTheFaceDoesNotChatter) {
   // The contact's geometry is the subject, at forces above the 50 N at which the collision
   // reflex would stop the arm: thresholds out of reach, as a lab could configure them.
   control::SimbodyPandaOptions options = task.robot_options();
-  options.collision_thresholds.cartesian_wrench.setConstant(1e4);
-  options.collision_thresholds.joint_torque_nm.setConstant(1e4);
+  ilosa::testing::raise_collision_thresholds_out_of_reach(options);
   control::SimbodyPanda robot(options);
   task.build_scene(robot);
   task.reset(robot);

@@ -11,6 +11,7 @@
 #include "common/errors.hpp"
 #include "tasks/start_pose.hpp"
 #include "tasks/task_registry.hpp"
+#include "test_support/collision_thresholds.hpp"
 
 namespace ilosa::tasks {
 namespace {
@@ -249,8 +250,7 @@ TEST(PushBoxTask, AtTheIntentsTouchPointOnlyThePusherMeetsTheBox) {
 TEST(PushBoxTask, TheLargestControllerPressSinksThePusherLessThanTheStatedBound) {
   std::unique_ptr<Task> task = make_task("push-box", {});
   control::SimbodyPandaOptions options = task->robot_options();
-  options.collision_thresholds.cartesian_wrench.setConstant(1e4);
-  options.collision_thresholds.joint_torque_nm.setConstant(1e4);
+  ilosa::testing::raise_collision_thresholds_out_of_reach(options);
   SimbodyPanda robot(options);
   task->build_scene(robot);
   task->reset(robot);

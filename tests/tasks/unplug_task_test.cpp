@@ -8,6 +8,7 @@
 
 #include "common/errors.hpp"
 #include "tasks/task_registry.hpp"
+#include "test_support/collision_thresholds.hpp"
 
 namespace ilosa::tasks {
 namespace {
@@ -52,8 +53,7 @@ struct Scene {
 TEST(UnplugTask, TheLargestControllerPressSinksTheSeatedPlugLessThanTheStatedBound) {
   std::unique_ptr<Task> task = make_task("unplug", {});
   control::SimbodyPandaOptions options = task->robot_options();
-  options.collision_thresholds.cartesian_wrench.setConstant(1e4);
-  options.collision_thresholds.joint_torque_nm.setConstant(1e4);
+  ilosa::testing::raise_collision_thresholds_out_of_reach(options);
   SimbodyPanda robot(options);
   task->build_scene(robot);
   task->reset(robot);
