@@ -274,10 +274,10 @@ void parse_evaluation_section(JsonReader& root, RunConfig& c) {
   c.evaluation.task_parameters = numeric_mapping(r, "task_parameters");
   const auto& stabilizer = r.raw("stabilizer");
   if (!stabilizer.is_null()) {
-    const auto names = learners::stabilizer_names();
-    if (!stabilizer.is_string() ||
-        std::find(names.begin(), names.end(), stabilizer.get<std::string>()) == names.end())
+    if (!stabilizer.is_string())
       fail_field(r.field_path("stabilizer"), "must be a stabiliser name", stabilizer);
+    learners::stabilizer_registry().require_known(stabilizer.get<std::string>(),
+                                                  r.field_path("stabilizer"));
     c.evaluation.stabilizer = stabilizer.get<std::string>();
   }
   const auto& disturbance = r.raw("disturbance");

@@ -5,6 +5,7 @@
 #include "common/errors.hpp"
 #include "kernels/constant_kernels.hpp"
 #include "kernels/distance_kernel.hpp"
+#include "kernels/scaled_distance_form.hpp"
 
 namespace ilosa::kernels {
 namespace {
@@ -401,6 +402,18 @@ KernelSupport ProductKernel::support(int dimension) const {
   if (a.kind == Kind::kCompact && b.kind == Kind::kCompact)
     return {Kind::kCompact, a.radii.cwiseMin(b.radii)};
   return a.kind == Kind::kCompact ? a : b;
+}
+
+bool SumKernel::describe_scaled_distance(ScaledDistanceForm& part) const {
+  ScaledDistanceForm left, right;
+  return left_->describe_scaled_distance(left) && right_->describe_scaled_distance(right) &&
+         combine_scaled_distance_sum(left, right, left_->num_hyperparameters(), part);
+}
+
+bool ProductKernel::describe_scaled_distance(ScaledDistanceForm& part) const {
+  ScaledDistanceForm left, right;
+  return left_->describe_scaled_distance(left) && right_->describe_scaled_distance(right) &&
+         combine_scaled_distance_product(left, right, left_->num_hyperparameters(), part);
 }
 
 }  // namespace ilosa::kernels

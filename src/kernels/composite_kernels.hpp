@@ -60,6 +60,7 @@ class SumKernel final : public CompositeKernel {
   double prior_variance() const override;
   double noise_variance() const override;
   KernelSupport support(int dimension) const override;
+  bool describe_scaled_distance(ScaledDistanceForm& part) const override;
 };
 
 class ProductKernel final : public CompositeKernel {
@@ -85,6 +86,7 @@ class ProductKernel final : public CompositeKernel {
   double prior_variance() const override;
   double noise_variance() const override;
   KernelSupport support(int dimension) const override;
+  bool describe_scaled_distance(ScaledDistanceForm& part) const override;
 };
 
 }  // namespace ilosa::kernels

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/errors.hpp"
+#include "kernels/scaled_distance_form.hpp"
 
 namespace ilosa::kernels {
 
@@ -153,6 +154,20 @@ std::unique_ptr<Kernel> make_white(KernelArguments& args) {
 
 KernelSupport WhiteKernel::support(int /*dimension*/) const {
   return {KernelSupport::Kind::kDiagonal, {}};
+}
+
+bool ConstantKernel::describe_scaled_distance(ScaledDistanceForm& part) const {
+  part = ScaledDistanceForm{};
+  part.scale_index = 0;
+  part.scale = value_;
+  return true;
+}
+
+bool WhiteKernel::describe_scaled_distance(ScaledDistanceForm& part) const {
+  part = ScaledDistanceForm{};
+  part.noise_index = 0;
+  part.noise = value_;
+  return true;
 }
 
 }  // namespace ilosa::kernels

@@ -52,6 +52,8 @@ class ConstantKernel final : public ScalarKernel {
                                 Eigen::Ref<Eigen::VectorXd> out) const override;
   double prior_variance() const override { return value_; }
   double noise_variance() const override { return 0.0; }
+  /// The scale c of c · f(r²) + σ² δ.
+  bool describe_scaled_distance(ScaledDistanceForm& part) const override;
 };
 
 class WhiteKernel final : public ScalarKernel {
@@ -76,6 +78,8 @@ class WhiteKernel final : public ScalarKernel {
   double prior_variance() const override { return 0.0; }
   double noise_variance() const override { return value_; }
   KernelSupport support(int dimension) const override;
+  /// The noise σ² of c · f(r²) + σ² δ.
+  bool describe_scaled_distance(ScaledDistanceForm& part) const override;
 };
 
 std::unique_ptr<Kernel> make_const(KernelArguments& args);

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/errors.hpp"
+#include "kernels/scaled_distance_form.hpp"
 
 namespace ilosa::kernels {
 namespace {
@@ -336,6 +337,14 @@ void DistanceKernel::cross_point(const Eigen::Ref<const Eigen::VectorXd>& x,
 
 void DistanceKernel::append_length_scales(std::vector<double>& out) const {
   out.insert(out.end(), length_scale_.data(), length_scale_.data() + length_scale_.size());
+}
+
+bool DistanceKernel::describe_scaled_distance(ScaledDistanceForm& part) const {
+  if (has_shape_parameters()) return false;  // the fused objective has no ∂f/∂ shape
+  part = ScaledDistanceForm{};
+  part.profile = this;
+  part.length_scale_index = 0;
+  return true;
 }
 
 }  // namespace ilosa::kernels

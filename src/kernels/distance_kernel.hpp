@@ -56,6 +56,8 @@ class DistanceKernel : public Kernel {
   double prior_variance() const override { return 1.0; }
   double noise_variance() const override { return 0.0; }
   void append_length_scales(std::vector<double>& out) const override;
+  /// The profile f of c · f(r²) + σ² δ, unless f has shape parameters.
+  bool describe_scaled_distance(ScaledDistanceForm& part) const override;
 
   bool ard() const { return ard_; }
   const Eigen::VectorXd& length_scales() const { return length_scale_; }

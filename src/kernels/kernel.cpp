@@ -87,4 +87,6 @@ KernelSupport Kernel::support(int /*dimension*/) const { return {}; }
 
 void Kernel::append_length_scales(std::vector<double>& /*out*/) const {}
 
+bool Kernel::describe_scaled_distance(ScaledDistanceForm& /*part*/) const { return false; }
+
 }  // namespace ilosa::kernels

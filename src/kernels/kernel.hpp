@@ -14,8 +14,8 @@
 //    does not depend on x.
 //
 // Extension point: derive from Kernel (or from DistanceKernel for a function of the scaled
-// distance), implement the pure virtual methods, add one line to kernel_registry.cpp. The
-// checker in tests/kernels/kernel_checker.hpp then tests the new kernel's gradients for free.
+// distance) and register it (register_kernel; examples/extending/cauchy_kernel.hpp). The
+// registry-driven kernel contract suite then tests it (docs/extending.md).
 //
 // Thread safety: const methods may use per-instance scratch buffers (the single-point path is
 // allocation-free), so one instance must not be used by two threads at once; clone() instead.
@@ -26,6 +26,8 @@
 #include <Eigen/Core>
 
 namespace ilosa::kernels {
+
+struct ScaledDistanceForm;  // kernels/scaled_distance_form.hpp
 
 /// One scalar hyper-parameter, in natural units, with its box.
 struct Hyperparameter {
@@ -130,6 +132,11 @@ class Kernel {
   /// Whether k(a, b) depends on a − b only: every kernel here is, and the regressors' ∇Σ and
   /// prior_variance() assume it. A kernel that is not says so, and they refuse it.
   virtual bool is_stationary() const { return true; }
+  /// Which part of the form c · f(r²) + σ² δ this kernel is (kernels/scaled_distance_form.hpp:
+  /// the exact GP's fused training objective), with parameter positions counted from this
+  /// kernel's first; false if it is none. The default is none: the objective then walks the
+  /// kernel tree, which is slower but exact for every kernel.
+  virtual bool describe_scaled_distance(ScaledDistanceForm& part) const;
 
  protected:
   /// Copying is for clone() only (polymorphic: copy through clone, never by value).

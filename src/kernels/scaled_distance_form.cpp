@@ -1,66 +1,79 @@
 #include "kernels/scaled_distance_form.hpp"
 
-#include "kernels/composite_kernels.hpp"
-#include "kernels/constant_kernels.hpp"
-
 namespace ilosa::kernels {
 namespace {
 
-const DistanceKernel* plain_distance(const Kernel& k) {
-  const auto* d = dynamic_cast<const DistanceKernel*>(&k);
-  return d != nullptr && !d->has_shape_parameters() ? d : nullptr;
+bool has_profile(const ScaledDistanceForm& part) { return part.profile != nullptr; }
+bool has_scale(const ScaledDistanceForm& part) { return part.scale_index >= 0; }
+bool has_noise(const ScaledDistanceForm& part) { return part.noise_index >= 0; }
+
+bool is_scale_alone(const ScaledDistanceForm& part) {
+  return has_scale(part) && !has_profile(part) && !has_noise(part);
+}
+bool is_profile_alone(const ScaledDistanceForm& part) {
+  return has_profile(part) && !has_scale(part) && !has_noise(part);
+}
+bool is_noise_alone(const ScaledDistanceForm& part) {
+  return has_noise(part) && !has_profile(part) && !has_scale(part);
 }
 
-// c · f or f alone, with its parameters starting at `offset`.
-bool match_scaled(const Kernel& k, int offset, ScaledDistanceForm& form) {
-  if (const auto* d = plain_distance(k)) {
-    form.profile = d;
-    form.length_scale_index = offset;
+/// `part`'s positions counted from `offset` on instead of from 0.
+ScaledDistanceForm shifted(ScaledDistanceForm part, int offset) {
+  part.length_scale_index += offset;
+  if (has_scale(part)) part.scale_index += offset;
+  if (has_noise(part)) part.noise_index += offset;
+  return part;
+}
+
+/// The part with `profile`'s f and ℓ, `scale`'s c and `noise`'s σ² (each may be absent).
+ScaledDistanceForm merged(const ScaledDistanceForm& profile, const ScaledDistanceForm& scale,
+                          const ScaledDistanceForm& noise) {
+  ScaledDistanceForm whole = profile;
+  whole.scale_index = scale.scale_index;
+  whole.scale = scale.scale;
+  whole.noise_index = noise.noise_index;
+  whole.noise = noise.noise;
+  return whole;
+}
+
+}  // namespace
+
+bool combine_scaled_distance_product(const ScaledDistanceForm& left, ScaledDistanceForm right,
+                                     int left_parameters, ScaledDistanceForm& product) {
+  right = shifted(right, left_parameters);
+  if (is_scale_alone(left) && is_profile_alone(right)) {
+    product = merged(right, left, right);
     return true;
   }
-  const auto* product = dynamic_cast<const ProductKernel*>(&k);
-  if (product == nullptr) return false;
-  const Kernel& left = product->left();
-  const Kernel& right = product->right();
-  const auto* c_left = dynamic_cast<const ConstantKernel*>(&left);
-  const auto* c_right = dynamic_cast<const ConstantKernel*>(&right);
-  if (c_left != nullptr && plain_distance(right) != nullptr) {
-    form.scale_index = offset;
-    form.scale = c_left->value();
-    form.profile = plain_distance(right);
-    form.length_scale_index = offset + 1;
-    return true;
-  }
-  if (c_right != nullptr && plain_distance(left) != nullptr) {
-    form.profile = plain_distance(left);
-    form.length_scale_index = offset;
-    form.scale_index = offset + left.num_hyperparameters();
-    form.scale = c_right->value();
+  if (is_profile_alone(left) && is_scale_alone(right)) {
+    product = merged(left, right, left);
     return true;
   }
   return false;
 }
 
-}  // namespace
+bool combine_scaled_distance_sum(const ScaledDistanceForm& left, ScaledDistanceForm right,
+                                 int left_parameters, ScaledDistanceForm& sum) {
+  right = shifted(right, left_parameters);
+  // The scaled profile: a profile, maybe with its scale, and no noise of its own.
+  const auto is_scaled_profile = [](const ScaledDistanceForm& part) {
+    return has_profile(part) && !has_noise(part);
+  };
+  if (is_scaled_profile(left) && is_noise_alone(right)) {
+    sum = merged(left, left, right);
+    return true;
+  }
+  if (is_noise_alone(left) && is_scaled_profile(right)) {
+    sum = merged(right, right, left);
+    return true;
+  }
+  return false;
+}
 
 std::optional<ScaledDistanceForm> match_scaled_distance(const Kernel& kernel) {
   ScaledDistanceForm form;
-  if (match_scaled(kernel, 0, form)) return form;
-  const auto* sum = dynamic_cast<const SumKernel*>(&kernel);
-  if (sum == nullptr) return std::nullopt;
-  const auto* white_right = dynamic_cast<const WhiteKernel*>(&sum->right());
-  const auto* white_left = dynamic_cast<const WhiteKernel*>(&sum->left());
-  if (white_right != nullptr && match_scaled(sum->left(), 0, form)) {
-    form.noise_index = sum->left().num_hyperparameters();
-    form.noise = white_right->value();
-    return form;
-  }
-  if (white_left != nullptr && match_scaled(sum->right(), 1, form)) {
-    form.noise_index = 0;
-    form.noise = white_left->value();
-    return form;
-  }
-  return std::nullopt;
+  if (!kernel.describe_scaled_distance(form) || !has_profile(form)) return std::nullopt;
+  return form;
 }
 
 }  // namespace ilosa::kernels

@@ -1,7 +1,7 @@
 #pragma once
 // What the paper reports (Franzese et al., IROS 2021, Sec. V, Tables I–V; the numbers as
 // collected in docs/reference/ilosa-algorithm.md §10) and the findings the simulation is meant
-// to reproduce (issue 6), in the units of the experiments' metrics (s, m, fractions).
+// to reproduce, in the units of the experiments' metrics (s, m, fractions).
 #include <optional>
 #include <string>
 #include <vector>

@@ -12,3 +12,15 @@ add_test(NAME cli_failed_commands
 # Misspelt names in configs and options: exit 2 naming the field and the known names, nothing run.
 add_test(NAME cli_names_at_the_edge
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/names_cli_test.sh $<TARGET_FILE:ilosa>)
+# The worked subcommand of docs/extending.md: the `ilosa` main and command registry with that one
+# command file, as a program of its own, run through its options and its errors.
+add_executable(ilosa_kernel_info_example
+  ${PROJECT_SOURCE_DIR}/apps/ilosa/main.cpp
+  ${PROJECT_SOURCE_DIR}/apps/ilosa/command_registry.cpp
+  ${PROJECT_SOURCE_DIR}/examples/extending/command_kernel_info.cpp)
+target_include_directories(ilosa_kernel_info_example PRIVATE ${PROJECT_SOURCE_DIR}/apps)
+target_link_libraries(ilosa_kernel_info_example PRIVATE ilosa::gp ilosa::kernels ilosa::common
+  CLI11::CLI11 ilosa_compile_options)
+add_test(NAME cli_extending_subcommand
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/extending_subcommand_test.sh
+    $<TARGET_FILE:ilosa_kernel_info_example>)

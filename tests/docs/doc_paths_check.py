@@ -12,7 +12,7 @@ import re
 import sys
 
 ROOT = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else ".").resolve()
-SEARCH_ROOTS = ["", "src/", "apps/", "tests/", "docs/", "web/", "fuzz/", "cmake/"]
+SEARCH_ROOTS = ["", "src/", "apps/", "tests/", "docs/", "web/", "fuzz/", "cmake/", "examples/"]
 PATH = re.compile(
     r"(?<![A-Za-z0-9_./$-])((?:[A-Za-z0-9_.-]+/)+[A-Za-z0-9_.-]+\.(?:hpp|cpp|md|yaml|mjs|js|py|sh|cmake))\b")
 # Not files of this repository: run outputs, build trees, system and third-party headers,
@@ -25,7 +25,8 @@ SKIP_SUFFIXES = ("ilosaConfig.cmake",)
 def texts():
     for pattern in ("README.md", "docs/*.md", "third_party_notes/*.md", "src/**/*.hpp",
                     "src/**/*.cpp", "apps/**/*.hpp", "apps/**/*.cpp", "tests/**/*.cpp",
-                    "tests/**/*.hpp", "scripts/*.sh", "bench/**/*.cpp"):
+                    "tests/**/*.hpp", "scripts/*.sh", "bench/**/*.cpp", "examples/**/*.hpp",
+                    "examples/**/*.cpp"):
         yield from ROOT.glob(pattern)
 
 

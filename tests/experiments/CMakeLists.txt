@@ -5,6 +5,9 @@ ilosa_add_test(experiments_test
 # Names checked against their registries where configs are read (learner, experiment, LASA).
 ilosa_add_test(names_at_the_edge_test SOURCES names_at_the_edge_test.cpp
   DEPS ilosa::experiments ilosa::lasa)
+# The worked examples of docs/extending.md (a task, kernel, update rule, stabiliser, optimiser)
+# registered from outside the library and run in an episode by name.
+ilosa_add_test(user_extensions_test SOURCES user_extensions_test.cpp DEPS ilosa::experiments)
 # Runs the `ilosa` program on the quick modes of the default configs (one run per task).
 ilosa_add_test(experiments_cli_test SOURCES cli_test.cpp
   DEPS ilosa::common nlohmann_json::nlohmann_json)

@@ -90,6 +90,12 @@ TEST(NamesAtTheEdge, ExperimentConfigNamesTheFieldPathBeforeAnyRun) {
               HasSubstr("learner.attractor_kernel: is not a kernel spec"));
   EXPECT_THAT(parse(base + "variants: {off: {learner: {stabilizer: varaince-gradient}}}\n"),
               HasSubstr("variants.off.learner.stabilizer: must be one of"));
+  EXPECT_THAT(
+      parse(base + "evaluation: {stabilizer: varaince-gradient}\n"),
+      HasSubstr("evaluation.stabilizer: unknown " + learners::stabilizer_registry().kind() +
+                " 'varaince-gradient'; known: " + join_names(learners::stabilizer_names())));
+  EXPECT_THAT(parse(base + "evaluation: {stabilizer: 3}\n"),
+              HasSubstr("evaluation.stabilizer: must be a stabiliser name, got 3"));
   EXPECT_THAT(parse(base + "sweep: {learner.update_rule: [aggregate, agregate]}\n"),
               HasSubstr("sweep.learner.update_rule[1].learner.update_rule: must be one of"));
   EXPECT_THAT(parse(base + "learner: {preset: referense}\n"),

@@ -44,7 +44,8 @@ TEST(ScaledDistanceForm, RecognisesScaledDistanceKernelsWithOptionalNoise) {
   for (const Case& c :
        {Case{"const*matern32(ard)+white", 1, 0, 3}, Case{"matern32(ard)*const+white", 0, 2, 3},
         Case{"white+const*rbf(ard)", 2, 1, 0}, Case{"matern52+white", 0, -1, 1},
-        Case{"const*rbf", 1, 0, -1}, Case{"wendland(ard)", 0, -1, -1}}) {
+        Case{"const*rbf", 1, 0, -1}, Case{"wendland(ard)", 0, -1, -1},
+        Case{"white+matern52(ard)*const", 1, 3, 0}, Case{"(const*rbf)+white", 1, 0, 2}}) {
     SCOPED_TRACE(c.spec);
     auto kernel = kernels::make_kernel(c.spec);
     kernel->bind_input_dimension(2);
@@ -55,7 +56,9 @@ TEST(ScaledDistanceForm, RecognisesScaledDistanceKernelsWithOptionalNoise) {
     EXPECT_EQ(form->noise_index, c.noise);
   }
   for (const char* spec : {"const*rq+white", "rbf+matern32", "rbf*matern32+white", "const+white",
-                           "const*rbf+white+white", "(const+white)*rbf"}) {
+                           "const*rbf+white+white", "(const+white)*rbf", "const", "white",
+                           "const*white", "white+white", "const*const*rbf", "rbf*rbf", "white*rbf",
+                           "(const*rbf+white)*const", "const*(rbf+white)"}) {
     SCOPED_TRACE(spec);
     auto kernel = kernels::make_kernel(spec);
     kernel->bind_input_dimension(2);

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "common/errors.hpp"
+#include "extending/restarting_optimizer.hpp"
 #include "hyperopt/registry.hpp"
 #include "test_objectives.hpp"
 
@@ -21,6 +22,14 @@ using testing::kInf;
 using testing::Quadratic;
 using testing::Rosenbrock;
 using testing::WithInfeasibleRegion;
+
+// A user's own optimiser, the worked example of docs/extending.md, registered from outside the
+// library before the suite lists the names (static initialisation in the order written): the
+// suite runs on it as on the library's backends.
+[[maybe_unused]] const bool kUserOptimizerRegistered = [] {
+  user_optimizers::register_restarting_optimizer();
+  return true;
+}();
 
 class OptimizerConformance : public ::testing::TestWithParam<std::string> {
  protected:
@@ -253,6 +262,23 @@ TEST_P(OptimizerConformance, BadInputIsAnErrorNamingTheFieldAndValue) {
   } catch (const InvalidInput& e) {
     EXPECT_THAT(e.what(), HasSubstr("max_evaluations must be >= 1, got -3"));
   }
+}
+
+// The example's restart happens where nlopt-lbfgs's line search fails: along a wall of +inf
+// across the optimum (nlopt_lbfgs.hpp), and it ends no worse.
+TEST(UserOptimizer, RestartsFromTheBestPointAfterAFailedLineSearch) {
+  Quadratic inner(Eigen::Vector2d(2.0, 0.0));
+  WithInfeasibleRegion f(inner, [](const Eigen::VectorXd& x) { return x[0] > 1.0; });
+  const Bounds bounds = cube(2, -3, 3);
+  const auto plain = make_optimizer("nlopt-lbfgs")->minimize(f, bounds, Eigen::Vector2d(-2, 1));
+  ASSERT_EQ(plain.status, Status::line_search_failed) << plain.brief_report();
+  const auto restarted =
+      make_optimizer("nlopt-lbfgs-restarted")->minimize(f, bounds, Eigen::Vector2d(-2, 1));
+  EXPECT_THAT(restarted.message, HasSubstr("restarted: "));
+  EXPECT_GT(restarted.evaluations, plain.evaluations);
+  EXPECT_LE(restarted.value, plain.value);
+  EXPECT_EQ(restarted.initial_value, plain.initial_value);
+  EXPECT_EQ(restarted.optimizer, "nlopt-lbfgs-restarted");
 }
 
 INSTANTIATE_TEST_SUITE_P(AllRegistered, OptimizerConformance,

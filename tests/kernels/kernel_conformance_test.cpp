@@ -10,11 +10,12 @@
 #include <set>
 #include <string>
 
-#include "../install/consumer/cauchy_kernel.hpp"
 #include "common/errors.hpp"
+#include "extending/cauchy_kernel.hpp"
 #include "kernel_checker.hpp"
 #include "kernels/composite_kernels.hpp"
 #include "kernels/kernel_registry.hpp"
+#include "kernels/scaled_distance_form.hpp"
 
 namespace ilosa::kernels {
 namespace {
@@ -77,6 +78,15 @@ TEST(KernelConformance, AUserKernelJoinsTheRegistry) {
                 ->to_string());
   EXPECT_NE(kernel_help().find("cauchy: "), std::string::npos);
   EXPECT_THROW(user_kernels::register_cauchy_kernel(), InvalidInput);  // the name is taken
+  // Its capabilities come from its base class, not from a list of types: the exact GP's fused
+  // objective recognises c · f(r²) + σ² with f the user's profile.
+  auto scaled = make_kernel("const*cauchy(ard)+white");
+  scaled->bind_input_dimension(2);
+  const auto form = match_scaled_distance(*scaled);
+  ASSERT_TRUE(form.has_value());
+  EXPECT_EQ(form->scale_index, 0);
+  EXPECT_EQ(form->length_scale_index, 1);
+  EXPECT_EQ(form->noise_index, 3);
   const KernelFactory rbf = [](KernelArguments&) { return make_kernel("rbf"); };
   EXPECT_THROW(register_kernel("ilosa", "a preset's name", rbf), InvalidInput);
 }

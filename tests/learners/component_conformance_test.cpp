@@ -9,6 +9,8 @@
 #include <Eigen/Cholesky>
 
 #include "common/errors.hpp"
+#include "extending/half_step_rule.hpp"
+#include "extending/variance_scaled_stabilizer.hpp"
 #include "gp/regressor_registry.hpp"
 #include "kernels/kernel_registry.hpp"
 #include "learners/stabilizer.hpp"
@@ -50,29 +52,12 @@ Context random_context(int n, std::mt19937_64& rng) {
   return c;
 }
 
-// A user's own rule, registered from outside the library (docs/extending.md): the suite below
-// runs on it as on the library's rules.
-class HalfKernelScaled final : public UpdateRule {
- public:
-  std::string name() const override { return "half-kernel-scaled"; }
-  bool uses_posterior_weights() const override { return false; }
-  bool target_direction(const CorrectionContext& context,
-                        Eigen::Ref<Eigen::VectorXd> w) const override {
-    w = 0.5 * context.cross_covariance / context.prior_variance;
-    return true;
-  }
-  void target_change(const CorrectionContext& context,
-                     const Eigen::Ref<const Eigen::VectorXd>& epsilon,
-                     Eigen::Ref<Eigen::MatrixXd> dY) const override {
-    dY.noalias() = (0.5 * context.cross_covariance / context.prior_variance) * epsilon.transpose();
-  }
-};
-
-// Runs before the suite below lists the names (static initialisation in the order written).
-[[maybe_unused]] const bool kUserRuleRegistered = [] {
-  update_rule_registry().add(
-      "half-kernel-scaled", "kernel-scaled with half the step",
-      [](const UpdateRuleOptions&) { return std::make_unique<HalfKernelScaled>(); });
+// A user's own rule and stabiliser, the worked examples of docs/extending.md, registered from
+// outside the library: the suites below run on them as on the library's own. This runs before
+// the suites list the names (static initialisation in the order written).
+[[maybe_unused]] const bool kUserComponentsRegistered = [] {
+  user_rules::register_half_step_rule();
+  user_stabilizers::register_variance_scaled_stabilizer();
   return true;
 }();
 

@@ -1,8 +1,9 @@
 #pragma once
-// A user's own kernel, written outside the library against the installed headers: the Cauchy
-// kernel k = 1 / (1 + r²) of the scaled distance r (a rational quadratic with α = 1). It takes
-// the spec arguments of the library's distance kernels (ard / iso, length_scale, bounds).
-// tests/kernels/kernel_conformance_test.cpp registers it too and runs the kernel contract on it.
+// examples/extending/cauchy_kernel.hpp: a user's own kernel, written against the installed
+// headers: the Cauchy kernel k = 1 / (1 + r²) of the scaled distance r (a rational quadratic
+// with α = 1). It takes the spec arguments of the library's distance kernels (ard / iso,
+// length_scale, bounds). As a DistanceKernel without shape parameters it also takes the exact
+// GP's fused training objective (kernels/scaled_distance_form.hpp) in const*cauchy+white.
 #include <memory>
 #include <utility>
 
