@@ -56,7 +56,7 @@ void run_teach(const TeachArgs& args) {
   require(args.out.empty(), "--out goes with --replay (a live session saves with the page's save)");
   session::SessionSetup setup;
   setup.task = args.task;
-  tasks::make_task(setup.task);  // an unknown task fails here, listing the known ones
+  tasks::task_registry().require_known(setup.task, "--task");
   if (!args.config.empty()) setup.learner = learners::read_config_file(args.config);
   if (!args.model.empty()) {
     setup.initial_model = learners::model_to_json(*learners::load_model(args.model));

@@ -12,56 +12,17 @@ namespace {
 
 // Fast paths of the cross-covariance methods. They rest on one fact of the kernel contract:
 // K(A, B) of const, white and of any sum or product of those is one number s for every pair
-// (white contributes 0: distinct samples never share noise), so such an operand needs no
-// matrix, and its contraction is Σ W ∘ ∂s = ∂s · Σ W.
+// (white contributes 0: distinct samples never share noise; Kernel::constant_cross), so such an
+// operand needs no matrix, and its contraction is Σ W ∘ ∂s = ∂s · Σ W.
 
-/// True if K(A, B) is the same number for every pair of rows.
-bool has_constant_cross(const Kernel& kernel) {
-  if (dynamic_cast<const ConstantKernel*>(&kernel) || dynamic_cast<const WhiteKernel*>(&kernel)) {
-    return true;
-  }
-  const auto* composite = dynamic_cast<const CompositeKernel*>(&kernel);
-  return composite && has_constant_cross(composite->left()) &&
-         has_constant_cross(composite->right());
-}
+bool has_constant_cross(const Kernel& kernel) { return kernel.constant_cross(nullptr, nullptr); }
 
 /// That number s (has_constant_cross(kernel) must hold).
 double constant_cross_value(const Kernel& kernel) {
-  if (const auto* c = dynamic_cast<const ConstantKernel*>(&kernel)) return c->value();
-  if (dynamic_cast<const WhiteKernel*>(&kernel)) return 0.0;
-  if (const auto* sum = dynamic_cast<const SumKernel*>(&kernel)) {
-    return constant_cross_value(sum->left()) + constant_cross_value(sum->right());
-  }
-  const auto& product = dynamic_cast<const ProductKernel&>(kernel);
-  return constant_cross_value(product.left()) * constant_cross_value(product.right());
+  double s = 0;
+  kernel.constant_cross(&s, nullptr);
+  return s;
 }
-
-/// ∂s/∂ log θ_i into out (has_constant_cross(kernel) must hold).
-void constant_cross_gradient(const Kernel& kernel, Eigen::Ref<Eigen::VectorXd> out) {
-  if (const auto* c = dynamic_cast<const ConstantKernel*>(&kernel)) {
-    out(0) = c->value();  // ∂c/∂ log c = c
-    return;
-  }
-  if (dynamic_cast<const WhiteKernel*>(&kernel)) {
-    out(0) = 0.0;
-    return;
-  }
-  const auto& composite = dynamic_cast<const CompositeKernel&>(kernel);
-  const int n_left = composite.left().num_hyperparameters();
-  const int n_right = composite.right().num_hyperparameters();
-  constant_cross_gradient(composite.left(), out.head(n_left));
-  constant_cross_gradient(composite.right(), out.tail(n_right));
-  if (dynamic_cast<const ProductKernel*>(&kernel)) {
-    out.head(n_left) *= constant_cross_value(composite.right());
-    out.tail(n_right) *= constant_cross_value(composite.left());
-  }
-}
-
-double contract_product_and_sum(const ProductKernel& product,
-                                const Eigen::Ref<const Eigen::MatrixXd>& A,
-                                const Eigen::Ref<const Eigen::MatrixXd>& B,
-                                const Eigen::Ref<const Eigen::MatrixXd>& W,
-                                Eigen::Ref<Eigen::VectorXd> out);
 
 /// kernel.contract_cross_gradients(A, B, W, out), returning Σ W ∘ K(A, B) as well: the weight
 /// of a constant factor when `kernel` is the other factor of a product. The distance kernels
@@ -70,31 +31,21 @@ double contract_and_sum(const Kernel& kernel, const Eigen::Ref<const Eigen::Matr
                         const Eigen::Ref<const Eigen::MatrixXd>& B,
                         const Eigen::Ref<const Eigen::MatrixXd>& W,
                         Eigen::Ref<Eigen::VectorXd> out) {
-  if (has_constant_cross(kernel)) {
-    constant_cross_gradient(kernel, out);
-    const double s = constant_cross_value(kernel);
+  double s = 0;
+  if (kernel.constant_cross(&s, &out)) {
     if (s == 0.0 && out.isZero(0.0)) return 0.0;  // white: nothing depends on W
     const double weight = W.sum();
     out *= weight;
     return s * weight;
   }
-  if (const auto* distance = dynamic_cast<const DistanceKernel*>(&kernel)) {
-    return distance->contract_cross_gradients_and_sum(A, B, W, out);
-  }
-  if (const auto* sum = dynamic_cast<const SumKernel*>(&kernel)) {
-    const int n_left = sum->left().num_hyperparameters();
-    const double left = contract_and_sum(sum->left(), A, B, W, out.head(n_left));
-    return left +
-           contract_and_sum(sum->right(), A, B, W, out.tail(sum->right().num_hyperparameters()));
-  }
-  if (const auto* product = dynamic_cast<const ProductKernel*>(&kernel)) {
-    return contract_product_and_sum(*product, A, B, W, out);
-  }
-  // A kernel type without a fused pass: its contraction, then its cross matrix.
-  kernel.contract_cross_gradients(A, B, W, out);
-  Eigen::MatrixXd K;
-  kernel.cross(A, B, K);
-  return (W.array() * K.array()).sum();
+  return kernel.contract_cross_gradients_and_sum(A, B, W, out);
+}
+
+/// The constant operand's s, and ∂s into `out` (has_constant_cross must hold).
+double constant_cross_and_gradient(const Kernel& constant, Eigen::Ref<Eigen::VectorXd> out) {
+  double s = 0;
+  constant.constant_cross(&s, &out);
+  return s;
 }
 
 double contract_product_and_sum(const ProductKernel& product,
@@ -114,10 +65,9 @@ double contract_product_and_sum(const ProductKernel& product,
     Eigen::Ref<Eigen::VectorXd> out_constant =
         right_constant ? out.tail(n_right) : out.head(n_left);
     Eigen::Ref<Eigen::VectorXd> out_other = right_constant ? out.head(n_left) : out.tail(n_right);
-    const double s = constant_cross_value(constant);
     const double weight = contract_and_sum(other, A, B, W, out_other);
+    const double s = constant_cross_and_gradient(constant, out_constant);
     out_other *= s;
-    constant_cross_gradient(constant, out_constant);
     out_constant *= weight;
     return s * weight;
   }
@@ -180,7 +130,7 @@ void CompositeKernel::assign_log_hyperparameters(const double* log_theta) {
 
 std::string CompositeKernel::operand_string(const Kernel& operand, bool is_product) const {
   // A sum inside a product needs parentheses; everything else binds tightly enough.
-  const bool needs_parens = is_product && dynamic_cast<const SumKernel*>(&operand) != nullptr;
+  const bool needs_parens = is_product && operand.binds_looser_than_product();
   return needs_parens ? "(" + operand.to_string() + ")" : operand.to_string();
 }
 
@@ -402,6 +352,57 @@ KernelSupport ProductKernel::support(int dimension) const {
   if (a.kind == Kind::kCompact && b.kind == Kind::kCompact)
     return {Kind::kCompact, a.radii.cwiseMin(b.radii)};
   return a.kind == Kind::kCompact ? a : b;
+}
+
+double SumKernel::contract_cross_gradients_and_sum(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                                   const Eigen::Ref<const Eigen::MatrixXd>& B,
+                                                   const Eigen::Ref<const Eigen::MatrixXd>& W,
+                                                   Eigen::Ref<Eigen::VectorXd> out) const {
+  const int n_left = left_->num_hyperparameters();
+  const double left = contract_and_sum(*left_, A, B, W, out.head(n_left));
+  return left + contract_and_sum(*right_, A, B, W, out.tail(right_->num_hyperparameters()));
+}
+
+double ProductKernel::contract_cross_gradients_and_sum(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                                       const Eigen::Ref<const Eigen::MatrixXd>& B,
+                                                       const Eigen::Ref<const Eigen::MatrixXd>& W,
+                                                       Eigen::Ref<Eigen::VectorXd> out) const {
+  return contract_product_and_sum(*this, A, B, W, out);
+}
+
+bool SumKernel::constant_cross(double* value, Eigen::Ref<Eigen::VectorXd>* gradient) const {
+  if (!has_constant_cross(*left_) || !has_constant_cross(*right_)) return false;
+  double left = 0, right = 0;
+  if (gradient) {
+    Eigen::Ref<Eigen::VectorXd> left_gradient = gradient->head(left_->num_hyperparameters());
+    Eigen::Ref<Eigen::VectorXd> right_gradient = gradient->tail(right_->num_hyperparameters());
+    left_->constant_cross(&left, &left_gradient);
+    right_->constant_cross(&right, &right_gradient);
+  } else {
+    left_->constant_cross(&left, nullptr);
+    right_->constant_cross(&right, nullptr);
+  }
+  if (value) *value = left + right;
+  return true;
+}
+
+bool ProductKernel::constant_cross(double* value, Eigen::Ref<Eigen::VectorXd>* gradient) const {
+  if (!has_constant_cross(*left_) || !has_constant_cross(*right_)) return false;
+  double left = 0, right = 0;
+  if (gradient) {
+    // ∂(s_a s_b) = ∂s_a · s_b, s_a · ∂s_b.
+    Eigen::Ref<Eigen::VectorXd> left_gradient = gradient->head(left_->num_hyperparameters());
+    Eigen::Ref<Eigen::VectorXd> right_gradient = gradient->tail(right_->num_hyperparameters());
+    left_->constant_cross(&left, &left_gradient);
+    right_->constant_cross(&right, &right_gradient);
+    left_gradient *= right;
+    right_gradient *= left;
+  } else {
+    left_->constant_cross(&left, nullptr);
+    right_->constant_cross(&right, nullptr);
+  }
+  if (value) *value = left * right;
+  return true;
 }
 
 bool SumKernel::describe_scaled_distance(ScaledDistanceForm& part) const {

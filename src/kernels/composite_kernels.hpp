@@ -61,6 +61,12 @@ class SumKernel final : public CompositeKernel {
   double noise_variance() const override;
   KernelSupport support(int dimension) const override;
   bool describe_scaled_distance(ScaledDistanceForm& part) const override;
+  double contract_cross_gradients_and_sum(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                          const Eigen::Ref<const Eigen::MatrixXd>& B,
+                                          const Eigen::Ref<const Eigen::MatrixXd>& W,
+                                          Eigen::Ref<Eigen::VectorXd> out) const override;
+  bool constant_cross(double* value, Eigen::Ref<Eigen::VectorXd>* gradient) const override;
+  bool binds_looser_than_product() const override { return true; }
 };
 
 class ProductKernel final : public CompositeKernel {
@@ -87,6 +93,11 @@ class ProductKernel final : public CompositeKernel {
   double noise_variance() const override;
   KernelSupport support(int dimension) const override;
   bool describe_scaled_distance(ScaledDistanceForm& part) const override;
+  double contract_cross_gradients_and_sum(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                          const Eigen::Ref<const Eigen::MatrixXd>& B,
+                                          const Eigen::Ref<const Eigen::MatrixXd>& W,
+                                          Eigen::Ref<Eigen::VectorXd> out) const override;
+  bool constant_cross(double* value, Eigen::Ref<Eigen::VectorXd>* gradient) const override;
 };
 
 }  // namespace ilosa::kernels

@@ -163,6 +163,18 @@ bool ConstantKernel::describe_scaled_distance(ScaledDistanceForm& part) const {
   return true;
 }
 
+bool ConstantKernel::constant_cross(double* value, Eigen::Ref<Eigen::VectorXd>* gradient) const {
+  if (value) *value = value_;
+  if (gradient) (*gradient)(0) = value_;  // ∂c/∂ log c = c
+  return true;
+}
+
+bool WhiteKernel::constant_cross(double* value, Eigen::Ref<Eigen::VectorXd>* gradient) const {
+  if (value) *value = 0.0;
+  if (gradient) (*gradient)(0) = 0.0;
+  return true;
+}
+
 bool WhiteKernel::describe_scaled_distance(ScaledDistanceForm& part) const {
   part = ScaledDistanceForm{};
   part.noise_index = 0;

@@ -54,6 +54,8 @@ class ConstantKernel final : public ScalarKernel {
   double noise_variance() const override { return 0.0; }
   /// The scale c of c · f(r²) + σ² δ.
   bool describe_scaled_distance(ScaledDistanceForm& part) const override;
+  /// c between any two samples.
+  bool constant_cross(double* value, Eigen::Ref<Eigen::VectorXd>* gradient) const override;
 };
 
 class WhiteKernel final : public ScalarKernel {
@@ -80,6 +82,8 @@ class WhiteKernel final : public ScalarKernel {
   KernelSupport support(int dimension) const override;
   /// The noise σ² of c · f(r²) + σ² δ.
   bool describe_scaled_distance(ScaledDistanceForm& part) const override;
+  /// 0 between distinct samples.
+  bool constant_cross(double* value, Eigen::Ref<Eigen::VectorXd>* gradient) const override;
 };
 
 std::unique_ptr<Kernel> make_const(KernelArguments& args);

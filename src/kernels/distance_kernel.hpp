@@ -40,13 +40,12 @@ class DistanceKernel : public Kernel {
                                 const Eigen::Ref<const Eigen::MatrixXd>& B,
                                 const Eigen::Ref<const Eigen::MatrixXd>& W,
                                 Eigen::Ref<Eigen::VectorXd> out) const override;
-  /// contract_cross_gradients that also returns Σ W ∘ K(A, B), from the same single pass over
-  /// the pairs: the contraction a constant factor of a product needs (Σ W ∘ ∂(cK)/∂ log c).
-  /// Works column by column of W on scratch buffers (no |A| × |B| temporaries).
+  /// Both from the same single pass over the pairs, column by column of W on scratch buffers
+  /// (no |A| × |B| temporaries).
   double contract_cross_gradients_and_sum(const Eigen::Ref<const Eigen::MatrixXd>& A,
                                           const Eigen::Ref<const Eigen::MatrixXd>& B,
                                           const Eigen::Ref<const Eigen::MatrixXd>& W,
-                                          Eigen::Ref<Eigen::VectorXd> out) const;
+                                          Eigen::Ref<Eigen::VectorXd> out) const override;
   void cross(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::MatrixXd>& B,
              Eigen::MatrixXd& K) const override;
   void cross_point(const Eigen::Ref<const Eigen::VectorXd>& x,

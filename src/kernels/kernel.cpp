@@ -89,4 +89,18 @@ void Kernel::append_length_scales(std::vector<double>& /*out*/) const {}
 
 bool Kernel::describe_scaled_distance(ScaledDistanceForm& /*part*/) const { return false; }
 
+bool Kernel::constant_cross(double* /*value*/, Eigen::Ref<Eigen::VectorXd>* /*gradient*/) const {
+  return false;
+}
+
+double Kernel::contract_cross_gradients_and_sum(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                                const Eigen::Ref<const Eigen::MatrixXd>& B,
+                                                const Eigen::Ref<const Eigen::MatrixXd>& W,
+                                                Eigen::Ref<Eigen::VectorXd> out) const {
+  contract_cross_gradients(A, B, W, out);
+  Eigen::MatrixXd K;
+  cross(A, B, K);
+  return (W.array() * K.array()).sum();
+}
+
 }  // namespace ilosa::kernels

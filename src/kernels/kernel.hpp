@@ -101,6 +101,13 @@ class Kernel {
                                         const Eigen::Ref<const Eigen::MatrixXd>& B,
                                         const Eigen::Ref<const Eigen::MatrixXd>& W,
                                         Eigen::Ref<Eigen::VectorXd> out) const = 0;
+  /// contract_cross_gradients that also returns Σ W ∘ K(A, B): the contraction a constant factor
+  /// of a product needs (Σ W ∘ ∂(cK)/∂ log c). The default runs the contraction, then forms
+  /// K(A, B); distance kernels and the composites get both from one pass over the pairs.
+  virtual double contract_cross_gradients_and_sum(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                                  const Eigen::Ref<const Eigen::MatrixXd>& B,
+                                                  const Eigen::Ref<const Eigen::MatrixXd>& W,
+                                                  Eigen::Ref<Eigen::VectorXd> out) const;
   /// K(A, B), rows of A against rows of B, as distinct samples (no white noise).
   virtual void cross(const Eigen::Ref<const Eigen::MatrixXd>& A,
                      const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::MatrixXd& K) const = 0;
@@ -137,6 +144,13 @@ class Kernel {
   /// kernel's first; false if it is none. The default is none: the objective then walks the
   /// kernel tree, which is slower but exact for every kernel.
   virtual bool describe_scaled_distance(ScaledDistanceForm& part) const;
+  /// Whether K(A, B) is one number s for every pair of distinct samples (const: c; white: 0;
+  /// sums and products of those); if so, writes s to *value and ∂s/∂ log θ to *gradient (each
+  /// when not null). The composites then take such an operand as a number, not a matrix. The
+  /// default: it is not.
+  virtual bool constant_cross(double* value, Eigen::Ref<Eigen::VectorXd>* gradient) const;
+  /// Whether the spec of this kernel needs parentheses as an operand of a product (a sum does).
+  virtual bool binds_looser_than_product() const { return false; }
 
  protected:
   /// Copying is for clone() only (polymorphic: copy through clone, never by value).

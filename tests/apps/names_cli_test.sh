@@ -35,6 +35,12 @@ expect_error "stabilizer must be one of" train --demo data/reference-replay/demo
 expect_error "--preset: unknown learner preset 'referense'; known: " train \
   --demo data/reference-replay/demo.csv --preset referense --out "$work/m.json"
 [[ ! -e "$work/m.json" ]] || fail "a refused train wrote a model"
+expect_error "--task: unknown task 'unplugg'; known: " teach --task unplugg --port 0
+# The ROS subcommands (built when ROS is found) refuse the name before contacting ROS.
+if "$ilosa" --help | grep -q "sim-ros"; then
+  expect_error "--task: unknown task 'unplugg'; known: " sim-ros --task unplugg
+  expect_error "--task: unknown task 'unplugg'; known: " ros-node --task unplugg
+fi
 expect_error "--regressor: unknown regressor 'sparse'; known: " gp-train --data /nonexistent.csv \
   --inputs x --outputs y --regressor sparse
 expect_error "--optimizer: unknown optimizer 'sgd'; known: " gp-train --data /nonexistent.csv \

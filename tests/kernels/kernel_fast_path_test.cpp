@@ -7,6 +7,7 @@
 #include <ostream>
 #include <random>
 #include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -92,6 +93,31 @@ INSTANTIATE_TEST_SUITE_P(
                      "noise=0.5,bounds=[0.1,1])",
                      2},
         FastPathCase{"wendland(ard,length_scale=1,bounds=[0.8,3])*const(bounds=[0.5,2])", 3}));
+
+// The capability the fast paths ask (Kernel::constant_cross): one number s between distinct
+// samples, and ∂s/∂ log θ, for const, white and their sums and products only.
+TEST(KernelFastPath, ConstantCrossIsReportedForConstAndWhiteCompositionsOnly) {
+  struct Case {
+    const char* spec;
+    double value;
+    std::vector<double> gradient;
+  };
+  for (const Case& c : {Case{"const(value=2)", 2, {2}}, Case{"white(noise=0.5)", 0, {0}},
+                        Case{"const(value=2)+white(noise=0.5)", 2, {2, 0}},
+                        Case{"const(value=2)*const(value=3)", 6, {6, 6}},
+                        Case{"(const(value=2)+white(noise=0.5))*const(value=3)", 6, {6, 0, 6}}}) {
+    SCOPED_TRACE(c.spec);
+    const auto kernel = make_kernel(c.spec);
+    double value = -1;
+    Eigen::VectorXd gradient = Eigen::VectorXd::Constant(kernel->num_hyperparameters(), -1);
+    Eigen::Ref<Eigen::VectorXd> gradient_ref(gradient);
+    ASSERT_TRUE(kernel->constant_cross(&value, &gradient_ref));
+    EXPECT_EQ(value, c.value);
+    EXPECT_EQ(gradient, Eigen::Map<const Eigen::VectorXd>(c.gradient.data(), c.gradient.size()));
+  }
+  for (const char* spec : {"rbf", "const*rbf", "rbf+white", "wendland*const"})
+    EXPECT_FALSE(make_kernel(spec)->constant_cross(nullptr, nullptr)) << spec;
+}
 
 }  // namespace
 }  // namespace ilosa::kernels

@@ -57,7 +57,7 @@ void run_ros_node(const RosNodeArgs& args) {
   args.options.validate();
   session::SessionSetup setup;
   setup.task = args.task;
-  tasks::make_task(setup.task);  // the recording names the task: it must exist
+  tasks::task_registry().require_known(setup.task, "--task");
   if (!args.config.empty()) setup.learner = learners::read_config_file(args.config);
   if (!args.model.empty()) setup.initial_model = read_model_document(args.model);
   setup.external_robot = true;
@@ -110,7 +110,9 @@ void add_ros_node(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--record", args->record,
                   "Record the session here (replayable with ilosa teach --replay)");
-  cmd->add_option("--task", args->task, "The task named in the recording")->capture_default_str();
+  cmd->add_option("--task", args->task,
+                  "The task named in the recording, one of " + join_names(tasks::task_names()))
+      ->capture_default_str();
   cmd->add_option("--stale-timeout", args->options.guard.stale_timeout_s,
                   "A robot state older than this stops the policy (s)")
       ->capture_default_str();

@@ -24,7 +24,7 @@ struct SimRosArgs {
 
 void run_sim_ros(const SimRosArgs& args) {
   args.options.validate();
-  tasks::make_task(args.options.task);  // an unknown task fails before ROS is contacted
+  tasks::task_registry().require_known(args.options.task, "--task");  // before ROS is contacted
   const std::atomic<bool>& stop = stop_requested();
   ros_bridge::RosRuntime runtime("ilosa_sim_ros");
   ros_bridge::SimRosNode node(runtime.node(), args.options);
@@ -59,7 +59,7 @@ void add_sim_ros(CLI::App& app) {
       app.add_subcommand("sim-ros",
                          "The simulated Panda and a task's scene behind the ROS topics of the real "
                          "Cartesian impedance controller");
-  cmd->add_option("--task", args->options.task, "unplug|push-box|wipe-board|insert-plug")
+  cmd->add_option("--task", args->options.task, "one of " + join_names(tasks::task_names()))
       ->capture_default_str();
   cmd->add_option("--rate", args->options.rate_hz, "Control rate (Hz)")->capture_default_str();
   cmd->add_option("--seconds", args->options.duration_s,
