@@ -24,6 +24,24 @@ double constant_cross_value(const Kernel& kernel) {
   return s;
 }
 
+/// The operands' numbers s_a and s_b and, if `gradient` is not null, their ∂s into its head and
+/// tail (a composite's hyper-parameters are the left operand's, then the right's); false unless
+/// both operands are constant between samples.
+bool operands_constant_cross(const Kernel& left, const Kernel& right, double& left_value,
+                             double& right_value, Eigen::Ref<Eigen::VectorXd>* gradient) {
+  if (!has_constant_cross(left) || !has_constant_cross(right)) return false;
+  if (!gradient) {
+    left.constant_cross(&left_value, nullptr);
+    right.constant_cross(&right_value, nullptr);
+    return true;
+  }
+  Eigen::Ref<Eigen::VectorXd> left_gradient = gradient->head(left.num_hyperparameters());
+  Eigen::Ref<Eigen::VectorXd> right_gradient = gradient->tail(right.num_hyperparameters());
+  left.constant_cross(&left_value, &left_gradient);
+  right.constant_cross(&right_value, &right_gradient);
+  return true;
+}
+
 /// kernel.contract_cross_gradients(A, B, W, out), returning Σ W ∘ K(A, B) as well: the weight
 /// of a constant factor when `kernel` is the other factor of a product. The distance kernels
 /// get it from their contraction pass, so a product with a constant visits each pair once.
@@ -371,35 +389,18 @@ double ProductKernel::contract_cross_gradients_and_sum(const Eigen::Ref<const Ei
 }
 
 bool SumKernel::constant_cross(double* value, Eigen::Ref<Eigen::VectorXd>* gradient) const {
-  if (!has_constant_cross(*left_) || !has_constant_cross(*right_)) return false;
   double left = 0, right = 0;
-  if (gradient) {
-    Eigen::Ref<Eigen::VectorXd> left_gradient = gradient->head(left_->num_hyperparameters());
-    Eigen::Ref<Eigen::VectorXd> right_gradient = gradient->tail(right_->num_hyperparameters());
-    left_->constant_cross(&left, &left_gradient);
-    right_->constant_cross(&right, &right_gradient);
-  } else {
-    left_->constant_cross(&left, nullptr);
-    right_->constant_cross(&right, nullptr);
-  }
+  if (!operands_constant_cross(*left_, *right_, left, right, gradient)) return false;
   if (value) *value = left + right;
   return true;
 }
 
 bool ProductKernel::constant_cross(double* value, Eigen::Ref<Eigen::VectorXd>* gradient) const {
-  if (!has_constant_cross(*left_) || !has_constant_cross(*right_)) return false;
   double left = 0, right = 0;
-  if (gradient) {
-    // ∂(s_a s_b) = ∂s_a · s_b, s_a · ∂s_b.
-    Eigen::Ref<Eigen::VectorXd> left_gradient = gradient->head(left_->num_hyperparameters());
-    Eigen::Ref<Eigen::VectorXd> right_gradient = gradient->tail(right_->num_hyperparameters());
-    left_->constant_cross(&left, &left_gradient);
-    right_->constant_cross(&right, &right_gradient);
-    left_gradient *= right;
-    right_gradient *= left;
-  } else {
-    left_->constant_cross(&left, nullptr);
-    right_->constant_cross(&right, nullptr);
+  if (!operands_constant_cross(*left_, *right_, left, right, gradient)) return false;
+  if (gradient) {  // ∂(s_a s_b) = ∂s_a · s_b, s_a · ∂s_b
+    gradient->head(left_->num_hyperparameters()) *= right;
+    gradient->tail(right_->num_hyperparameters()) *= left;
   }
   if (value) *value = left * right;
   return true;

@@ -5,19 +5,11 @@
 # the option and the known names.
 set -euo pipefail
 program="$1"
-fail() { echo "FAIL: $*" >&2; exit 1; }
+cli_program="$program"
+source "$(dirname "${BASH_SOURCE[0]}")/cli_expect.sh"
 
 "$program" --help | grep -q "kernel-info" || fail "--help does not list kernel-info"
 
-expect_error() {
-  local pattern="$1"; shift
-  set +e
-  err=$("$program" "$@" 2>&1 >/dev/null)
-  code=$?
-  set -e
-  [[ $code == 2 ]] || fail "$*: exit code $code, expected 2 ($err)"
-  [[ "$err" == *"$pattern"* ]] || fail "$*: message '$err' lacks '$pattern'"
-}
 expect_error "--regressor: unknown regressor 'sparse'; known: " kernel-info --regressor sparse
 regressors="${err##*known: }"
 expect_error "unknown kernel 'rfb'" kernel-info --kernel "const*rfb"

@@ -7,17 +7,13 @@ ilosa="$1"
 cd "$(dirname "$0")/../.."
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+cli_program="$ilosa"
+source tests/apps/cli_expect.sh  # the folder is the checkout now
 
 # refused PATTERN OUT ARGS…: exit code 2, PATTERN on stderr, and OUT does not exist afterwards.
 refused() {
   local pattern="$1" out="$2"; shift 2
-  set +e
-  err=$("$ilosa" "$@" 2>&1 >/dev/null)
-  code=$?
-  set -e
-  [[ $code == 2 ]] || fail "ilosa $*: exit code $code, expected 2 ($err)"
-  [[ "$err" == *"$pattern"* ]] || fail "ilosa $*: message '$err' lacks '$pattern'"
+  expect_error "$pattern" "$@"
   [[ ! -e "$out" ]] || fail "ilosa $*: left '$out' behind ($(find "$out" | head -5 | tr '\n' ' '))"
 }
 

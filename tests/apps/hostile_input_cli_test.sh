@@ -6,18 +6,8 @@ ilosa="$1"
 cd "$(dirname "$0")/../.."
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
-
-# expect_error MESSAGE-PATTERN ARGS…: exit code 2 and the pattern on stderr.
-expect_error() {
-  local pattern="$1"; shift
-  set +e
-  err=$("$ilosa" "$@" 2>&1 >/dev/null)
-  code=$?
-  set -e
-  [[ $code == 2 ]] || fail "ilosa $*: exit code $code, expected 2 ($err)"
-  [[ "$err" == *"$pattern"* ]] || fail "ilosa $*: message '$err' lacks '$pattern'"
-}
+cli_program="$ilosa"
+source tests/apps/cli_expect.sh  # the folder is the checkout now
 
 cp data/reference-replay/demo.csv "$work/d.csv"
 cp data/reference-replay/events.csv "$work/e.csv"

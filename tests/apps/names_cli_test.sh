@@ -6,19 +6,10 @@ ilosa="$1"
 cd "$(dirname "$0")/../.."
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+cli_program="$ilosa"
+source tests/apps/cli_expect.sh  # the folder is the checkout now
 
-expect_error() {
-  local pattern="$1"; shift
-  set +e
-  err=$("$ilosa" "$@" 2>&1 >/dev/null)
-  code=$?
-  set -e
-  [[ $code == 2 ]] || fail "ilosa $*: exit code $code, expected 2 ($err)"
-  [[ "$err" == *"$pattern"* ]] || fail "ilosa $*: message '$err' lacks '$pattern'"
-}
-
-# An experiment config with a misspelt update rule (it used to run, fail and exit 1).
+# An experiment config with a misspelt update rule: refused before any run starts.
 sed 's/^  update_rule: pseudo-inverse /  update_rule: pseudo-inversee /' \
   experiments/A-unplug.yaml >"$work/typo.yaml"
 grep -q pseudo-inversee "$work/typo.yaml" || fail "the test could not plant the typo"
