@@ -10,6 +10,8 @@
 #include "experiments/experiment_config.hpp"
 #include "experiments/run_plan.hpp"
 #include "experiments/yaml_json.hpp"
+#include "gp/regressor_registry.hpp"
+#include "gp/sparse_inducing.hpp"
 
 namespace ilosa::experiments {
 namespace {
@@ -102,18 +104,19 @@ TEST(ExperimentsConfig, LearnerRegressorAndInducing) {
   EXPECT_EQ(parse_run_config(nlohmann::json{{"task", {{"name", "unplug"}}}, {"learner", learner}})
                 .learner.inducing,
             64);
-  EXPECT_EQ(error_of(kBase + "learner: {regressor: dense}\n"),
-            "learner.regressor: must be one of compact, exact, sparse-fitc, sparse-vfe, got "
-            "'dense'");
+  EXPECT_EQ(
+      error_of(kBase + "learner: {regressor: dense}\n"),
+      "learner.regressor: must be one of " + join_names(gp::regressor_names()) + ", got 'dense'");
   EXPECT_EQ(error_of(kBase + "learner: {regressor: sparse-vfe, inducing: 0}\n"),
             "learner.inducing: must be >= 1, got 0");
   EXPECT_EQ(error_of(kBase + "learner: {inducing: 6.5}\n"),
             "learner.inducing: must be an integer, got 6.5");
   EXPECT_EQ(error_of(kBase + "learner: {inducing_selection: random}\n"),
-            "learner.inducing_selection: must be one of greedy-variance, subsample, got 'random'");
+            "learner.inducing_selection: must be one of " +
+                join_names(gp::inducing_selection_names()) + ", got 'random'");
   EXPECT_EQ(error_of(kBase + "sweep: {learner.regressor: [exact, sparse-vfa]}\n"),
-            "sweep.learner.regressor[1].learner.regressor: must be one of compact, exact, "
-            "sparse-fitc, sparse-vfe, got 'sparse-vfa'");
+            "sweep.learner.regressor[1].learner.regressor: must be one of " +
+                join_names(gp::regressor_names()) + ", got 'sparse-vfa'");
 }
 
 TEST(ExperimentsConfig, RobotJointFrictionReachesTheSimulatedArm) {

@@ -311,8 +311,9 @@ TEST(InducingSelection, SubsampleIsEvenlySpacedAndGreedyPicksDistinctPoints) {
     residual.maxCoeff(&best);
     EXPECT_EQ(greedy[j], best) << "pick " << j;
   }
-  EXPECT_THAT([&] { select_inducing_indices("random", *kernel, d.X, 5); },
-              ::testing::ThrowsMessage<InvalidInput>(HasSubstr("greedy-variance, subsample")));
+  EXPECT_THAT(
+      [&] { select_inducing_indices("random", *kernel, d.X, 5); },
+      ::testing::ThrowsMessage<InvalidInput>(HasSubstr(join_names(inducing_selection_names()))));
 }
 
 TEST(SparseVfe, RejectsBadInput) {

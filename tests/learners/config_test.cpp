@@ -6,6 +6,8 @@
 #include "temp_files.hpp"
 
 #include "common/errors.hpp"
+#include "gp/regressor_registry.hpp"
+#include "gp/sparse_inducing.hpp"
 #include "learners/config_field_error.hpp"
 #include "learners/config_io.hpp"
 #include "learners/learner_config.hpp"
@@ -115,7 +117,7 @@ TEST(ConfigIo, RegressorKeysReadFromYamlAndJson) {
         config_from_json(nlohmann::json{{"regressor", "dense"}});
       },
       ::testing::ThrowsMessage<InvalidInput>(HasSubstr(
-          "regressor must be one of compact, exact, sparse-fitc, sparse-vfe, got 'dense'")));
+          "regressor must be one of " + join_names(gp::regressor_names()) + ", got 'dense'")));
   EXPECT_THAT(
       [&] {
         config_from_json(nlohmann::json{{"inducing", -3}});

@@ -13,6 +13,7 @@
 
 #include "common/errors.hpp"
 #include "gp/regressor_registry.hpp"
+#include "gp/sparse_inducing.hpp"
 #include "learner_fixtures.hpp"
 #include "learners/model_file.hpp"
 
@@ -103,15 +104,16 @@ void expect_same_commands(IlosaLearner& a, IlosaLearner& b, const Tolerance& tol
 TEST(LearnerRegressors, UnknownRegressorAndSelectionAreErrorsListingTheNames) {
   LearnerConfig config = testing::fixed_kernel_config();
   config.regressor = "sparse-vfa";
-  EXPECT_THAT([&] { IlosaLearner learner(config); },
-              ::testing::ThrowsMessage<InvalidInput>(::testing::HasSubstr(
-                  "regressor must be one of compact, exact, sparse-fitc, sparse-vfe, got "
-                  "'sparse-vfa'")));
+  EXPECT_THAT(
+      [&] { IlosaLearner learner(config); },
+      ::testing::ThrowsMessage<InvalidInput>(::testing::HasSubstr(
+          "regressor must be one of " + join_names(gp::regressor_names()) + ", got 'sparse-vfa'")));
   config = testing::fixed_kernel_config();
   config.inducing_selection = "random";
   EXPECT_THAT([&] { IlosaLearner learner(config); },
               ::testing::ThrowsMessage<InvalidInput>(::testing::HasSubstr(
-                  "inducing_selection must be one of greedy-variance, subsample, got 'random'")));
+                  "inducing_selection must be one of " +
+                  join_names(gp::inducing_selection_names()) + ", got 'random'")));
   config = testing::fixed_kernel_config();
   config.inducing = 0;
   EXPECT_THAT(
