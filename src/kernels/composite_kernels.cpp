@@ -3,8 +3,6 @@
 #include <map>
 
 #include "common/errors.hpp"
-#include "kernels/constant_kernels.hpp"
-#include "kernels/distance_kernel.hpp"
 #include "kernels/scaled_distance_form.hpp"
 
 namespace ilosa::kernels {
