@@ -1,5 +1,6 @@
 // A project outside ILoSA-C++ that uses the installed package: trains and fits a GP, and adds
-// its own kernel (examples/extending/cauchy_kernel.hpp), which the spec strings and the help text then know.
+// its own kernel (examples/extending/cauchy_kernel.hpp), which the spec strings and the help text
+// then know.
 #include <cmath>
 #include <iostream>
 #include <string>
