@@ -237,8 +237,8 @@ void parse_task_section(JsonReader& root, RunConfig& c) {
 void parse_teacher_section(JsonReader& root, RunConfig& c) {
   JsonReader r(root.raw("teacher"), root.field_path("teacher"));
   c.teacher.profiles = r.strings("profile", c.teacher.profiles);
-  c.teacher.demonstrations =
-      static_cast<int>(r.integer_at_least("demonstrations", c.teacher.demonstrations, 1, 20));
+  c.teacher.demonstrations = static_cast<int>(
+      r.integer_at_least("demonstrations", c.teacher.demonstrations, 1, kMaxDemonstrations));
   c.teacher.parameters = numeric_mapping(r, "parameters");
   c.teacher.population_seed = r.seed("population_seed", c.teacher.population_seed);
   c.teacher.demonstration_task_parameters = numeric_mapping(r, "demonstration_task_parameters");
@@ -247,8 +247,8 @@ void parse_teacher_section(JsonReader& root, RunConfig& c) {
 
 void parse_robot_section(JsonReader& root, RunConfig& c) {
   JsonReader r(root.raw("robot"), root.field_path("robot"));
-  c.robot.max_position_error_m =
-      r.number_in("max_position_error_m", c.robot.max_position_error_m, 1e-3, 10);
+  c.robot.max_position_error_m = r.number_in("max_position_error_m", c.robot.max_position_error_m,
+                                             kMinPositionErrorClipM, kMaxPositionErrorClipM);
   c.robot.joint_friction = r.boolean("joint_friction", c.robot.joint_friction);
   c.robot.reflexes = control::parse_reflex_mode(
       r.string("reflexes", control::reflex_mode_name(c.robot.reflexes)), r.field_path("reflexes"));
@@ -262,7 +262,8 @@ void parse_interaction_section(JsonReader& root, RunConfig& c) {
   JsonReader r(root.raw("interaction"), root.field_path("interaction"));
   c.interaction.max_correction_rounds = static_cast<int>(r.integer_at_least(
       "max_correction_rounds", c.interaction.max_correction_rounds, 0, kMaxCorrectionRounds));
-  c.interaction.duration_s = r.number_in("duration_s", c.interaction.duration_s, 0.01, 3600);
+  c.interaction.duration_s =
+      r.number_in("duration_s", c.interaction.duration_s, kMinPhaseDurationS, kMaxPhaseDurationS);
   r.finish();
 }
 
@@ -270,7 +271,8 @@ void parse_evaluation_section(JsonReader& root, RunConfig& c) {
   JsonReader r(root.raw("evaluation"), root.field_path("evaluation"));
   c.evaluation.rollouts =
       static_cast<int>(r.integer_at_least("rollouts", c.evaluation.rollouts, 1, kMaxRollouts));
-  c.evaluation.duration_s = r.number_in("duration_s", c.evaluation.duration_s, 0.01, 3600);
+  c.evaluation.duration_s =
+      r.number_in("duration_s", c.evaluation.duration_s, kMinPhaseDurationS, kMaxPhaseDurationS);
   c.evaluation.task_parameters = numeric_mapping(r, "task_parameters");
   const auto& stabilizer = r.raw("stabilizer");
   if (!stabilizer.is_null()) {

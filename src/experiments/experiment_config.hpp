@@ -45,12 +45,20 @@ inline constexpr int kMaxRollouts = 1000;          ///< evaluation.rollouts
 inline constexpr int kMaxSeeds = 100000;           ///< seeds.count, and entries of a seed list
 /// Runs in one plan (variants × sweep points × seeds).
 inline constexpr std::size_t kMaxPlannedRuns = 1000000;
+inline constexpr int kMaxDemonstrations = 20;  ///< teacher.demonstrations
+/// Simulated length of an interaction round or an evaluation roll-out (s).
+inline constexpr double kMinPhaseDurationS = 0.01;
+inline constexpr double kMaxPhaseDurationS = 3600;
+/// robot.max_position_error_m (m): from a millimetre to beyond any reach (B's "unbounded").
+inline constexpr double kMinPositionErrorClipM = 1e-3;
+inline constexpr double kMaxPositionErrorClipM = 10;
 
 struct TeacherConfig {
   /// Teacher profile names; with several, run k of a variant (seed index k) is taught by
   /// profiles[k mod size] — the simulated users of experiment D.
   std::vector<std::string> profiles{"expert"};
   /// Kinesthetic demonstrations before training (the paper's A: 1 or 3).
+  /// Range: [1, kMaxDemonstrations].
   int demonstrations = 1;
   /// Overrides of the profile's numeric fields (tasks::TeacherProfile names, e.g. input_noise).
   nlohmann::json parameters = nlohmann::json::object();
@@ -68,6 +76,7 @@ struct TeacherConfig {
 struct RobotConfig {
   /// The controller's attractor-error clip per axis (m; TU Delft controller: 0.05). Experiment
   /// B's attractor-only baseline ("unbounded distance") raises it.
+  /// Range: [kMinPositionErrorClipM, kMaxPositionErrorClipM].
   double max_position_error_m = 0.05;
   /// The Gaz et al. joint friction of the real arm (docs/reference/panda.md) in the simulated
   /// plant.
@@ -83,15 +92,17 @@ struct RobotConfig {
 struct InteractionConfig {
   /// Most rounds of correction; a round is one roll-out from the task's start in which the
   /// teacher may correct. The phase ends early after a successful round without correction
-  /// (goal labels aside).
+  /// (goal labels aside). Range: [0, kMaxCorrectionRounds].
   int max_correction_rounds = 3;
-  /// Simulated length of one round (s).
+  /// Simulated length of one round (s). Range: [kMinPhaseDurationS, kMaxPhaseDurationS].
   double duration_s = 10.0;
 };
 
 struct EvaluationConfig {
   /// Roll-outs without feedback after the interaction, each from the task's start.
+  /// Range: [1, kMaxRollouts].
   int rollouts = 1;
+  /// Simulated length of one roll-out (s). Range: [kMinPhaseDurationS, kMaxPhaseDurationS].
   double duration_s = 10.0;
   /// Task parameters changed for the evaluation only (a patch over task.parameters), e.g.
   /// experiment B teaches the full push and evaluates with the box removed. When given, the
